@@ -1,0 +1,33 @@
+// Plain mesh types of the public API: no CGAL types, so that callers (and the
+// future Python module) need not include CGAL.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace tetfront {
+
+using Point3 = std::array<double, 3>;
+using Triangle = std::array<int, 3>;  // 0-based vertex indices
+using Tet = std::array<int, 4>;       // 0-based vertex indices
+
+// A closed triangle surface. Triangles are oriented outward (right-hand rule).
+struct SurfaceMesh {
+  std::vector<Point3> points;
+  std::vector<Triangle> triangles;
+};
+
+// A tetrahedral mesh.
+// - points: the input surface's vertices come first, in input order and
+//   bit-exact, followed by the interior (Steiner) vertices.
+// - tets: positively oriented, i.e. orientation(p0, p1, p2, p3) > 0.
+// - boundary: the boundary triangles, oriented outward.
+// - tet_stage: 1 or 2, the stage that created each tet (may be empty).
+struct TetMesh {
+  std::vector<Point3> points;
+  std::vector<Tet> tets;
+  std::vector<Triangle> boundary;
+  std::vector<std::uint8_t> tet_stage;
+};
+
+}  // namespace tetfront

@@ -1,0 +1,57 @@
+// Options of tetfront::mesh_surface. The defaults are the values of
+// Batista, Ribeiro & Santiago (CILAMCE 2014), section 2; each field names the
+// paper's symbol. Lengths are relative to the element size h_E unless noted.
+#pragma once
+#include <array>
+
+namespace tetfront {
+
+struct Options {
+  // h_E: the target element size (absolute length). 0 means the mean
+  // boundary edge length of the input.
+  double size = 0.0;
+
+  // Reorient an inward (or mis-nested) closed surface instead of rejecting it
+  // (PMP::orient_to_bound_a_volume). Nothing else is ever repaired.
+  bool orient = false;
+
+  // Certify the result exactly after meshing (orientation, face pairing,
+  // boundary = input).
+  bool certify = true;
+
+  // Print progress on stderr when it is a terminal.
+  bool progress = true;
+
+  // Restarts by size perturbation (paper §2): h_E <- h_E (1 + delta_k) for
+  // the k-th restart, |delta_k| <= 0.15.
+  std::array<double, 6> restart_deltas = {0.05, -0.05, 0.10, -0.10, 0.15, -0.15};
+  int max_restarts = 6;
+
+  // --- Stage 1 (Alg. 2-3): four quality levels ---
+  std::array<double, 4> stage1_min_quality = {0.60, 0.60, 0.40, 0.40};  // min Q_E
+  double min_face_point_distance = 0.67;  // min d_fp, x h_E, level 1
+  double min_edge_point_distance = 0.67;  // min d_lp, x h_E, level 1
+  double min_edge_edge_distance = 0.60;   // min d_ll, x h_E, level 1
+  double min_face_edge_angle_deg = 45.0;  // min theta_fl, level 1
+  double min_face_face_angle_deg = 60.0;  // min theta_ff, level 1
+  double criteria_decay = 0.85;           // Q2-Q7 bounds x this per loop (-15%)
+  double min_point_face_distance = 0.67;  // min d_pf (Q5), x h_E
+
+  // --- Stage 2 (Alg. 4): four loops ---
+  std::array<double, 4> stage2_min_quality = {0.40, 0.30, 0.20, 0.0};  // min Q_E
+  double point_face_distance_decay = 0.5;  // min d_pf halves per loop
+  double ideal_height_shrink = 0.8;        // P_ideal height x0.8 per try
+  double ideal_height_floor = 0.2;         // down to 20% of the original
+
+  // Convergence fallback after Stage 2 (beyond the paper): rounds of
+  // star-filling closed cavities from a kernel point, then retreating one
+  // layer of tets behind the stuck faces and running Stage 2 again.
+  int fallback_rounds = 8;
+
+  // Safety bound on the passes of one quality level ("repeat while elements
+  // are created"); each pass creates at least one tet, so this never binds
+  // on a converging run.
+  int max_passes_per_level = 100000;
+};
+
+}  // namespace tetfront

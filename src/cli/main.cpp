@@ -1,0 +1,37 @@
+// tetfront: the command-line interface.
+#include <cstdio>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include "cli/arguments.h"
+#include "cli/commands.h"
+#include "tetfront/result.h"
+
+int main(int argc, char** argv) {
+  using namespace tetfront;
+  const std::vector<std::string> args(argv + (argc > 1 ? 2 : 1), argv + argc);
+  const std::string command = argc > 1 ? argv[1] : "";
+  try {
+    if (command == "mesh") return cli::run_mesh(args);
+    if (command == "quality") return cli::run_quality(args);
+    if (command == "--help" || command == "-h") {
+      std::fputs(cli::kUsage, stdout);
+      return 0;
+    }
+    if (command == "--version") {
+      std::puts("tetfront 0.1.0");
+      return 0;
+    }
+    throw cli::UsageError(command.empty() ? "no command given" : "unknown command " + command);
+  } catch (const cli::UsageError& e) {
+    std::fprintf(stderr, "tetfront: %s\n%s", e.what(), cli::kUsage);
+    return int(Status::usage);
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "tetfront: %s\n", e.what());
+    return int(Status::invalid_input);
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "tetfront: error: out of memory\n");
+    return 1;
+  }
+}

@@ -1,0 +1,70 @@
+// tetfront mesh: read, validate, mesh, certify, write, report.
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+
+#include "cli/arguments.h"
+#include "cli/commands.h"
+#include "cli/report.h"
+#include "io/tet_mesh_io.h"
+#include "quality/quality_report.h"
+#include "tetfront/tetfront.h"
+
+namespace tetfront::cli {
+namespace {
+
+const int kOutputFailed = 6;
+
+void write_report_json(const std::string& path, const std::string& json) {
+  const std::string temporary = path + ".tmp";
+  {
+    std::ofstream out(temporary, std::ios::binary);
+    out << json << '\n';
+    if (!out) throw std::runtime_error("cannot write " + path);
+  }
+  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
+    std::remove(temporary.c_str());
+    throw std::runtime_error("cannot write " + path);
+  }
+}
+
+}  // namespace
+
+int run_mesh(const std::vector<std::string>& raw) {
+  const MeshArguments args = parse_mesh_arguments(raw);
+  if (!io::is_tet_mesh_extension(args.output))
+    throw UsageError("output " + args.output + ": use .mesh, .msh or .vtu");
+  const SurfaceMesh surface = read_surface(args.surface, args.options.orient);
+  const MeshResult result = mesh_surface(surface, args.options);
+  const quality::QualityReport quality = quality::measure_quality(result.mesh);
+  std::fputs(format_mesh_report(args.surface, surface, result, quality).c_str(), stdout);
+  try {
+    if (!args.report_json.empty())
+      write_report_json(args.report_json, mesh_report_json(result, quality));
+    if (result.status == Status::ok) io::write_tet_mesh(result.mesh, args.output);
+    else if (!result.converged && !args.partial.empty()) io::write_tet_mesh(result.mesh, args.partial);
+  } catch (const std::runtime_error& e) {
+    std::fprintf(stderr, "tetfront: error: %s\n", e.what());
+    return kOutputFailed;
+  }
+  if (result.status == Status::not_converged)
+    std::fprintf(stderr,
+                 "tetfront: error: convergence deficiency: %d front faces left after %d "
+                 "restarts; no mesh written%s\n",
+                 result.front_faces_left, result.restarts,
+                 args.partial.empty() ? "" : ("; PARTIAL mesh written to " + args.partial).c_str());
+  if (result.status == Status::certificate_failed)
+    std::fprintf(stderr, "tetfront: error: certificate failed (a bug); no mesh written\n");
+  return int(result.status);
+}
+
+int run_quality(const std::vector<std::string>& raw) {
+  const QualityArguments args = parse_quality_arguments(raw);
+  const TetMesh mesh = io::read_tet_mesh(args.mesh);
+  const quality::QualityReport report = quality::measure_quality(mesh);
+  std::fputs((args.json ? quality::to_json(report) + "\n" : quality::format_table(report)).c_str(),
+             stdout);
+  return 0;
+}
+
+}  // namespace tetfront::cli

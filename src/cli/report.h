@@ -1,0 +1,21 @@
+// The mesh command's report: the paper's Table 1 plus what the run did, as
+// text and as the --report JSON.
+#pragma once
+#include <string>
+
+#include "quality/quality_report.h"
+#include "tetfront/mesh.h"
+#include "tetfront/result.h"
+
+namespace tetfront::cli {
+
+std::string format_mesh_report(const std::string& input, const SurfaceMesh& surface,
+                               const MeshResult& result, const quality::QualityReport& quality);
+
+// Keys: converged, certified, status, vertices, tets, stage1_tets,
+// stage2_tets, restarts, size, star_fills, retreats, front_faces_left,
+// seconds {stage1, stage2, certify, total}, and the quality report's keys
+// (edge_length, volume, sigma_min, rho, eta, dihedral, ...).
+std::string mesh_report_json(const MeshResult& result, const quality::QualityReport& quality);
+
+}  // namespace tetfront::cli

@@ -1,0 +1,67 @@
+// The front F_Ω (paper Def. 1): the oriented triangles that bound the
+// unmeshed region. Each face is stored so that the unmeshed region lies on
+// its positive side: a tet (v0, v1, v2, p) on it is positive for p there.
+// Faces are never reused: ids grow, so heap order ties break
+// deterministically.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+#include <CGAL/Bbox_3.h>
+
+#include "kernel.h"
+#include "search/front_index.h"
+
+namespace tetfront::front {
+
+struct FrontFace {
+  std::array<int, 3> v;
+  double area;
+  CGAL::Bbox_3 box;
+  bool alive;
+};
+
+class Front {
+ public:
+  explicit Front(const std::vector<Point>& points) : points_(points) {}
+
+  // Adds face (a, b, c), or, when its reverse is on the front, removes that
+  // reverse instead (the two close on each other). Returns the new face's id,
+  // or -1 if it closed an existing face.
+  int add_or_close(int a, int b, int c);
+
+  void remove(int face);
+
+  // The alive face with vertex set {a, b, c}, or -1.
+  int find(int a, int b, int c) const;
+
+  // Number of alive faces using edge {a, b}.
+  int edge_count(int a, int b) const;
+
+  bool alive(int face) const { return faces_[face].alive; }
+  const FrontFace& face(int id) const { return faces_[id]; }
+  std::size_t size() const { return alive_count_; }
+  std::vector<int> alive_faces() const;
+
+  // Appends the alive faces whose boxes meet `box`.
+  void faces_near(const CGAL::Bbox_3& box, std::vector<int>& out) const { index_.query(box, out); }
+
+ private:
+  static std::uint64_t edge_key(int a, int b);
+  struct TripleHash {
+    std::size_t operator()(const std::array<int, 3>& t) const;
+  };
+  static std::array<int, 3> sorted(int a, int b, int c);
+  void count_edges(const std::array<int, 3>& v, int delta);
+
+  const std::vector<Point>& points_;
+  std::vector<FrontFace> faces_;
+  std::unordered_map<std::array<int, 3>, int, TripleHash> face_of_vertices_;
+  std::unordered_map<std::uint64_t, int> edge_counts_;
+  search::FrontIndex index_;
+  std::size_t alive_count_ = 0;
+};
+
+}  // namespace tetfront::front

@@ -1,0 +1,29 @@
+// The public surface functions of tetfront.h: read, then validate.
+#include "io/read_surface.h"
+#include "io/validate_surface.h"
+#include "tetfront/tetfront.h"
+
+namespace tetfront {
+namespace {
+
+io::Soup soup_of(const SurfaceMesh& surface) {
+  io::Soup soup;
+  soup.points = surface.points;
+  soup.point_lines.assign(surface.points.size(), 0);
+  soup.faces.reserve(surface.triangles.size());
+  for (const Triangle& t : surface.triangles)
+    soup.faces.push_back(io::SoupFace{{t[0], t[1], t[2]}, 0});
+  return soup;
+}
+
+}  // namespace
+
+SurfaceMesh read_surface(const std::string& path, bool orient) {
+  return io::validate_soup(io::read_soup(path), path, orient);
+}
+
+SurfaceMesh validate_surface(const SurfaceMesh& surface, const std::string& name, bool orient) {
+  return io::validate_soup(soup_of(surface), name, orient);
+}
+
+}  // namespace tetfront

@@ -1,0 +1,1132 @@
+#include "io/tet_mesh_io.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cerrno>
+#include <charconv>
+#include <climits>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <limits>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "quality/tet_metrics.h"
+
+namespace tetfront::io {
+namespace {
+
+std::string lower_extension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
+// ---------------------------------------------------------------- writing
+
+// Buffered output to "<path>.tmp<pid>", renamed onto `path` by commit(). The
+// destructor removes the temporary file unless commit() succeeded, so an
+// exception anywhere while writing leaves no file behind.
+class AtomicWriter {
+ public:
+  explicit AtomicWriter(std::string path)
+      : path_(std::move(path)), temp_path_(path_ + ".tmp" + std::to_string(getpid())) {
+    file_ = std::fopen(temp_path_.c_str(), "wb");
+    if (!file_) fail("cannot create " + temp_path_);
+    buffer_.reserve(kFlushSize + 256);
+  }
+  AtomicWriter(const AtomicWriter&) = delete;
+  AtomicWriter& operator=(const AtomicWriter&) = delete;
+  ~AtomicWriter() {
+    if (committed_) return;
+    if (file_) std::fclose(file_);
+    std::remove(temp_path_.c_str());
+  }
+
+  AtomicWriter& text(std::string_view s) {
+    buffer_.append(s.data(), s.size());
+    drain_if_full();
+    return *this;
+  }
+  AtomicWriter& ch(char c) {
+    buffer_ += c;
+    return *this;
+  }
+  // Exactly what printf("%.17g") prints, which reads back bit-exact.
+  AtomicWriter& real(double x) {
+    char digits[40];
+    const auto end = std::to_chars(digits, digits + sizeof digits, x,
+                                   std::chars_format::general, 17).ptr;
+    return text(std::string_view(digits, end - digits));
+  }
+  // The shortest text that reads back bit-exact (for derived quantities).
+  AtomicWriter& shortest(double x) {
+    char digits[40];
+    const auto end = std::to_chars(digits, digits + sizeof digits, x).ptr;
+    return text(std::string_view(digits, end - digits));
+  }
+  AtomicWriter& integer(long long i) {
+    char digits[24];
+    const auto end = std::to_chars(digits, digits + sizeof digits, i).ptr;
+    return text(std::string_view(digits, end - digits));
+  }
+
+  void commit() {
+    drain();
+    FILE* file = file_;
+    file_ = nullptr;
+    if (std::fclose(file) != 0) fail("cannot write " + temp_path_);
+    if (std::rename(temp_path_.c_str(), path_.c_str()) != 0)
+      fail("cannot rename " + temp_path_ + " to " + path_);
+    committed_ = true;
+  }
+
+ private:
+  static constexpr std::size_t kFlushSize = std::size_t(1) << 20;
+
+  [[noreturn]] void fail(const std::string& what) const {
+    throw std::runtime_error(path_ + ": " + what + ": " + std::strerror(errno));
+  }
+  void drain_if_full() {
+    if (buffer_.size() >= kFlushSize) drain();
+  }
+  void drain() {
+    if (!buffer_.empty() && std::fwrite(buffer_.data(), 1, buffer_.size(), file_) != buffer_.size())
+      fail("cannot write " + temp_path_);
+    buffer_.clear();
+  }
+
+  std::string path_, temp_path_;
+  FILE* file_ = nullptr;
+  std::string buffer_;
+  bool committed_ = false;
+};
+
+// A mesh the writers would turn into an unreadable file is refused up front.
+void check_writable(const TetMesh& mesh, const std::string& path) {
+  auto refuse = [&](const std::string& why) {
+    throw std::runtime_error(path + ": cannot write: " + why);
+  };
+  const auto n = static_cast<long long>(mesh.points.size());
+  for (std::size_t i = 0; i < mesh.points.size(); ++i)
+    for (const double x : mesh.points[i])
+      if (!std::isfinite(x)) refuse("vertex " + std::to_string(i) + " is not finite");
+  auto check_cell = [&](const auto& cell, const char* kind, std::size_t i) {
+    for (const int v : cell)
+      if (v < 0 || v >= n)
+        refuse(std::string(kind) + " " + std::to_string(i) + " has vertex " +
+               std::to_string(v) + " of " + std::to_string(n));
+  };
+  for (std::size_t i = 0; i < mesh.tets.size(); ++i) check_cell(mesh.tets[i], "tet", i);
+  for (std::size_t i = 0; i < mesh.boundary.size(); ++i)
+    check_cell(mesh.boundary[i], "boundary triangle", i);
+  if (!mesh.tet_stage.empty() && mesh.tet_stage.size() != mesh.tets.size())
+    refuse("tet_stage has " + std::to_string(mesh.tet_stage.size()) + " entries for " +
+           std::to_string(mesh.tets.size()) + " tets");
+}
+
+template <class Cell>
+void put_cell_one_based(AtomicWriter& out, const Cell& cell) {
+  for (std::size_t k = 0; k < cell.size(); ++k) {
+    if (k) out.ch(' ');
+    out.integer(cell[k] + 1LL);
+  }
+}
+
+void write_medit_body(const TetMesh& mesh, AtomicWriter& out) {
+  out.text("MeshVersionFormatted 2\nDimension 3\nVertices\n").integer(mesh.points.size()).ch('\n');
+  for (const Point3& p : mesh.points)
+    out.real(p[0]).ch(' ').real(p[1]).ch(' ').real(p[2]).text(" 0\n");
+  if (!mesh.boundary.empty()) {
+    out.text("Triangles\n").integer(mesh.boundary.size()).ch('\n');
+    for (const Triangle& t : mesh.boundary) {
+      put_cell_one_based(out, t);
+      out.text(" 1\n");
+    }
+  }
+  if (!mesh.tets.empty()) {
+    out.text("Tetrahedra\n").integer(mesh.tets.size()).ch('\n');
+    for (const Tet& t : mesh.tets) {
+      put_cell_one_based(out, t);
+      out.text(" 1\n");
+    }
+  }
+  out.text("End\n");
+}
+
+std::array<double, 6> bounding_box(const TetMesh& mesh) {
+  if (mesh.points.empty()) return {0, 0, 0, 0, 0, 0};
+  std::array<double, 6> box = {mesh.points[0][0], mesh.points[0][1], mesh.points[0][2],
+                               mesh.points[0][0], mesh.points[0][1], mesh.points[0][2]};
+  for (const Point3& p : mesh.points)
+    for (int k = 0; k < 3; ++k) {
+      box[k] = std::min(box[k], p[k]);
+      box[3 + k] = std::max(box[3 + k], p[k]);
+    }
+  return box;
+}
+
+// Gmsh 4.1: one surface entity (tag 1) holding the boundary triangles, one
+// volume entity (tag 1) bounded by it holding the nodes and the tets.
+void write_gmsh_header(const TetMesh& mesh, AtomicWriter& out) {
+  const bool has_surface = !mesh.boundary.empty();
+  out.text("$MeshFormat\n4.1 0 8\n$EndMeshFormat\n");
+  out.text("$PhysicalNames\n").integer(has_surface ? 2 : 1).ch('\n');
+  if (has_surface) out.text("2 1 \"boundary\"\n");
+  out.text("3 2 \"domain\"\n$EndPhysicalNames\n");
+  const auto box = bounding_box(mesh);
+  auto put_box = [&] {
+    for (const double x : box) out.ch(' ').real(x);
+  };
+  out.text("$Entities\n0 0 ").integer(has_surface ? 1 : 0).text(" 1\n");
+  if (has_surface) {
+    out.ch('1');
+    put_box();
+    out.text(" 1 1 0\n");  // one physical tag (1), no bounding curves
+  }
+  out.ch('1');
+  put_box();
+  out.text(has_surface ? " 1 2 1 1\n" : " 1 2 0\n");  // physical 2, bounding surface 1
+  out.text("$EndEntities\n");
+}
+
+void write_gmsh_body(const TetMesh& mesh, AtomicWriter& out) {
+  write_gmsh_header(mesh, out);
+  const long long n = mesh.points.size();
+  out.text("$Nodes\n").integer(n ? 1 : 0).ch(' ').integer(n).ch(' ');
+  out.integer(n ? 1 : 0).ch(' ').integer(n).ch('\n');
+  if (n) {
+    out.text("3 1 0 ").integer(n).ch('\n');
+    for (long long i = 1; i <= n; ++i) out.integer(i).ch('\n');
+    for (const Point3& p : mesh.points)
+      out.real(p[0]).ch(' ').real(p[1]).ch(' ').real(p[2]).ch('\n');
+  }
+  out.text("$EndNodes\n");
+
+  const long long triangles = mesh.boundary.size(), tets = mesh.tets.size();
+  const int blocks = (triangles ? 1 : 0) + (tets ? 1 : 0);
+  out.text("$Elements\n").integer(blocks).ch(' ').integer(triangles + tets).ch(' ');
+  out.integer(triangles + tets ? 1 : 0).ch(' ').integer(triangles + tets).ch('\n');
+  long long tag = 0;
+  if (triangles) {
+    out.text("2 1 2 ").integer(triangles).ch('\n');
+    for (const Triangle& t : mesh.boundary) {
+      out.integer(++tag).ch(' ');
+      put_cell_one_based(out, t);
+      out.ch('\n');
+    }
+  }
+  if (tets) {
+    out.text("3 1 4 ").integer(tets).ch('\n');
+    for (const Tet& t : mesh.tets) {
+      out.integer(++tag).ch(' ');
+      put_cell_one_based(out, t);
+      out.ch('\n');
+    }
+  }
+  out.text("$EndElements\n");
+}
+
+struct TetQuality {
+  double sigma_min, rho, eta, min_dihedral;  // σ_min, ρ, η, degrees
+};
+
+// A metric that overflows (huge coordinates) is written as 0, the worst
+// value: VTK's ASCII reader cannot read "nan".
+double finite_or_zero(double x) { return std::isfinite(x) ? x : 0.0; }
+
+TetQuality tet_quality(const TetMesh& mesh, const Tet& t) {
+  auto point = [&](int v) {
+    const Point3& p = mesh.points[v];
+    return Point(p[0], p[1], p[2]);
+  };
+  const Point a = point(t[0]), b = point(t[1]), c = point(t[2]), d = point(t[3]);
+  const auto dihedrals = quality::dihedral_angles_deg(a, b, c, d);
+  return {finite_or_zero(quality::sigma_min(a, b, c, d)),
+          finite_or_zero(quality::radius_ratio(a, b, c, d)),
+          finite_or_zero(quality::mean_ratio(a, b, c, d)),
+          finite_or_zero(*std::min_element(dihedrals.begin(), dihedrals.end()))};
+}
+
+void open_array(AtomicWriter& out, const char* type, const char* name) {
+  out.text("        <DataArray type=\"").text(type).text("\" Name=\"").text(name);
+  out.text("\" format=\"ascii\">\n");
+}
+void close_array(AtomicWriter& out) { out.text("        </DataArray>\n"); }
+
+void write_vtu_cells(const TetMesh& mesh, AtomicWriter& out) {
+  out.text("      <Cells>\n");
+  open_array(out, "Int64", "connectivity");
+  for (const Tet& t : mesh.tets)
+    out.integer(t[0]).ch(' ').integer(t[1]).ch(' ').integer(t[2]).ch(' ').integer(t[3]).ch('\n');
+  close_array(out);
+  open_array(out, "Int64", "offsets");
+  for (std::size_t i = 1; i <= mesh.tets.size(); ++i) out.integer(4 * i).ch('\n');
+  close_array(out);
+  open_array(out, "UInt8", "types");
+  for (std::size_t i = 0; i < mesh.tets.size(); ++i) out.text("10\n");  // VTK_TETRA
+  close_array(out);
+  out.text("      </Cells>\n");
+}
+
+void write_vtu_cell_data(const TetMesh& mesh, AtomicWriter& out) {
+  std::vector<TetQuality> quality;
+  quality.reserve(mesh.tets.size());
+  for (const Tet& t : mesh.tets) quality.push_back(tet_quality(mesh, t));
+  out.text("      <CellData Scalars=\"sigma_min\">\n");
+  const std::pair<const char*, double TetQuality::*> arrays[] = {
+      {"sigma_min", &TetQuality::sigma_min},
+      {"rho", &TetQuality::rho},
+      {"eta", &TetQuality::eta},
+      {"min_dihedral", &TetQuality::min_dihedral}};
+  for (const auto& [name, field] : arrays) {
+    open_array(out, "Float64", name);
+    for (const TetQuality& q : quality) out.shortest(q.*field).ch('\n');
+    close_array(out);
+  }
+  open_array(out, "Int32", "stage");
+  for (std::size_t i = 0; i < mesh.tets.size(); ++i)
+    out.integer(mesh.tet_stage.empty() ? 0 : mesh.tet_stage[i]).ch('\n');
+  close_array(out);
+  out.text("      </CellData>\n");
+}
+
+void write_vtu_body(const TetMesh& mesh, AtomicWriter& out) {
+  out.text("<?xml version=\"1.0\"?>\n");
+  out.text("<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\">\n");
+  out.text("  <UnstructuredGrid>\n    <Piece NumberOfPoints=\"").integer(mesh.points.size());
+  out.text("\" NumberOfCells=\"").integer(mesh.tets.size()).text("\">\n");
+  out.text("      <Points>\n");
+  out.text("        <DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n");
+  for (const Point3& p : mesh.points)
+    out.real(p[0]).ch(' ').real(p[1]).ch(' ').real(p[2]).ch('\n');
+  close_array(out);
+  out.text("      </Points>\n");
+  write_vtu_cells(mesh, out);
+  write_vtu_cell_data(mesh, out);
+  out.text("    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n");
+}
+
+template <class Body>
+void write_atomically(const TetMesh& mesh, const std::string& path, Body body) {
+  check_writable(mesh, path);
+  AtomicWriter out(path);
+  body(mesh, out);
+  out.commit();
+}
+
+// ---------------------------------------------------------------- reading
+
+// The token as it may appear in a one-line message: printable, short.
+std::string printable(std::string_view token) {
+  std::string out;
+  for (const char c : token.substr(0, 32))
+    out += std::isprint(static_cast<unsigned char>(c)) ? c : '?';
+  if (token.size() > 32) out += "...";
+  return out;
+}
+
+// Whitespace-separated tokens with line numbers for the messages. With a
+// comment character, the rest of a line from it is skipped.
+class Cursor {
+ public:
+  Cursor(std::string_view text, const std::string& name, char comment = '\0', int line = 1)
+      : text_(text), name_(name), comment_(comment), line_(line), token_line_(line) {}
+
+  // Skips blanks and comments; true when nothing is left.
+  bool at_end() {
+    skip_blanks();
+    return pos_ == text_.size();
+  }
+
+  std::string_view token(const char* expected) {
+    // At the end, the message names the line of the last token read.
+    if (at_end()) fail(std::string("unexpected end of file, expected ") + expected);
+    token_line_ = line_;
+    const std::size_t begin = pos_;
+    while (pos_ < text_.size() && !is_blank(text_[pos_]) && !is_comment(text_[pos_])) ++pos_;
+    return text_.substr(begin, pos_ - begin);
+  }
+
+  // A finite number; a leading '+' is allowed.
+  double real(const char* what) {
+    const std::string_view t = token(what);
+    const std::string_view digits = !t.empty() && t[0] == '+' ? t.substr(1) : t;
+    double value = 0;
+    const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
+    if (error != std::errc() || end != digits.data() + digits.size() || !std::isfinite(value))
+      fail(std::string("expected ") + what + " (a finite number), found '" + printable(t) + "'");
+    return value;
+  }
+
+  std::int64_t integer(const char* what, std::int64_t lo = std::numeric_limits<std::int64_t>::min(),
+                       std::int64_t hi = std::numeric_limits<std::int64_t>::max()) {
+    const std::string_view t = token(what);
+    const std::string_view digits = !t.empty() && t[0] == '+' ? t.substr(1) : t;
+    std::int64_t value = 0;
+    const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
+    if (error != std::errc() || end != digits.data() + digits.size())
+      fail(std::string("expected ") + what + " (an integer), found '" + printable(t) + "'");
+    if (value < lo || value > hi)
+      fail(std::string(what) + " " + std::to_string(value) + " is out of range [" +
+           std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    return value;
+  }
+
+  std::size_t count(const char* what) {
+    return static_cast<std::size_t>(integer(what, 0, INT_MAX));
+  }
+
+  void expect(std::string_view keyword) {
+    const std::string expected(keyword);
+    const std::string_view t = token(expected.c_str());
+    if (t != keyword) fail("expected " + expected + ", found '" + printable(t) + "'");
+  }
+
+  void skip_line() {
+    while (pos_ < text_.size() && text_[pos_] != '\n') ++pos_;
+  }
+
+  // Moves to `pos`, counting the lines passed (for scanners that search).
+  void advance_to(std::size_t pos) {
+    pos = std::min(pos, text_.size());
+    line_ += static_cast<int>(std::count(text_.begin() + pos_, text_.begin() + pos, '\n'));
+    pos_ = pos;
+    token_line_ = line_;
+  }
+
+  std::size_t pos() const { return pos_; }
+  std::string_view text() const { return text_; }
+  int line() const { return line_; }
+  int token_line() const { return token_line_; }
+  const std::string& name() const { return name_; }
+  std::size_t remaining() const { return text_.size() - pos_; }
+
+  [[noreturn]] void fail(const std::string& message) const { fail_at(token_line_, message); }
+  [[noreturn]] void fail_at(int line, const std::string& message) const {
+    throw InputError(name_ + ":" + std::to_string(line) + ": error: " + message);
+  }
+
+ private:
+  bool is_comment(char c) const { return comment_ != '\0' && c == comment_; }
+  static bool is_blank(char c) {
+    return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v';
+  }
+  void skip_blanks() {
+    while (pos_ < text_.size()) {
+      const char c = text_[pos_];
+      if (c == '\n') {
+        ++line_;
+        ++pos_;
+      } else if (is_blank(c)) {
+        ++pos_;
+      } else if (is_comment(c)) {
+        skip_line();
+      } else {
+        break;
+      }
+    }
+  }
+
+  std::string_view text_;
+  const std::string& name_;
+  char comment_;
+  std::size_t pos_ = 0;
+  int line_, token_line_;
+};
+
+// A claimed count is not trusted for memory: every item takes at least two
+// bytes of text, which bounds what is worth reserving.
+template <class Vector>
+void reserve_capped(Vector& v, std::size_t claimed, const Cursor& in) {
+  v.reserve(std::min(claimed, in.remaining() / 2 + 1));
+}
+
+std::string read_file(const std::string& path) {
+  FILE* file = std::fopen(path.c_str(), "rb");
+  if (!file) throw InputError(path + ": error: cannot open: " + std::strerror(errno));
+  std::string text;
+  char chunk[1 << 16];
+  std::size_t got;
+  while ((got = std::fread(chunk, 1, sizeof chunk, file)) > 0) text.append(chunk, got);
+  const bool failed = std::ferror(file);
+  const int error = errno;
+  std::fclose(file);
+  if (failed) throw InputError(path + ": error: cannot read: " + std::strerror(error));
+  return text;
+}
+
+// Outward faces of a positively oriented tet (a, b, c, d), opposite each vertex.
+constexpr int kOutwardFaces[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
+
+// The faces used by exactly one tet, in tet order.
+std::vector<Triangle> boundary_of(const std::vector<Tet>& tets) {
+  struct Face {
+    std::array<int, 3> key;  // sorted vertices
+    std::size_t slot;        // 4 * tet + face
+  };
+  std::vector<Face> faces;
+  faces.reserve(4 * tets.size());
+  for (std::size_t i = 0; i < tets.size(); ++i)
+    for (int f = 0; f < 4; ++f) {
+      std::array<int, 3> key = {tets[i][kOutwardFaces[f][0]], tets[i][kOutwardFaces[f][1]],
+                                tets[i][kOutwardFaces[f][2]]};
+      std::sort(key.begin(), key.end());
+      faces.push_back({key, 4 * i + f});
+    }
+  std::sort(faces.begin(), faces.end(), [](const Face& x, const Face& y) { return x.key < y.key; });
+  std::vector<std::size_t> single;
+  for (std::size_t i = 0; i < faces.size();) {
+    std::size_t j = i + 1;
+    while (j < faces.size() && faces[j].key == faces[i].key) ++j;
+    if (j == i + 1) single.push_back(faces[i].slot);
+    i = j;
+  }
+  std::sort(single.begin(), single.end());
+  std::vector<Triangle> boundary;
+  boundary.reserve(single.size());
+  for (const std::size_t slot : single) {
+    const Tet& t = tets[slot / 4];
+    const int* f = kOutwardFaces[slot % 4];
+    boundary.push_back({t[f[0]], t[f[1]], t[f[2]]});
+  }
+  return boundary;
+}
+
+void complete_boundary(TetMesh& mesh) {
+  if (mesh.boundary.empty()) mesh.boundary = boundary_of(mesh.tets);
+}
+
+// The largest vertex index met so far and its line: elements may come before
+// the vertices, so the range is checked at the end.
+struct IndexBound {
+  std::int64_t max = -1;
+  int line = 0;
+  void note(std::int64_t index, int at_line) {
+    if (index > max) {
+      max = index;
+      line = at_line;
+    }
+  }
+  void check(const Cursor& in, std::size_t vertex_count, std::int64_t base) const {
+    if (max - base >= static_cast<std::int64_t>(vertex_count))
+      in.fail_at(line, "vertex index " + std::to_string(max) + " out of range (" +
+                           std::to_string(vertex_count) + " vertices)");
+  }
+};
+
+// ----- Medit
+
+std::string lowercase(std::string_view s) {
+  std::string out(s);
+  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return out;
+}
+
+// Sections read past: integers (or numbers) per entry.
+int medit_skipped_entry_size(const std::string& keyword) {
+  static constexpr std::pair<const char*, int> kSkipped[] = {
+      {"edges", 3},          {"corners", 1},           {"ridges", 1},
+      {"requiredvertices", 1}, {"requirededges", 1},   {"requiredtriangles", 1},
+      {"requiredtetrahedra", 1}, {"normals", 3},       {"normalatvertices", 2},
+      {"tangents", 3},       {"tangentatvertices", 2}, {"tangentatedges", 3},
+      {"quadrilaterals", 5}};
+  for (const auto& [name, size] : kSkipped)
+    if (keyword == name) return size;
+  return -1;
+}
+
+template <std::size_t N>
+void read_medit_cells(Cursor& in, std::vector<std::array<int, N>>& cells, IndexBound& bound) {
+  const std::size_t count = in.count("an element count");
+  reserve_capped(cells, count, in);
+  for (std::size_t i = 0; i < count; ++i) {
+    std::array<int, N> cell;
+    for (std::size_t k = 0; k < N; ++k) {
+      const std::int64_t v = in.integer("a vertex index", 1, INT_MAX);
+      bound.note(v, in.token_line());
+      cell[k] = static_cast<int>(v - 1);
+    }
+    in.integer("a reference");
+    cells.push_back(cell);
+  }
+}
+
+void read_medit_vertices(Cursor& in, std::vector<Point3>& points) {
+  const std::size_t count = in.count("a vertex count");
+  reserve_capped(points, count, in);
+  for (std::size_t i = 0; i < count; ++i) {
+    const double x = in.real("a coordinate");
+    const double y = in.real("a coordinate");
+    const double z = in.real("a coordinate");
+    in.integer("a reference");
+    points.push_back({x, y, z});
+  }
+}
+
+void skip_medit_section(Cursor& in, int entry_size) {
+  const std::size_t count = in.count("an entry count");
+  for (std::size_t i = 0; i < count * static_cast<std::size_t>(entry_size); ++i)
+    in.token("an entry");
+}
+
+// ----- Gmsh
+
+// Node tags to vertex indices: the identity 1..N when the tags are that
+// (as almost always), else a sorted table.
+class NodeTags {
+ public:
+  NodeTags(const std::vector<std::int64_t>& tags, const Cursor& in, int section_line) {
+    for (std::size_t i = 0; i < tags.size() && identity_; ++i)
+      identity_ = tags[i] == static_cast<std::int64_t>(i) + 1;
+    count_ = tags.size();
+    if (identity_) return;
+    sorted_.reserve(tags.size());
+    for (std::size_t i = 0; i < tags.size(); ++i) sorted_.emplace_back(tags[i], static_cast<int>(i));
+    std::sort(sorted_.begin(), sorted_.end());
+    for (std::size_t i = 1; i < sorted_.size(); ++i)
+      if (sorted_[i].first == sorted_[i - 1].first)
+        in.fail_at(section_line, "duplicate node tag " + std::to_string(sorted_[i].first));
+  }
+  // -1 for an unknown tag.
+  int index_of(std::int64_t tag) const {
+    if (identity_) return tag >= 1 && tag <= static_cast<std::int64_t>(count_) ? int(tag - 1) : -1;
+    const auto it = std::lower_bound(sorted_.begin(), sorted_.end(),
+                                     std::make_pair(tag, std::numeric_limits<int>::min()));
+    return it != sorted_.end() && it->first == tag ? it->second : -1;
+  }
+
+ private:
+  bool identity_ = true;
+  std::size_t count_ = 0;
+  std::vector<std::pair<std::int64_t, int>> sorted_;
+};
+
+enum class GmshVersion { v2, v41 };
+
+struct GmshNodes {
+  std::vector<std::int64_t> tags;
+  std::vector<Point3> points;
+};
+
+void read_gmsh_point(Cursor& in, GmshNodes& nodes, int extra_values) {
+  const double x = in.real("a coordinate");
+  const double y = in.real("a coordinate");
+  const double z = in.real("a coordinate");
+  for (int k = 0; k < extra_values; ++k) in.real("a parametric coordinate");
+  nodes.points.push_back({x, y, z});
+}
+
+GmshNodes read_gmsh_nodes(Cursor& in, GmshVersion version) {
+  GmshNodes nodes;
+  if (version == GmshVersion::v2) {
+    const std::size_t count = in.count("a node count");
+    reserve_capped(nodes.tags, count, in);
+    reserve_capped(nodes.points, count, in);
+    for (std::size_t i = 0; i < count; ++i) {
+      nodes.tags.push_back(in.integer("a node tag", 1));
+      read_gmsh_point(in, nodes, 0);
+    }
+    return nodes;
+  }
+  const std::size_t blocks = in.count("an entity block count");
+  const std::size_t total = in.count("a node count");
+  in.integer("a minimum node tag");
+  in.integer("a maximum node tag");
+  reserve_capped(nodes.tags, total, in);
+  reserve_capped(nodes.points, total, in);
+  for (std::size_t b = 0; b < blocks; ++b) {
+    const auto dim = static_cast<int>(in.integer("an entity dimension", 0, 3));
+    in.integer("an entity tag");
+    const bool parametric = in.integer("a parametric flag", 0, 1) == 1;
+    const std::size_t count = in.count("a node count");
+    for (std::size_t i = 0; i < count; ++i) nodes.tags.push_back(in.integer("a node tag", 1));
+    for (std::size_t i = 0; i < count; ++i) read_gmsh_point(in, nodes, parametric ? dim : 0);
+  }
+  if (nodes.tags.size() != total)
+    in.fail("$Nodes declares " + std::to_string(total) + " nodes but has " +
+            std::to_string(nodes.tags.size()));
+  return nodes;
+}
+
+template <std::size_t N>
+std::array<int, N> read_gmsh_cell(Cursor& in, const NodeTags& tags) {
+  std::array<int, N> cell;
+  for (std::size_t k = 0; k < N; ++k) {
+    const std::int64_t tag = in.integer("a node tag");
+    cell[k] = tags.index_of(tag);
+    if (cell[k] < 0) in.fail("unknown node tag " + std::to_string(tag));
+  }
+  return cell;
+}
+
+// Points and lines (linear or curved) carry nothing a tet mesh needs.
+bool is_gmsh_point_or_line(std::int64_t type) {
+  return type == 15 || type == 1 || type == 8 || type == 26 || type == 27 || type == 28;
+}
+
+// Reads one element of `type` after its tag: a tet, a triangle, or a point or
+// line that is skipped (the rest of its line).
+void read_gmsh_element(Cursor& in, std::int64_t type, bool skippable, const NodeTags& tags,
+                       TetMesh& mesh) {
+  if (type == 4) {
+    mesh.tets.push_back(read_gmsh_cell<4>(in, tags));
+  } else if (type == 2) {
+    mesh.boundary.push_back(read_gmsh_cell<3>(in, tags));
+  } else if (skippable) {
+    in.skip_line();
+  } else {
+    in.fail("element type " + std::to_string(type) +
+            " is not supported (linear tets, triangles, points and lines are)");
+  }
+}
+
+void read_gmsh_elements(Cursor& in, GmshVersion version, const NodeTags& tags, TetMesh& mesh) {
+  if (version == GmshVersion::v2) {
+    const std::size_t count = in.count("an element count");
+    reserve_capped(mesh.tets, count, in);
+    for (std::size_t i = 0; i < count; ++i) {
+      in.integer("an element tag");
+      const std::int64_t type = in.integer("an element type");
+      const std::size_t tag_count = in.count("a tag count");
+      for (std::size_t k = 0; k < tag_count; ++k) in.integer("an element tag value");
+      read_gmsh_element(in, type, is_gmsh_point_or_line(type), tags, mesh);
+    }
+    return;
+  }
+  const std::size_t blocks = in.count("an entity block count");
+  const std::size_t total = in.count("an element count");
+  in.integer("a minimum element tag");
+  in.integer("a maximum element tag");
+  reserve_capped(mesh.tets, total, in);
+  std::size_t seen = 0;
+  for (std::size_t b = 0; b < blocks; ++b) {
+    const std::int64_t dim = in.integer("an entity dimension", 0, 3);
+    in.integer("an entity tag");
+    const std::int64_t type = in.integer("an element type");
+    const std::size_t count = in.count("an element count");
+    const bool skippable = dim <= 1 || is_gmsh_point_or_line(type);
+    for (std::size_t i = 0; i < count; ++i) {
+      in.integer("an element tag");
+      read_gmsh_element(in, type, skippable, tags, mesh);
+    }
+    seen += count;
+  }
+  if (seen != total)
+    in.fail("$Elements declares " + std::to_string(total) + " elements but has " +
+            std::to_string(seen));
+}
+
+GmshVersion read_gmsh_format(Cursor& in) {
+  in.expect("$MeshFormat");
+  const std::string_view version = in.token("a format version");
+  const int version_line = in.token_line();
+  GmshVersion result;
+  if (version == "4.1") {
+    result = GmshVersion::v41;
+  } else if (version == "2" || version == "2.0" || version == "2.1" || version == "2.2") {
+    result = GmshVersion::v2;
+  } else {
+    in.fail("unsupported .msh version '" + printable(version) + "' (4.1 and 2.2 are read)");
+  }
+  if (in.integer("a file type", 0, 1) != 0) in.fail_at(version_line, "binary .msh is not supported");
+  in.integer("a data size");
+  in.expect("$EndMeshFormat");
+  return result;
+}
+
+void skip_gmsh_section(Cursor& in, std::string_view section) {
+  const std::string end = "$End" + std::string(section.substr(1));
+  const int start = in.token_line();
+  while (!in.at_end())
+    if (in.token("a section end") == end) return;
+  in.fail_at(start, "section " + printable(section) + " has no " + printable(end));
+}
+
+// ----- VTU
+
+struct XmlTag {
+  std::string name;
+  std::vector<std::pair<std::string, std::string>> attributes;
+  bool closing = false, self_closing = false;
+  int line = 0;
+
+  const std::string* attribute(std::string_view key) const {
+    for (const auto& [k, v] : attributes)
+      if (k == key) return &v;
+    return nullptr;
+  }
+};
+
+// Scans the markup of a VTK XML file: tags and their attributes, skipping
+// declarations and comments. Entities in attribute values are not decoded
+// (VTK's names and numbers have none).
+class XmlScanner {
+ public:
+  explicit XmlScanner(Cursor& in) : in_(in) {}
+
+  // The next tag, or false at the end of the text.
+  bool next(XmlTag& tag) {
+    const std::string_view text = in_.text();
+    for (;;) {
+      const std::size_t open = text.find('<', in_.pos());
+      if (open == std::string_view::npos) return false;
+      in_.advance_to(open);
+      if (skip_special("<?", "?>") || skip_special("<!--", "-->") || skip_special("<!", ">"))
+        continue;
+      return read_tag(tag);
+    }
+  }
+
+ private:
+  bool skip_special(std::string_view open, std::string_view close) {
+    const std::string_view text = in_.text();
+    if (text.substr(in_.pos(), open.size()) != open) return false;
+    const std::size_t end = text.find(close, in_.pos() + open.size());
+    if (end == std::string_view::npos) in_.fail_at(in_.line(), "unterminated " + std::string(open));
+    in_.advance_to(end + close.size());
+    return true;
+  }
+
+  static bool is_name_char(char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == ':' || c == '-' ||
+           c == '.';
+  }
+
+  bool read_tag(XmlTag& tag) {
+    const std::string_view text = in_.text();
+    const std::size_t end = text.find('>', in_.pos());
+    if (end == std::string_view::npos) in_.fail_at(in_.line(), "unterminated tag");
+    tag = XmlTag();
+    tag.line = in_.line();
+    std::size_t p = in_.pos() + 1;
+    std::size_t stop = end;
+    if (text[p] == '/') {
+      tag.closing = true;
+      ++p;
+    }
+    if (stop > p && text[stop - 1] == '/') {
+      tag.self_closing = true;
+      --stop;
+    }
+    const std::size_t name_begin = p;
+    while (p < stop && is_name_char(text[p])) ++p;
+    tag.name = std::string(text.substr(name_begin, p - name_begin));
+    if (tag.name.empty()) in_.fail_at(tag.line, "malformed tag");
+    read_attributes(text.substr(p, stop - p), tag);
+    in_.advance_to(end + 1);
+    return true;
+  }
+
+  void read_attributes(std::string_view s, XmlTag& tag) {
+    std::size_t p = 0;
+    auto skip_space = [&] {
+      while (p < s.size() && std::isspace(static_cast<unsigned char>(s[p]))) ++p;
+    };
+    for (skip_space(); p < s.size(); skip_space()) {
+      const std::size_t key_begin = p;
+      while (p < s.size() && is_name_char(s[p])) ++p;
+      const std::string_view key = s.substr(key_begin, p - key_begin);
+      skip_space();
+      if (key.empty() || p >= s.size() || s[p] != '=')
+        in_.fail_at(tag.line, "malformed attribute in <" + tag.name + ">");
+      ++p;
+      skip_space();
+      if (p >= s.size() || (s[p] != '"' && s[p] != '\''))
+        in_.fail_at(tag.line, "unquoted attribute " + printable(key));
+      const std::size_t close = s.find(s[p], p + 1);
+      if (close == std::string_view::npos)
+        in_.fail_at(tag.line, "unterminated attribute " + printable(key));
+      tag.attributes.emplace_back(std::string(key), std::string(s.substr(p + 1, close - p - 1)));
+      p = close + 1;
+    }
+  }
+
+  Cursor& in_;
+};
+
+std::size_t attribute_count(const Cursor& in, const XmlTag& tag, const char* key) {
+  const std::string* value = tag.attribute(key);
+  if (!value) in.fail_at(tag.line, "<" + tag.name + "> has no " + key);
+  std::size_t n = 0;
+  const auto [end, error] = std::from_chars(value->data(), value->data() + value->size(), n);
+  if (error != std::errc() || end != value->data() + value->size() || n > std::size_t(INT_MAX))
+    in.fail_at(tag.line, std::string("bad ") + key + " '" + printable(*value) + "'");
+  return n;
+}
+
+// The DataArray's text, as a cursor positioned (in lines) where it starts.
+struct ArrayText {
+  std::string_view text;
+  int line;
+};
+
+ArrayText array_text(Cursor& in, const XmlTag& tag) {
+  const std::string* format = tag.attribute("format");
+  if (!format || *format != "ascii")
+    in.fail_at(tag.line, "only format=\"ascii\" DataArrays are supported");
+  const std::size_t begin = in.pos();
+  const std::size_t end = in.text().find('<', begin);
+  if (end == std::string_view::npos) in.fail_at(tag.line, "unterminated DataArray");
+  const ArrayText result{in.text().substr(begin, end - begin), in.line()};
+  in.advance_to(end);
+  return result;
+}
+
+struct VtuArrays {
+  std::size_t point_count = 0, cell_count = 0;
+  bool have_piece = false;
+  std::vector<double> coordinates;
+  std::vector<std::int64_t> connectivity, offsets, types, stage;
+  int points_line = 0, cells_line = 0, stage_line = 0;
+};
+
+std::vector<double> read_reals(const ArrayText& a, const std::string& name, std::size_t expected) {
+  Cursor in(a.text, name, '\0', a.line);
+  std::vector<double> values;
+  reserve_capped(values, expected, in);
+  while (!in.at_end()) values.push_back(in.real("a coordinate"));
+  return values;
+}
+
+std::vector<std::int64_t> read_integers(const ArrayText& a, const std::string& name,
+                                        std::size_t expected, const char* what, std::int64_t lo,
+                                        std::int64_t hi) {
+  Cursor in(a.text, name, '\0', a.line);
+  std::vector<std::int64_t> values;
+  reserve_capped(values, expected, in);
+  while (!in.at_end()) values.push_back(in.integer(what, lo, hi));
+  return values;
+}
+
+void read_vtu_array(Cursor& in, const XmlTag& tag, const std::string& parent, VtuArrays& a) {
+  if (!a.have_piece) in.fail_at(tag.line, "DataArray outside a <Piece>");
+  const std::string* name_attr = tag.attribute("Name");
+  const std::string name = name_attr ? *name_attr : "";
+  const std::int64_t max_index = static_cast<std::int64_t>(a.point_count) - 1;
+  if (parent == "Points") {
+    const std::string* components = tag.attribute("NumberOfComponents");
+    if (!components || *components != "3")
+      in.fail_at(tag.line, "Points need NumberOfComponents=\"3\"");
+    a.points_line = tag.line;
+    a.coordinates = read_reals(array_text(in, tag), in.name(), 3 * a.point_count);
+  } else if (parent == "Cells" && name == "connectivity") {
+    a.connectivity = read_integers(array_text(in, tag), in.name(), 4 * a.cell_count,
+                                   "a vertex index", 0, max_index);
+  } else if (parent == "Cells" && name == "offsets") {
+    a.cells_line = tag.line;
+    a.offsets = read_integers(array_text(in, tag), in.name(), a.cell_count, "an offset", 0,
+                              std::numeric_limits<std::int64_t>::max());
+  } else if (parent == "Cells" && name == "types") {
+    a.types = read_integers(array_text(in, tag), in.name(), a.cell_count, "a cell type", 0, 255);
+  } else if (parent == "CellData" && name == "stage") {
+    a.stage_line = tag.line;
+    a.stage = read_integers(array_text(in, tag), in.name(), a.cell_count, "a stage", 0, 255);
+  }
+}
+
+VtuArrays scan_vtu(Cursor& in) {
+  XmlScanner scanner(in);
+  VtuArrays arrays;
+  std::vector<std::string> open;  // enclosing elements
+  bool seen_vtkfile = false;
+  XmlTag tag;
+  while (scanner.next(tag)) {
+    if (tag.closing) {
+      if (open.empty() || open.back() != tag.name)
+        in.fail_at(tag.line, "unexpected </" + printable(tag.name) + ">");
+      open.pop_back();
+      continue;
+    }
+    if (tag.name == "VTKFile") {
+      const std::string* type = tag.attribute("type");
+      if (!type || *type != "UnstructuredGrid")
+        in.fail_at(tag.line, "not a VTK UnstructuredGrid file");
+      seen_vtkfile = true;
+    } else if (tag.name == "Piece") {
+      if (arrays.have_piece) in.fail_at(tag.line, "more than one <Piece> is not supported");
+      arrays.have_piece = true;
+      arrays.point_count = attribute_count(in, tag, "NumberOfPoints");
+      arrays.cell_count = attribute_count(in, tag, "NumberOfCells");
+      // Where a missing array is reported.
+      arrays.points_line = arrays.cells_line = arrays.stage_line = tag.line;
+    } else if (tag.name == "AppendedData") {
+      in.fail_at(tag.line, "appended (binary) data is not supported");
+    } else if (tag.name == "DataArray" && !tag.self_closing) {
+      read_vtu_array(in, tag, open.empty() ? "" : open.back(), arrays);
+    }
+    if (!tag.self_closing) open.push_back(tag.name);
+  }
+  if (!seen_vtkfile) in.fail_at(in.line(), "no <VTKFile> element");
+  if (!open.empty()) in.fail_at(in.line(), "unclosed <" + printable(open.back()) + ">");
+  if (!arrays.have_piece) in.fail_at(in.line(), "no <Piece> element");
+  return arrays;
+}
+
+// VTK cell types that carry nothing a tet mesh needs: vertices and lines.
+bool is_vtk_point_or_line(std::int64_t type) { return type >= 1 && type <= 4; }
+
+TetMesh assemble_vtu(const Cursor& in, const VtuArrays& a) {
+  TetMesh mesh;
+  if (a.coordinates.size() != 3 * a.point_count)
+    in.fail_at(a.points_line, "Points hold " + std::to_string(a.coordinates.size()) + " numbers for " +
+                      std::to_string(a.point_count) + " points");
+  mesh.points.reserve(a.point_count);
+  for (std::size_t i = 0; i < a.point_count; ++i)
+    mesh.points.push_back({a.coordinates[3 * i], a.coordinates[3 * i + 1], a.coordinates[3 * i + 2]});
+  if (a.offsets.size() != a.cell_count || a.types.size() != a.cell_count)
+    in.fail_at(a.cells_line, "Cells need offsets and types for each of the " +
+                                 std::to_string(a.cell_count) + " cells");
+  std::vector<std::uint8_t> stage;
+  const bool has_stage = !a.stage.empty();
+  if (has_stage && a.stage.size() != a.cell_count)
+    in.fail_at(a.stage_line, "stage has " + std::to_string(a.stage.size()) + " values for " +
+                                 std::to_string(a.cell_count) + " cells");
+  std::int64_t begin = 0;
+  for (std::size_t i = 0; i < a.cell_count; ++i) {
+    const std::int64_t end = a.offsets[i];
+    if (end < begin || end > static_cast<std::int64_t>(a.connectivity.size()))
+      in.fail_at(a.cells_line, "offsets are not increasing within the connectivity");
+    const std::int64_t size = end - begin;
+    const std::int64_t* v = a.connectivity.data() + begin;
+    if (a.types[i] == 10 && size == 4) {  // VTK_TETRA
+      mesh.tets.push_back({int(v[0]), int(v[1]), int(v[2]), int(v[3])});
+      if (has_stage) stage.push_back(static_cast<std::uint8_t>(a.stage[i]));
+    } else if (a.types[i] == 5 && size == 3) {  // VTK_TRIANGLE
+      mesh.boundary.push_back({int(v[0]), int(v[1]), int(v[2])});
+    } else if (!is_vtk_point_or_line(a.types[i])) {
+      in.fail_at(a.cells_line, "cell " + std::to_string(i) + " of type " +
+                                   std::to_string(a.types[i]) + " with " + std::to_string(size) +
+                                   " vertices is not supported (tets, triangles, points, lines are)");
+    }
+    begin = end;
+  }
+  if (std::any_of(stage.begin(), stage.end(), [](std::uint8_t s) { return s != 0; }))
+    mesh.tet_stage = std::move(stage);
+  return mesh;
+}
+
+template <class Parse>
+TetMesh read_with(const std::string& path, Parse parse) {
+  const std::string text = read_file(path);
+  return parse(text, path);
+}
+
+}  // namespace
+
+bool is_tet_mesh_extension(const std::string& path) {
+  const std::string ext = lower_extension(path);
+  return ext == ".mesh" || ext == ".msh" || ext == ".vtu";
+}
+
+void write_medit(const TetMesh& mesh, const std::string& path) {
+  write_atomically(mesh, path, write_medit_body);
+}
+void write_gmsh(const TetMesh& mesh, const std::string& path) {
+  write_atomically(mesh, path, write_gmsh_body);
+}
+void write_vtu(const TetMesh& mesh, const std::string& path) {
+  write_atomically(mesh, path, write_vtu_body);
+}
+
+void write_tet_mesh(const TetMesh& mesh, const std::string& path) {
+  const std::string ext = lower_extension(path);
+  if (ext == ".mesh") return write_medit(mesh, path);
+  if (ext == ".msh") return write_gmsh(mesh, path);
+  if (ext == ".vtu") return write_vtu(mesh, path);
+  throw std::runtime_error(path + ": cannot write: unknown extension (.mesh, .msh, .vtu are written)");
+}
+
+TetMesh parse_medit(std::string_view text, const std::string& name) {
+  Cursor in(text, name, '#');
+  TetMesh mesh;
+  IndexBound bound;
+  bool have_vertices = false;
+  while (!in.at_end()) {
+    const std::string keyword = lowercase(in.token("a keyword"));
+    if (keyword == "end") break;
+    if (keyword == "meshversionformatted") {
+      in.integer("a format version", 1, 4);
+    } else if (keyword == "dimension") {
+      if (in.integer("a dimension") != 3) in.fail("only Dimension 3 is supported");
+    } else if (keyword == "vertices") {
+      if (have_vertices) in.fail("a second Vertices section");
+      have_vertices = true;
+      read_medit_vertices(in, mesh.points);
+    } else if (keyword == "triangles") {
+      read_medit_cells(in, mesh.boundary, bound);
+    } else if (keyword == "tetrahedra") {
+      read_medit_cells(in, mesh.tets, bound);
+    } else if (keyword == "hexahedra" || keyword == "prisms" || keyword == "pyramids") {
+      in.fail("non-tetrahedral volume elements (" + keyword + ") are not supported");
+    } else if (const int size = medit_skipped_entry_size(keyword); size >= 0) {
+      skip_medit_section(in, size);
+    } else {
+      in.fail("unknown keyword '" + printable(keyword) + "'");
+    }
+  }
+  bound.check(in, mesh.points.size(), 1);
+  complete_boundary(mesh);
+  return mesh;
+}
+
+TetMesh parse_gmsh(std::string_view text, const std::string& name) {
+  Cursor in(text, name);
+  const GmshVersion version = read_gmsh_format(in);
+  TetMesh mesh;
+  std::optional<NodeTags> tags;  // set by $Nodes
+  bool have_elements = false;
+  while (!in.at_end()) {
+    const std::string_view section = in.token("a section");
+    const int section_line = in.token_line();
+    if (section.empty() || section[0] != '$') in.fail("expected a $Section, found '" + printable(section) + "'");
+    if (section == "$Nodes") {
+      if (tags) in.fail("a second $Nodes section");
+      GmshNodes nodes = read_gmsh_nodes(in, version);
+      in.expect("$EndNodes");
+      tags.emplace(nodes.tags, in, section_line);
+      mesh.points = std::move(nodes.points);
+    } else if (section == "$Elements") {
+      if (!tags) in.fail("$Elements before $Nodes");
+      if (have_elements) in.fail("a second $Elements section");
+      read_gmsh_elements(in, version, *tags, mesh);
+      in.expect("$EndElements");
+      have_elements = true;
+    } else {
+      skip_gmsh_section(in, section);
+    }
+  }
+  complete_boundary(mesh);
+  return mesh;
+}
+
+TetMesh parse_vtu(std::string_view text, const std::string& name) {
+  Cursor in(text, name);
+  const VtuArrays arrays = scan_vtu(in);
+  TetMesh mesh = assemble_vtu(in, arrays);
+  complete_boundary(mesh);
+  return mesh;
+}
+
+TetMesh read_medit(const std::string& path) { return read_with(path, parse_medit); }
+TetMesh read_gmsh(const std::string& path) { return read_with(path, parse_gmsh); }
+TetMesh read_vtu(const std::string& path) { return read_with(path, parse_vtu); }
+
+TetMesh read_tet_mesh(const std::string& path) {
+  const std::string ext = lower_extension(path);
+  if (ext == ".mesh") return read_medit(path);
+  if (ext == ".msh") return read_gmsh(path);
+  if (ext == ".vtu") return read_vtu(path);
+  throw InputError(path + ": error: unknown extension (.mesh, .msh, .vtu are read)");
+}
+
+}  // namespace tetfront::io

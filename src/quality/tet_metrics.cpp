@@ -1,0 +1,96 @@
+#include "quality/tet_metrics.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tetfront::quality {
+namespace {
+
+// Solid angle of the regular tetrahedron: acos(23/27).
+const double kRegularSolidAngle = std::acos(23.0 / 27.0);
+
+double solid_angle_at(const Vector& a, const Vector& b, const Vector& c) {
+  const double la = std::sqrt(a.squared_length());
+  const double lb = std::sqrt(b.squared_length());
+  const double lc = std::sqrt(c.squared_length());
+  const double triple = std::abs(CGAL::scalar_product(a, CGAL::cross_product(b, c)));
+  const double denom = la * lb * lc + CGAL::scalar_product(a, b) * lc +
+                       CGAL::scalar_product(a, c) * lb + CGAL::scalar_product(b, c) * la;
+  double omega = 2.0 * std::atan2(triple, denom);
+  if (omega < 0) omega += 2.0 * M_PI;
+  return omega;
+}
+
+}  // namespace
+
+double signed_volume(const Point& a, const Point& b, const Point& c, const Point& d) {
+  return CGAL::scalar_product(b - a, CGAL::cross_product(c - a, d - a)) / 6.0;
+}
+
+std::array<double, 4> solid_angles(const Point& a, const Point& b, const Point& c,
+                                   const Point& d) {
+  return {solid_angle_at(b - a, c - a, d - a), solid_angle_at(a - b, c - b, d - b),
+          solid_angle_at(a - c, b - c, d - c), solid_angle_at(a - d, b - d, c - d)};
+}
+
+double sigma_min(const Point& a, const Point& b, const Point& c, const Point& d) {
+  if (signed_volume(a, b, c, d) <= 0) return 0.0;
+  const auto omega = solid_angles(a, b, c, d);
+  return *std::min_element(omega.begin(), omega.end()) / kRegularSolidAngle;
+}
+
+double radius_ratio(const Point& a, const Point& b, const Point& c, const Point& d) {
+  const double volume = std::abs(signed_volume(a, b, c, d));
+  if (volume == 0) return 0.0;
+  auto area = [](const Point& p, const Point& q, const Point& r) {
+    return 0.5 * std::sqrt(CGAL::cross_product(q - p, r - p).squared_length());
+  };
+  const double total_area = area(b, c, d) + area(a, c, d) + area(a, b, d) + area(a, b, c);
+  const double inradius = 3.0 * volume / total_area;
+  // Circumradius R = sqrt((aA+bB+cC)(aA+bB-cC)(aA-bB+cC)(-aA+bB+cC)) / (24 V),
+  // with products of opposite edge lengths.
+  const double p1 = std::sqrt((a - b).squared_length() * (c - d).squared_length());
+  const double p2 = std::sqrt((a - c).squared_length() * (b - d).squared_length());
+  const double p3 = std::sqrt((a - d).squared_length() * (b - c).squared_length());
+  const double s = (p1 + p2 + p3) * (p1 + p2 - p3) * (p1 - p2 + p3) * (-p1 + p2 + p3);
+  const double circumradius = std::sqrt(std::max(s, 0.0)) / (24.0 * volume);
+  if (!(circumradius > 0)) return 0.0;
+  return std::min(1.0, 3.0 * inradius / circumradius);
+}
+
+double mean_ratio(const Point& a, const Point& b, const Point& c, const Point& d) {
+  const double volume = std::abs(signed_volume(a, b, c, d));
+  const double sum_sq = (a - b).squared_length() + (a - c).squared_length() +
+                        (a - d).squared_length() + (b - c).squared_length() +
+                        (b - d).squared_length() + (c - d).squared_length();
+  if (volume == 0 || sum_sq == 0) return 0.0;
+  return std::min(1.0, 12.0 * std::cbrt(9.0 * volume * volume) / sum_sq);
+}
+
+std::array<double, 6> dihedral_angles_deg(const Point& a, const Point& b, const Point& c,
+                                          const Point& d) {
+  const Point p[4] = {a, b, c, d};
+  // Edge (i,j); the two faces meeting there contain the other vertices k, l.
+  const int edges[6][4] = {{0, 1, 2, 3}, {0, 2, 1, 3}, {0, 3, 1, 2},
+                           {1, 2, 0, 3}, {1, 3, 0, 2}, {2, 3, 0, 1}};
+  std::array<double, 6> angles{};
+  for (int e = 0; e < 6; ++e) {
+    const Point& pi = p[edges[e][0]];
+    const Point& pj = p[edges[e][1]];
+    const Vector axis = pj - pi;
+    const double axis_sq = axis.squared_length();
+    // Components of the two wing vertices orthogonal to the edge.
+    Vector u = p[edges[e][2]] - pi;
+    Vector v = p[edges[e][3]] - pi;
+    if (axis_sq > 0) {
+      u = u - (CGAL::scalar_product(u, axis) / axis_sq) * axis;
+      v = v - (CGAL::scalar_product(v, axis) / axis_sq) * axis;
+    }
+    const double norm = std::sqrt(u.squared_length() * v.squared_length());
+    const double cosine = norm > 0 ? CGAL::scalar_product(u, v) / norm : 1.0;
+    angles[e] = std::acos(std::clamp(cosine, -1.0, 1.0)) * 180.0 / M_PI;
+  }
+  return angles;
+}
+
+}  // namespace tetfront::quality

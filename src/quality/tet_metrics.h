@@ -1,0 +1,32 @@
+// Shape and size measures of one tetrahedron (inexact constructions: these
+// measure quality, they never decide validity). Each shape measure is 1 for
+// the regular tetrahedron and 0 for a degenerate one.
+#pragma once
+#include <array>
+
+#include "kernel.h"
+
+namespace tetfront::quality {
+
+// Signed volume V (positive for a positively oriented tet).
+double signed_volume(const Point& a, const Point& b, const Point& c, const Point& d);
+
+// Solid angle at each vertex, in steradians (Van Oosterom & Strackee).
+std::array<double, 4> solid_angles(const Point& a, const Point& b, const Point& c,
+                                   const Point& d);
+
+// sigma_min: the minimum solid angle over that of the regular tet. This is the
+// mesher's Q_E. 0 for a degenerate or inverted tet.
+double sigma_min(const Point& a, const Point& b, const Point& c, const Point& d);
+
+// rho = 3 r / R, inradius over circumradius.
+double radius_ratio(const Point& a, const Point& b, const Point& c, const Point& d);
+
+// eta = 12 (3V)^(2/3) / sum of squared edge lengths (mean ratio).
+double mean_ratio(const Point& a, const Point& b, const Point& c, const Point& d);
+
+// The six interior dihedral angles, in degrees.
+std::array<double, 6> dihedral_angles_deg(const Point& a, const Point& b, const Point& c,
+                                          const Point& d);
+
+}  // namespace tetfront::quality

@@ -1,0 +1,36 @@
+// Spatial index of the active front faces: a Boost.Geometry R*-tree over their
+// bounding boxes, with O(log n) insert and erase. The front changes with every
+// tet, so a static CGAL AABB tree does not fit here.
+#pragma once
+#include <utility>
+#include <vector>
+
+#include <CGAL/Bbox_3.h>
+#include <boost/geometry.hpp>
+#include <boost/geometry/index/rtree.hpp>
+
+namespace tetfront::search {
+
+class FrontIndex {
+ public:
+  void insert(int face, const CGAL::Bbox_3& box) { tree_.insert({to_box(box), face}); }
+  void erase(int face, const CGAL::Bbox_3& box) { tree_.remove(Value{to_box(box), face}); }
+  std::size_t size() const { return tree_.size(); }
+
+  // Appends the faces whose closed boxes meet `box` (exact: boxes of doubles).
+  void query(const CGAL::Bbox_3& box, std::vector<int>& faces) const;
+
+ private:
+  using BPoint = boost::geometry::model::point<double, 3, boost::geometry::cs::cartesian>;
+  using BBox = boost::geometry::model::box<BPoint>;
+  using Value = std::pair<BBox, int>;
+
+  static BBox to_box(const CGAL::Bbox_3& b) {
+    return BBox(BPoint(b.xmin(), b.ymin(), b.zmin()), BPoint(b.xmax(), b.ymax(), b.zmax()));
+  }
+
+  boost::geometry::index::rtree<Value, boost::geometry::index::rstar<16>> tree_;
+  mutable std::vector<Value> scratch_;  // reused by query()
+};
+
+}  // namespace tetfront::search

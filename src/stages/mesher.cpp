@@ -1,0 +1,120 @@
+// Alg. 1, the main scheme: Stage 1, Stage 2, and restarts by size
+// perturbation while the front is not empty; then the exact certificate.
+#include <chrono>
+#include <cmath>
+#include <memory>
+
+#include "certify/certificate.h"
+#include "stages/build_state.h"
+#include "stages/retreat.h"
+#include "stages/stages.h"
+#include "stages/star_fill.h"
+#include "tetfront/tetfront.h"
+
+namespace tetfront {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+double mean_edge_length(const SurfaceMesh& s) {
+  // Each edge of a closed surface appears in two triangles: the mean over
+  // triangle sides equals the mean over edges.
+  double sum = 0;
+  for (const Triangle& t : s.triangles)
+    for (int i = 0; i < 3; ++i) {
+      const Point3& a = s.points[t[i]];
+      const Point3& b = s.points[t[(i + 1) % 3]];
+      sum += std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+                       (a[2] - b[2]) * (a[2] - b[2]));
+    }
+  return sum / (3.0 * double(s.triangles.size()));
+}
+
+// h_E of try k: the base size, then h_E (1 + δ_k).
+double size_of_try(const Options& o, double base, int k) {
+  return k == 0 ? base : base * (1.0 + o.restart_deltas[(k - 1) % o.restart_deltas.size()]);
+}
+
+// The alive tets, with the Steiner points they use renumbered after the
+// input points (which all stay, bit-exact and in input order).
+TetMesh to_tet_mesh(const stages::BuildState& s, const SurfaceMesh& surface) {
+  TetMesh mesh;
+  mesh.points = surface.points;
+  mesh.boundary = surface.triangles;
+  const int inputs = int(surface.points.size());
+  std::vector<int> new_index(s.points.size(), -1);
+  for (int i = 0; i < inputs; ++i) new_index[i] = i;
+  for (std::size_t t = 0; t < s.tets.size(); ++t) {
+    if (!s.tet_alive[t]) continue;
+    Tet tet = s.tets[t];
+    for (int& v : tet) {
+      if (new_index[v] < 0) {
+        new_index[v] = int(mesh.points.size());
+        mesh.points.push_back({s.points[v].x(), s.points[v].y(), s.points[v].z()});
+      }
+      v = new_index[v];
+    }
+    mesh.tets.push_back(tet);
+    mesh.tet_stage.push_back(s.tet_stage[t]);
+  }
+  return mesh;
+}
+
+// After Stage 2: star-fill cavities, else retreat and run Stage 2 again.
+void run_fallbacks(stages::BuildState& s, const Options& o, stages::Progress& progress,
+                   MeshResult& result) {
+  for (int round = 0; round < o.fallback_rounds && s.front.size() > 0; ++round) {
+    result.star_fills += stages::fill_star_shaped_cavities(s);
+    if (s.front.size() == 0) break;
+    const int removed = stages::retreat_from_front(s);
+    result.retreats += removed;
+    if (removed == 0) break;
+    stages::run_stage(s, s.params.stage2, progress);
+  }
+}
+
+}  // namespace
+
+MeshResult mesh_surface(const SurfaceMesh& surface, const Options& options) {
+  const Clock::time_point start = Clock::now();
+  MeshResult result;
+  const double base_size = options.size > 0 ? options.size : mean_edge_length(surface);
+  stages::Progress progress(options.progress);
+  std::unique_ptr<stages::BuildState> state;
+  for (int k = 0; k <= options.max_restarts; ++k) {
+    result.restarts = k;
+    result.size_used = size_of_try(options, base_size, k);
+    state = std::make_unique<stages::BuildState>(
+        surface, stages::derive_parameters(options, result.size_used));
+    Clock::time_point t = Clock::now();
+    stages::run_stage(*state, state->params.stage1, progress);
+    result.seconds.stage1 += seconds_since(t);
+    t = Clock::now();
+    stages::run_stage(*state, state->params.stage2, progress);
+    run_fallbacks(*state, options, progress, result);
+    result.seconds.stage2 += seconds_since(t);
+    if (state->front.size() == 0) break;
+  }
+  result.converged = state->front.size() == 0;
+  result.front_faces_left = int(state->front.size());
+  result.stage1_tets = state->stage1_tets;  // alive tets only
+  result.stage2_tets = state->stage2_tets;
+  result.mesh = to_tet_mesh(*state, surface);
+  result.status = result.converged ? Status::ok : Status::not_converged;
+  if (result.converged && options.certify) {
+    const Clock::time_point t = Clock::now();
+    const certify::Certificate c = certify::certify_mesh(result.mesh, surface.triangles);
+    result.seconds.certify = seconds_since(t);
+    result.certified = c.ok;
+    result.certificate_failures = c.failures;
+    if (!c.ok) result.status = Status::certificate_failed;
+  }
+  result.seconds.total = seconds_since(start);
+  return result;
+}
+
+}  // namespace tetfront

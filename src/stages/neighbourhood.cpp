@@ -1,0 +1,36 @@
+#include "stages/neighbourhood.h"
+
+#include <algorithm>
+
+namespace tetfront::stages {
+
+void gather_neighbourhood(const front::Front& front, int base, const CGAL::Bbox_3& box,
+                          Neighbourhood& out) {
+  out.faces.clear();
+  out.nodes.clear();
+  out.edges.clear();
+  ++out.stamp;
+  front.faces_near(box, out.faces);
+  out.faces.erase(std::remove(out.faces.begin(), out.faces.end(), base), out.faces.end());
+  auto add_node = [&](int v) {
+    if (v >= int(out.node_stamp.size())) out.node_stamp.resize(2 * v + 16, 0);
+    if (out.node_stamp[v] == out.stamp) return;
+    out.node_stamp[v] = out.stamp;
+    out.nodes.push_back(v);
+  };
+  for (int x : front.face(base).v) add_node(x);
+  for (int f : out.faces) {
+    const auto& v = front.face(f).v;
+    for (int i = 0; i < 3; ++i) {
+      add_node(v[i]);
+      out.edges.emplace_back(v[i], v[(i + 1) % 3]);
+    }
+  }
+}
+
+CGAL::Bbox_3 grown(const CGAL::Bbox_3& b, double m) {
+  return CGAL::Bbox_3(b.xmin() - m, b.ymin() - m, b.zmin() - m, b.xmax() + m, b.ymax() + m,
+                      b.zmax() + m);
+}
+
+}  // namespace tetfront::stages

@@ -1,0 +1,76 @@
+#include "stages/place_tet.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "quality/tet_metrics.h"
+#include "stages/candidate.h"
+#include "stages/ideal_node.h"
+
+namespace tetfront::stages {
+namespace {
+
+double criteria_reach(const LoopCriteria& k) {
+  return std::max({k.min_face_point, k.min_edge_point, k.min_edge_edge, k.min_point_face});
+}
+
+// Front nodes in the search sphere on the unmeshed side, best Q_E first.
+void rank_nodes(const BuildState& s, const std::array<int, 3>& base, const Point& centre,
+                double radius, double min_quality, PlacementWorkspace& ws) {
+  const Point& a = s.points[base[0]];
+  const Point& b = s.points[base[1]];
+  const Point& c = s.points[base[2]];
+  ws.ranked.clear();
+  const double radius_sq = radius * radius;
+  for (int q : ws.near.nodes) {
+    if (q == base[0] || q == base[1] || q == base[2]) continue;
+    const Point& p = s.points[q];
+    if ((p - centre).squared_length() > radius_sq) continue;
+    if (CGAL::orientation(a, b, c, p) != CGAL::POSITIVE) continue;
+    const double quality = quality::sigma_min(a, b, c, p);  // Q_E
+    if (quality >= min_quality) ws.ranked.emplace_back(-quality, q);
+  }
+  std::sort(ws.ranked.begin(), ws.ranked.end());
+}
+
+bool passes(const BuildState& s, const PlacementWorkspace& ws, const Candidate& c,
+            const LoopCriteria& k, double length) {
+  return is_suitable(s.points, s.front, ws.near, c, k, length) &&
+         is_valid(s.points, s.front, ws.near, c);
+}
+
+}  // namespace
+
+bool place_tet(BuildState& s, int base_face, const LoopCriteria& k, PlacementWorkspace& ws,
+               std::array<int, 3>& new_faces) {
+  const std::array<int, 3> base = s.front.face(base_face).v;
+  const Point& a = s.points[base[0]];
+  const Point& b = s.points[base[1]];
+  const Point& c = s.points[base[2]];
+  const IdealNode ideal = ideal_node(a, b, c, s.params.size);
+  const double radius = ideal.search_radius * k.search_radius_factor;
+  const CGAL::Bbox_3 sphere_box = grown(ideal.point.bbox(), radius);
+  const double margin = criteria_reach(k) * s.params.size;
+  gather_neighbourhood(s.front, base_face, grown(sphere_box + s.front.face(base_face).box, margin),
+                       ws.near);
+
+  rank_nodes(s, base, ideal.point, radius, k.min_quality, ws);  // Q1 for nodes
+  Candidate cand;
+  for (const auto& [neg_quality, q] : ws.ranked) {
+    if (!make_candidate(s.front, base, q, s.points[q], cand)) continue;
+    if (!passes(s, ws, cand, k, s.params.size)) continue;
+    new_faces = s.add_tet(base_face, q, k.stage);
+    return true;
+  }
+  for (double fraction : k.ideal_heights) {
+    const Point p = ideal_point_at(ideal, fraction);
+    if (quality::sigma_min(a, b, c, p) < k.min_quality) continue;  // Q1
+    make_candidate(s.front, base, -1, p, cand);
+    if (!passes(s, ws, cand, k, s.params.size)) continue;
+    new_faces = s.add_tet(base_face, s.add_point(p), k.stage);
+    return true;
+  }
+  return false;
+}
+
+}  // namespace tetfront::stages

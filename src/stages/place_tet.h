@@ -1,0 +1,25 @@
+// One step of Alg. 3 / Alg. 4: try to build a tet on one base face.
+#pragma once
+#include <vector>
+
+#include "stages/build_state.h"
+#include "stages/neighbourhood.h"
+#include "stages/parameters.h"
+
+namespace tetfront::stages {
+
+// Scratch space reused from face to face.
+struct PlacementWorkspace {
+  Neighbourhood near;
+  std::vector<std::pair<double, int>> ranked;  // (-Q_E, node) of candidate nodes
+};
+
+// Steps 3-8: computes P_ideal and the search sphere, ranks the front nodes
+// in it by Q_E, and builds the tet with the best node that passes Q1-Q7 and
+// V1-V2; failing that, with P_ideal, lowered through criteria.ideal_heights.
+// Returns false when the face is rejected; otherwise new_faces holds the
+// ids of the tet's new front faces (-1 where a face closed).
+bool place_tet(BuildState& state, int base_face, const LoopCriteria& criteria,
+               PlacementWorkspace& ws, std::array<int, 3>& new_faces);
+
+}  // namespace tetfront::stages

@@ -1,0 +1,28 @@
+#include "stages/progress.h"
+
+#include <cstdio>
+#include <unistd.h>
+
+namespace tetfront::stages {
+
+Progress::Progress(bool enabled)
+    : enabled_(enabled && isatty(STDERR_FILENO)),
+      start_(std::chrono::steady_clock::now()),
+      last_(start_) {}
+
+Progress::~Progress() {
+  if (shown_) std::fputs("\r\033[K", stderr);
+}
+
+void Progress::update(int stage, int level, int loop, std::size_t tets, std::size_t front) {
+  if (!enabled_) return;
+  const auto now = std::chrono::steady_clock::now();
+  if (now - last_ < std::chrono::milliseconds(200)) return;
+  last_ = now;
+  const double seconds = std::chrono::duration<double>(now - start_).count();
+  std::fprintf(stderr, "\r\033[Kstage %d level %d loop %d: %zu tets, front %zu, %.0f tets/s",
+               stage, level, loop, tets, front, seconds > 0 ? tets / seconds : 0.0);
+  shown_ = true;
+}
+
+}  // namespace tetfront::stages

@@ -1,0 +1,208 @@
+// Quality criterion Q2-Q7 (paper Def. 6). Inexact: these only steer the
+// shape of the mesh; validity is decided exactly elsewhere.
+#include <algorithm>
+#include <cmath>
+
+#include "quality/distances.h"
+#include "stages/candidate.h"
+
+namespace tetfront::stages {
+namespace {
+
+struct SideFace {
+  std::array<int, 3> v;
+  std::array<Point, 3> p;
+  Vector unit_normal;  // outward from E
+};
+
+class CriteriaCheck {
+ public:
+  CriteriaCheck(const std::vector<Point>& points, const front::Front& front,
+                const Neighbourhood& near, const Candidate& c, const LoopCriteria& k,
+                double length)
+      : points_(points), front_(front), near_(near), c_(c), k_(k), length_(length) {
+    const auto faces = side_faces(c);
+    for (int i = 0; i < 3; ++i) {
+      if (c.closes[i] >= 0) continue;  // closes: leaves the front
+      SideFace s;
+      s.v = faces[i];
+      for (int j = 0; j < 3; ++j) s.p[j] = point(s.v[j]);
+      const Vector n = CGAL::cross_product(s.p[1] - s.p[0], s.p[2] - s.p[0]);
+      s.unit_normal = n / std::sqrt(n.squared_length());
+      open_sides_.push_back(s);
+    }
+  }
+
+  bool all() const {
+    return face_point_ok() && edge_point_and_edge_edge_ok() && point_face_ok() &&
+           face_edge_angle_ok() && face_face_angle_ok();
+  }
+
+ private:
+  const Point& point(int id) const { return id < 0 ? c_.apex_point : points_[id]; }
+  bool in_tet(int q) const {
+    return q == c_.apex || q == c_.base[0] || q == c_.base[1] || q == c_.base[2];
+  }
+  // True if the boxes of segments pq and uw are at least `gap` apart on an axis.
+  static bool boxes_apart(const Point& p, const Point& q, const Point& u, const Point& w,
+                          double gap) {
+    for (int i = 0; i < 3; ++i) {
+      const double lo1 = std::min(p[i], q[i]), hi1 = std::max(p[i], q[i]);
+      const double lo2 = std::min(u[i], w[i]), hi2 = std::max(u[i], w[i]);
+      if (lo2 - hi1 >= gap || lo1 - hi2 >= gap) return true;
+    }
+    return false;
+  }
+  bool closes(int f) const {
+    return c_.closes[0] == f || c_.closes[1] == f || c_.closes[2] == f;
+  }
+  static bool has(const std::array<int, 3>& v, int q) {
+    return v[0] == q || v[1] == q || v[2] == q;
+  }
+
+  // Q2: min d_fp, new faces to the front nodes over them (E's own vertices
+  // excluded). A node whose nearest point is on an edge of the face is left
+  // to Q3 (new edges) or was accepted with that edge (front edges).
+  bool face_point_ok() const {
+    const double bound = k_.min_face_point * length_;
+    if (bound <= 0) return true;
+    for (const SideFace& s : open_sides_)
+      for (int q : near_.nodes)
+        if (!in_tet(q) && over_face_closer_than(s, points_[q], bound)) return false;
+    return true;
+  }
+
+  static bool over_face_closer_than(const SideFace& s, const Point& q, double bound) {
+    const double height = (q - s.p[0]) * s.unit_normal;
+    if (std::abs(height) >= bound) return false;
+    for (int i = 0; i < 3; ++i) {
+      const Vector edge = s.p[(i + 1) % 3] - s.p[i];
+      if (CGAL::cross_product(edge, q - s.p[i]) * s.unit_normal < 0) return false;
+    }
+    return true;
+  }
+
+  // The edges a-p, b-p, c-p that are not front edges already.
+  std::vector<std::pair<int, int>> new_edges() const {
+    std::vector<std::pair<int, int>> edges;
+    for (int x : c_.base)
+      if (c_.apex < 0 || front_.edge_count(x, c_.apex) == 0) edges.emplace_back(x, c_.apex);
+    return edges;
+  }
+
+  // Q3: min d_lp, new edges to front nodes; Q4: min d_ll, new edges to
+  // front edges without a common vertex.
+  bool edge_point_and_edge_edge_ok() const {
+    const double point_bound = k_.min_edge_point * length_;
+    const double edge_bound = k_.min_edge_edge * length_;
+    for (const auto& [x, y] : new_edges()) {
+      const Point& px = point(x);
+      const Point& py = point(y);
+      if (point_bound > 0)
+        for (int q : near_.nodes)
+          if (!in_tet(q) && quality::point_segment_distance(points_[q], px, py) < point_bound)
+            return false;
+      if (edge_bound > 0)
+        for (const auto& [u, w] : near_.edges) {
+          if (u == x || u == y || w == x || w == y) continue;
+          if (boxes_apart(px, py, points_[u], points_[w], edge_bound)) continue;
+          if (quality::segment_segment_distance(px, py, points_[u], points_[w]) < edge_bound)
+            return false;
+        }
+    }
+    return true;
+  }
+
+  // Q5: min d_pf, a new node to the front faces away from the base face.
+  bool point_face_ok() const {
+    const double bound = k_.min_point_face * length_;
+    if (c_.apex >= 0 || bound <= 0) return true;
+    for (int f : near_.faces) {
+      const auto& v = front_.face(f).v;
+      if (has(v, c_.base[0]) || has(v, c_.base[1]) || has(v, c_.base[2])) continue;
+      if (quality::point_triangle_distance(c_.apex_point, points_[v[0]], points_[v[1]],
+                                           points_[v[2]]) < bound)
+        return false;
+    }
+    return true;
+  }
+
+  // Q6: min θ_fl. A front edge from a vertex of a new face that rises over
+  // that face (its projection falls inside the face's corner) must make at
+  // least θ_fl with it; edges outside the corner cannot pinch the face.
+  bool face_edge_angle_ok() const {
+    if (k_.min_face_edge_angle <= 0) return true;
+    const double sin_bound = std::sin(k_.min_face_edge_angle);
+    for (const SideFace& s : open_sides_)
+      for (const auto& [u, w] : near_.edges) {
+        const bool hu = has(s.v, u), hw = has(s.v, w);
+        if (hu == hw) continue;
+        if (!rises_steeply(s, hu ? u : w, hu ? w : u, sin_bound)) return false;
+      }
+    return true;
+  }
+
+  bool rises_steeply(const SideFace& s, int corner, int tip, double sin_bound) const {
+    const int i = s.v[0] == corner ? 0 : (s.v[1] == corner ? 1 : 2);
+    const Vector d = points_[tip] - s.p[i];
+    const double height = d * s.unit_normal;
+    if (height <= 0) return true;
+    const Vector in_plane = d - height * s.unit_normal;
+    const Vector e1 = s.p[(i + 1) % 3] - s.p[i];
+    const Vector e2 = s.p[(i + 2) % 3] - s.p[i];
+    const bool over_corner = CGAL::cross_product(e1, in_plane) * s.unit_normal >= 0 &&
+                             CGAL::cross_product(in_plane, e2) * s.unit_normal >= 0;
+    return !over_corner || height >= sin_bound * std::sqrt(d.squared_length());
+  }
+
+  // Q7: min θ_ff, the empty wedge between a new face and a front face
+  // sharing one of its edges, measured on the new face's outer side.
+  bool face_face_angle_ok() const {
+    if (k_.min_face_face_angle <= 0) return true;
+    for (const SideFace& s : open_sides_)
+      for (int f : near_.faces) {
+        if (closes(f)) continue;  // leaves the front with E
+        const auto& v = front_.face(f).v;
+        for (int i = 0; i < 3; ++i) {
+          const int u = s.v[i], w = s.v[(i + 1) % 3];
+          if (!has(v, u) || !has(v, w)) continue;
+          const int apex = v[0] != u && v[0] != w ? v[0] : (v[1] != u && v[1] != w ? v[1] : v[2]);
+          if (wedge_angle(s, i, points_[apex]) < k_.min_face_face_angle) return false;
+        }
+      }
+    return true;
+  }
+
+  // Angle from the half-plane of s (edge i) to the one through `apex`,
+  // turning towards s's outward normal, in [0, 2π).
+  double wedge_angle(const SideFace& s, int i, const Point& apex) const {
+    const Point& u = s.p[i];
+    const Vector axis = s.p[(i + 1) % 3] - u;
+    const double axis_sq = axis.squared_length();
+    auto across = [&](const Vector& d) { return d - ((d * axis) / axis_sq) * axis; };
+    const Vector own = across(s.p[(i + 2) % 3] - u);
+    const Vector other = across(apex - u);
+    const double x = other * own / std::sqrt(own.squared_length());
+    const double y = other * s.unit_normal;
+    const double angle = std::atan2(y, x);
+    return angle < 0 ? angle + 2 * M_PI : angle;
+  }
+
+  const std::vector<Point>& points_;
+  const front::Front& front_;
+  const Neighbourhood& near_;
+  const Candidate& c_;
+  const LoopCriteria& k_;
+  const double length_;
+  std::vector<SideFace> open_sides_;
+};
+
+}  // namespace
+
+bool is_suitable(const std::vector<Point>& points, const front::Front& front,
+                 const Neighbourhood& near, const Candidate& c, const LoopCriteria& criteria,
+                 double length) {
+  return CriteriaCheck(points, front, near, c, criteria, length).all();
+}
+
+}  // namespace tetfront::stages

@@ -1,0 +1,111 @@
+#include "stages/star_fill.h"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <unordered_map>
+
+#include <CGAL/Gmpzf.h>
+#include <CGAL/QP_functions.h>
+#include <CGAL/QP_models.h>
+
+#include "stages/candidate.h"
+#include "stages/neighbourhood.h"
+
+namespace tetfront::stages {
+namespace {
+
+int find_root(std::vector<int>& parent, int x) {
+  while (parent[x] != x) x = parent[x] = parent[parent[x]];
+  return x;
+}
+
+// The point that maximises its distance to the faces' planes while on their
+// positive sides; nullopt if the kernel has no interior point.
+std::optional<Point> kernel_centre(const BuildState& s, const std::vector<int>& faces) {
+  CGAL::Quadratic_program<double> lp(CGAL::SMALLER, false, 0, false, 0);
+  CGAL::Bbox_3 box;
+  for (int i = 0; i < int(faces.size()); ++i) {
+    const auto& v = s.front.face(faces[i]).v;
+    const Point& a = s.points[v[0]];
+    Vector n = CGAL::cross_product(s.points[v[1]] - a, s.points[v[2]] - a);
+    n = n / std::sqrt(n.squared_length());
+    // n·x - t >= n·a, written as -n·x + t <= -n·a.
+    for (int d = 0; d < 3; ++d) lp.set_a(d, i, -n[d]);
+    lp.set_a(3, i, 1.0);
+    lp.set_b(i, -(n * (a - CGAL::ORIGIN)));
+    box += s.front.face(faces[i]).box;
+  }
+  lp.set_u(3, true, box.xmax() - box.xmin() + box.ymax() - box.ymin() + box.zmax() - box.zmin());
+  lp.set_c(3, -1.0);  // maximise t
+  const auto solution = CGAL::solve_linear_program(lp, CGAL::Gmpzf());
+  if (!solution.is_optimal()) return std::nullopt;
+  double x[4];
+  auto it = solution.variable_values_begin();
+  for (int d = 0; d < 4; ++d, ++it) x[d] = CGAL::to_double(*it);
+  if (!(x[3] > 0)) return std::nullopt;
+  return Point(x[0], x[1], x[2]);
+}
+
+bool sees_every_face(const BuildState& s, const std::vector<int>& faces, const Point& p) {
+  for (int f : faces) {
+    const auto& v = s.front.face(f).v;
+    if (CGAL::orientation(s.points[v[0]], s.points[v[1]], s.points[v[2]], p) != CGAL::POSITIVE)
+      return false;
+  }
+  return true;
+}
+
+// Adds the star tets one by one, each checked by V1-V2; stops at the first
+// that fails (none should: the centre sees every face).
+bool fill_star(BuildState& s, const std::vector<int>& faces, const Point& centre) {
+  const int apex = s.add_point(centre);
+  Neighbourhood near;
+  for (int f : faces) {
+    if (!s.front.alive(f)) continue;
+    const auto base = s.front.face(f).v;
+    Candidate c;
+    if (!make_candidate(s.front, base, apex, centre, c)) return false;
+    const CGAL::Bbox_3 box = s.front.face(f).box + centre.bbox();
+    gather_neighbourhood(s.front, f, box, near);
+    if (!is_valid(s.points, s.front, near, c)) return false;
+    s.add_tet(f, apex, 2);
+  }
+  return true;
+}
+
+}  // namespace
+
+std::vector<std::vector<int>> front_components(const front::Front& front) {
+  const std::vector<int> alive = front.alive_faces();
+  std::vector<int> parent(alive.size());
+  for (int i = 0; i < int(alive.size()); ++i) parent[i] = i;
+  std::unordered_map<std::uint64_t, int> first_face_of_edge;
+  for (int i = 0; i < int(alive.size()); ++i) {
+    const auto& v = front.face(alive[i]).v;
+    for (int k = 0; k < 3; ++k) {
+      const int a = std::min(v[k], v[(k + 1) % 3]), b = std::max(v[k], v[(k + 1) % 3]);
+      const std::uint64_t key = (std::uint64_t(a) << 32) | std::uint32_t(b);
+      const auto [it, inserted] = first_face_of_edge.emplace(key, i);
+      if (!inserted) parent[find_root(parent, i)] = find_root(parent, it->second);
+    }
+  }
+  std::vector<std::vector<int>> groups(alive.size());
+  for (int i = 0; i < int(alive.size()); ++i) groups[find_root(parent, i)].push_back(alive[i]);
+  std::vector<std::vector<int>> components;
+  for (auto& g : groups)
+    if (!g.empty()) components.push_back(std::move(g));
+  return components;
+}
+
+int fill_star_shaped_cavities(BuildState& s) {
+  int filled = 0;
+  for (const std::vector<int>& faces : front_components(s.front)) {
+    const std::optional<Point> centre = kernel_centre(s, faces);
+    if (!centre || !sees_every_face(s, faces, *centre)) continue;
+    if (fill_star(s, faces, *centre)) ++filled;
+  }
+  return filled;
+}
+
+}  // namespace tetfront::stages

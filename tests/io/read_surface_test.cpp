@@ -1,0 +1,569 @@
+// Unit tests of the surface readers and the surface validation, on small
+// files written to a temporary directory.
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "io/read_surface.h"
+#include "io/validate_surface.h"
+#include "tetfront/tetfront.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using Catch::Matchers::Contains;
+using Catch::Matchers::StartsWith;
+using tetfront::InputError;
+using tetfront::Point3;
+using tetfront::SurfaceMesh;
+using tetfront::Triangle;
+using Faces = std::vector<std::vector<long long>>;
+
+// A directory of its own for each test case, removed at its end.
+class TempDir {
+ public:
+  TempDir() {
+    path_ = fs::temp_directory_path() / ("tetfront_read_surface_" + std::to_string(::getpid()) +
+                                         "_" + std::to_string(std::random_device()()));
+    fs::create_directories(path_);
+  }
+  ~TempDir() { fs::remove_all(path_); }
+  std::string write(const std::string& name, const std::string& bytes) const {
+    const std::string path = (path_ / name).string();
+    std::ofstream(path, std::ios::binary) << bytes;
+    return path;
+  }
+
+ private:
+  fs::path path_;
+};
+
+// The unit cube's 12 outward triangles, as in the shared corpus.
+const std::vector<Triangle> kCubeTriangles = {{0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7},
+                                              {0, 1, 5}, {0, 5, 4}, {1, 2, 6}, {1, 6, 5},
+                                              {2, 3, 7}, {2, 7, 6}, {3, 0, 4}, {3, 4, 7}};
+
+// The cube [lo, hi]^3 with the vertex numbering of kCubeTriangles.
+std::vector<Point3> cube_points(double lo, double hi, Point3 offset = {0, 0, 0}) {
+  std::vector<Point3> p;
+  for (double z : {lo, hi})
+    for (auto [x, y] : {std::pair{lo, lo}, {hi, lo}, {hi, hi}, {lo, hi}})
+      p.push_back({x + offset[0], y + offset[1], z + offset[2]});
+  return p;
+}
+
+Faces cube_faces(long long first = 0) {
+  Faces faces;
+  for (const Triangle& t : kCubeTriangles) faces.push_back({t[0] + first, t[1] + first, t[2] + first});
+  return faces;
+}
+
+std::string number(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", x);
+  return text;
+}
+
+std::string off_text(const std::vector<Point3>& points, const Faces& faces) {
+  std::string s = "OFF\n" + std::to_string(points.size()) + " " + std::to_string(faces.size()) + " 0\n";
+  for (const Point3& p : points) s += number(p[0]) + " " + number(p[1]) + " " + number(p[2]) + "\n";
+  for (const auto& f : faces) {
+    s += std::to_string(f.size());
+    for (long long v : f) s += " " + std::to_string(v);
+    s += "\n";
+  }
+  return s;
+}
+
+std::string obj_text(const std::vector<Point3>& points, const Faces& faces) {
+  std::string s = "# cube\no cube\n";
+  for (const Point3& p : points) s += "v " + number(p[0]) + " " + number(p[1]) + " " + number(p[2]) + "\n";
+  for (const auto& f : faces) {
+    s += "f";
+    for (long long v : f) s += " " + std::to_string(v + 1);
+    s += "\n";
+  }
+  return s;
+}
+
+std::string ascii_stl(const std::vector<Point3>& points, const Faces& faces) {
+  std::string s = "solid cube\n";
+  for (const auto& f : faces) {
+    s += "  facet normal 0 0 0\n    outer loop\n";
+    for (long long v : f)
+      s += "      vertex " + number(points[v][0]) + " " + number(points[v][1]) + " " + number(points[v][2]) + "\n";
+    s += "    endloop\n  endfacet\n";
+  }
+  return s + "endsolid cube\n";
+}
+
+void append_bytes(std::string& s, const void* data, std::size_t n, bool big_endian = false) {
+  const auto* bytes = static_cast<const char*>(data);
+  for (std::size_t i = 0; i < n; ++i) s += bytes[big_endian ? n - 1 - i : i];
+}
+
+template <class T>
+void append(std::string& s, T value, bool big_endian = false) {
+  append_bytes(s, &value, sizeof value, big_endian);
+}
+
+std::string binary_stl(const std::vector<Point3>& points, const Faces& faces, const std::string& header) {
+  std::string s = header;
+  s.resize(80, ' ');
+  append(s, static_cast<std::uint32_t>(faces.size()));
+  for (const auto& f : faces) {
+    for (int k = 0; k < 3; ++k) append(s, 0.0f);
+    for (long long v : f)
+      for (double x : points[v]) append(s, static_cast<float>(x));
+    append(s, std::uint16_t{0});
+  }
+  return s;
+}
+
+std::string ply_header(const char* format, const char* coordinate_type, std::size_t nv, std::size_t nf) {
+  return std::string("ply\nformat ") + format + " 1.0\ncomment a cube\nelement vertex " +
+         std::to_string(nv) + "\nproperty " + coordinate_type + " x\nproperty " + coordinate_type +
+         " y\nproperty " + coordinate_type + " z\nproperty uchar red\nelement face " +
+         std::to_string(nf) + "\nproperty list uchar int vertex_indices\nend_header\n";
+}
+
+std::string ascii_ply(const std::vector<Point3>& points, const Faces& faces) {
+  std::string s = ply_header("ascii", "float", points.size(), faces.size());
+  for (const Point3& p : points) s += number(p[0]) + " " + number(p[1]) + " " + number(p[2]) + " 255\n";
+  for (const auto& f : faces) s += "3 " + std::to_string(f[0]) + " " + std::to_string(f[1]) + " " + std::to_string(f[2]) + "\n";
+  return s;
+}
+
+std::string binary_ply(const std::vector<Point3>& points, const Faces& faces, bool big, bool doubles) {
+  std::string s = ply_header(big ? "binary_big_endian" : "binary_little_endian",
+                             doubles ? "double" : "float", points.size(), faces.size());
+  for (const Point3& p : points) {
+    for (double x : p) {
+      if (doubles) append(s, x, big);
+      else append(s, static_cast<float>(x), big);
+    }
+    append(s, std::uint8_t{255});
+  }
+  for (const auto& f : faces) {
+    append(s, std::uint8_t{3});
+    for (long long v : f) append(s, static_cast<std::int32_t>(v), big);
+  }
+  return s;
+}
+
+// The message of the InputError that reading `path` throws; "" if none.
+std::string error_of(const std::string& path, bool orient = false) {
+  try {
+    tetfront::read_surface(path, orient);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// Writes `bytes` and checks that reading them fails with `words` in a
+// one-line message that starts with the file name.
+void check_rejected(const std::string& bytes, const std::string& words, const char* ext = "off") {
+  TempDir dir;
+  const std::string path = dir.write(std::string("input.") + ext, bytes);
+  const std::string message = error_of(path);
+  INFO(message);
+  CHECK_THAT(message, StartsWith(path));
+  CHECK_THAT(message, Contains(words));
+  CHECK(message.find('\n') == std::string::npos);
+}
+
+const double kLo = 0.1, kHi = 1.0 / 3.0;
+
+// Each triangle of `s` has, corner by corner, the expected cube's points.
+void check_same_cube(const SurfaceMesh& s, const std::vector<Point3>& expected) {
+  REQUIRE(s.points.size() == 8);
+  REQUIRE(s.triangles.size() == 12);
+  for (std::size_t f = 0; f < 12; ++f)
+    for (int k = 0; k < 3; ++k) CHECK(s.points[s.triangles[f][k]] == expected[kCubeTriangles[f][k]]);
+}
+
+std::vector<Point3> as_floats(std::vector<Point3> points) {
+  for (Point3& p : points)
+    for (double& x : p) x = static_cast<float>(x);
+  return points;
+}
+
+tetfront::io::Soup parse(const std::string& bytes, const char* format) {
+  return tetfront::io::parse_soup(bytes, format, "mem");
+}
+
+SurfaceMesh read_bytes(const std::string& bytes, const char* format, bool orient = false) {
+  return tetfront::io::validate_soup(parse(bytes, format), "mem", orient);
+}
+
+}  // namespace
+
+// ------------------------------------------------------------- formats --
+
+TEST_CASE("every format reads the cube bit-exact", "[io][read]") {
+  TempDir dir;
+  const auto points = cube_points(kLo, kHi);
+  const auto faces = cube_faces();
+  const auto floats = as_floats(points);
+
+  SECTION("OFF keeps the vertex and face order") {
+    const SurfaceMesh s = tetfront::read_surface(dir.write("cube.off", off_text(points, faces)));
+    CHECK(s.points == points);
+    CHECK(s.triangles == kCubeTriangles);
+    CHECK(s.points[0][0] == 0.1);
+    CHECK(s.points[6][0] == 1.0 / 3.0);
+  }
+  SECTION("OBJ") {
+    const SurfaceMesh s = tetfront::read_surface(dir.write("cube.obj", obj_text(points, faces)));
+    CHECK(s.points == points);
+    CHECK(s.triangles == kCubeTriangles);
+  }
+  SECTION("ASCII STL merges equal corners") {
+    check_same_cube(tetfront::read_surface(dir.write("cube.stl", ascii_stl(points, faces))), points);
+  }
+  SECTION("binary STL widens float32 exactly, even with a 'solid' header") {
+    check_same_cube(tetfront::read_surface(dir.write("cube.stl", binary_stl(points, faces, "binary"))), floats);
+    check_same_cube(tetfront::read_surface(dir.write("solid.stl", binary_stl(points, faces, "solid cube"))), floats);
+  }
+  SECTION("ASCII PLY parses the text as written") {
+    const SurfaceMesh s = tetfront::read_surface(dir.write("cube.ply", ascii_ply(points, faces)));
+    CHECK(s.points == points);
+    CHECK(s.triangles == kCubeTriangles);
+  }
+  SECTION("binary PLY, both byte orders, float and double") {
+    for (bool big : {false, true}) {
+      CHECK(tetfront::read_surface(dir.write("d.ply", binary_ply(points, faces, big, true))).points == points);
+      const SurfaceMesh s = tetfront::read_surface(dir.write("f.ply", binary_ply(points, faces, big, false)));
+      CHECK(s.points == floats);
+      CHECK(s.triangles == kCubeTriangles);
+    }
+  }
+  SECTION("the extension is case-insensitive") {
+    CHECK(tetfront::read_surface(dir.write("CUBE.OFF", off_text(points, faces))).points == points);
+    CHECK(tetfront::read_surface(dir.write("cube.Obj", obj_text(points, faces))).points == points);
+  }
+}
+
+TEST_CASE("format quirks parse", "[io][read]") {
+  const auto points = cube_points(0, 1);
+  SECTION("OFF comments, blank lines, CRLF, tabs, exponents, signs") {
+    std::string text = "OFF   # header comment\r\n# comment line\r\n\r\n8\t12\t0  # counts\r\n";
+    for (const Point3& p : points)
+      text += "  " + std::string(p[0] == 0 ? "0.000000e+00" : "+1.0E0") + "\t" + number(p[1]) +
+              "  " + number(p[2]) + "   # vertex\r\n";
+    text += "\r\n";
+    for (const Triangle& t : kCubeTriangles)
+      text += "3  " + std::to_string(t[0]) + " " + std::to_string(t[1]) + "\t" + std::to_string(t[2]) + "\r\n";
+    const SurfaceMesh s = read_bytes(text, "off");
+    CHECK(s.points == points);
+    CHECK(s.triangles == kCubeTriangles);
+  }
+  SECTION("OFF counts on the keyword line, no final newline") {
+    std::string text = off_text(points, cube_faces());
+    text.replace(0, 4, "OFF ");
+    text.pop_back();
+    CHECK(read_bytes(text, "off").triangles == kCubeTriangles);
+  }
+  SECTION("COFF with RGBA colours, NOFF with normals, face colours") {
+    std::string coff = "COFF\n8 12 0\n", noff = "NOFF\n8 12 0\n";
+    for (const Point3& p : points) {
+      const std::string xyz = number(p[0]) + " " + number(p[1]) + " " + number(p[2]);
+      coff += xyz + " 255 0 0 255\n";
+      noff += xyz + " 0 0 1\n";
+    }
+    for (const Triangle& t : kCubeTriangles) {
+      const std::string face = "3 " + std::to_string(t[0]) + " " + std::to_string(t[1]) + " " + std::to_string(t[2]);
+      coff += face + " 0.5 0.5 0.5\n";
+      noff += face + "\n";
+    }
+    CHECK(read_bytes(coff, "off").points == points);
+    CHECK(read_bytes(noff, "off").points == points);
+  }
+  SECTION("OBJ with v/t/n indices, negative indices and other records") {
+    std::string text = "mtllib cube.mtl\n";
+    for (const Point3& p : points) text += "v " + number(p[0]) + " " + number(p[1]) + " " + number(p[2]) + " 1.0\n";
+    text += "vt 0 0\nvn 0 0 1\ng cube\nusemtl red\ns off\n";
+    for (std::size_t f = 0; f < kCubeTriangles.size(); ++f) {
+      const Triangle& t = kCubeTriangles[f];
+      text += f % 2 ? "f " + std::to_string(t[0] - 8) + " " + std::to_string(t[1] - 8) + " " + std::to_string(t[2] - 8)
+                    : "f " + std::to_string(t[0] + 1) + "/1/1 " + std::to_string(t[1] + 1) + "//1 " + std::to_string(t[2] + 1) + "/1";
+      text += "  # face\n";
+    }
+    const SurfaceMesh s = read_bytes(text, "obj");
+    CHECK(s.points == points);
+    CHECK(s.triangles == kCubeTriangles);
+  }
+  SECTION("ASCII STL in upper case, as two solids") {
+    Faces first = cube_faces(), second;
+    second.assign(first.begin() + 6, first.end());
+    first.resize(6);
+    std::string text = ascii_stl(points, first) + ascii_stl(points, second);
+    for (char& c : text) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    check_same_cube(read_bytes(text, "stl"), points);
+  }
+  SECTION("PLY with other elements and a face element first") {
+    std::string text =
+        "ply\nformat ascii 1.0\nobj_info x\nelement face 12\nproperty list uchar uint vertex_index\n"
+        "property uchar flags\nelement material 1\nproperty float shininess\n"
+        "element vertex 8\nproperty double x\nproperty double y\nproperty double z\n"
+        "property list int float uv\nend_header\n";
+    for (const Triangle& t : kCubeTriangles)
+      text += "3 " + std::to_string(t[0]) + " " + std::to_string(t[1]) + " " + std::to_string(t[2]) + " 7\n";
+    text += "0.5\n";
+    for (const Point3& p : points) text += number(p[0]) + " " + number(p[1]) + " " + number(p[2]) + " 2 0 1\n";
+    const SurfaceMesh s = read_bytes(text, "ply");
+    CHECK(s.points == points);
+    CHECK(s.triangles == kCubeTriangles);
+  }
+}
+
+// -------------------------------------------------------- file errors --
+
+TEST_CASE("broken files are rejected naming the defect", "[io][read]") {
+  const auto points = cube_points(0, 1);
+  const std::string cube = off_text(points, cube_faces());
+  SECTION("empty") {
+    check_rejected("", "empty file");
+    check_rejected("# nothing\n\n", "empty file");
+  }
+  SECTION("missing keyword") { check_rejected(cube.substr(4), "missing OFF header keyword"); }
+  SECTION("cut in a face") { check_rejected(cube.substr(0, cube.size() - 4), "unexpected end of file (truncated)"); }
+  SECTION("too few faces") { check_rejected(cube.substr(0, cube.rfind("3 3 0 4")), "truncated"); }
+  SECTION("header counts") {
+    check_rejected("OFF\n100 12 0\n" + cube.substr(cube.find('\n', 4) + 1), "header count mismatch");
+    check_rejected("OFF\n6 12 0\n" + cube.substr(cube.find('\n', 4) + 1), "header count mismatch");
+    check_rejected(cube + "3 0 1 2\n", "header count mismatch");
+  }
+  SECTION("syntax") {
+    check_rejected("OFF\n8 12\n0 0 zero\n", "bad number 'zero'");
+    check_rejected("OFF\n1 1 0\n0 0 1e999\n3 0 0 0\n", "outside the range of double");
+    check_rejected("OFF\nx 12 0\n", "bad OFF header");
+    check_rejected("4OFF\n", "unsupported OFF variant");
+    check_rejected("OFF\n8 12 0\n0 0 0 0\n", "vertex 0 has 4 values");
+  }
+  SECTION("binary data") { check_rejected("OFF\n8 12 0\n0 0\x01 0\n", "binary byte 0x01"); }
+  SECTION("other formats") {
+    check_rejected("f 1 2 0\n", "vertex index 0 is invalid", "obj");
+    check_rejected("v 0 0\n", "expected 'v x y z'", "obj");
+    check_rejected("solid x\nfacet normal 0 0 0\nouter loop\nvertex 0 0 0\n", "truncated", "stl");
+    check_rejected("solid x\nfacet normal 0 0 0\nouter lop\n", "expected 'loop'", "stl");
+    std::string short_binary(100, '\0');
+    short_binary[80] = 2;  // 2 triangles need 184 bytes
+    check_rejected(short_binary, "truncated", "stl");
+    check_rejected("hello\n", "not an STL file", "stl");
+    check_rejected("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nend_header\n", "no scalar property 'y'", "ply");
+    check_rejected("ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\n"
+                   "property float z\nend_header\n0 0 0\n", "truncated", "ply");
+    check_rejected("ply\nformat ascii 1.0\n", "no end_header", "ply");
+    check_rejected("PLY\n", "not a PLY file", "ply");
+  }
+  SECTION("unknown extension or missing file") {
+    check_rejected(cube, "unsupported file format '.xyz'", "xyz");
+    CHECK_THAT(error_of("/nonexistent/cube.off"), Contains("cannot open file"));
+  }
+}
+
+TEST_CASE("garbage never crashes, hangs or allocates from a header count", "[io][read]") {
+  std::mt19937 random(12345);
+  const std::string printable = "0123456789 .-+eE#\n\t\rOFfv/";
+  for (const char* format : {"off", "obj", "stl", "ply"})
+    for (std::size_t size : {1, 83, 84, 134, 4096}) {
+      std::string bytes(size, '\0'), text(size, ' ');
+      for (char& c : bytes) c = static_cast<char>(random());
+      for (char& c : text) c = printable[random() % printable.size()];
+      CHECK_THROWS_AS(read_bytes(bytes, format), InputError);
+      CHECK_THROWS_AS(read_bytes("OFF\n" + text, format), InputError);
+      CHECK_THROWS_AS(read_bytes("ply\nformat binary_little_endian 1.0\nelement vertex 3\n"
+                                 "property float x\nproperty float y\nproperty float z\nelement face 1\n"
+                                 "property list uchar int vertex_indices\nend_header\n" + bytes, format),
+                      InputError);
+    }
+  std::string stl(84, '\0');
+  stl[80] = stl[81] = stl[82] = stl[83] = '\xff';
+  CHECK_THROWS_WITH(read_bytes(stl, "stl"), Contains("truncated"));
+  CHECK_THROWS_WITH(read_bytes("OFF\n2000000000 2000000000 0\n0 0 0\n", "off"), Contains("truncated"));
+  CHECK_THROWS_WITH(read_bytes("OFF\n99999999999 1 0\n", "off"), Contains("too large"));
+  CHECK_THROWS_WITH(read_bytes("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2000000000 0 1 2\n", "off"), Contains("lists 3"));
+  CHECK_THROWS_WITH(read_bytes(ply_header("ascii", "float", 2000000000, 1) + "0 0 0 1\n", "ply"), Contains("truncated"));
+  CHECK_THROWS_WITH(read_bytes(ply_header("binary_little_endian", "float", 1, 1) + std::string(13, '\0') + "\xff", "ply"),
+                    Contains("truncated"));
+}
+
+TEST_CASE("every cut of a valid file is rejected", "[io][read]") {
+  const auto points = cube_points(kLo, kHi);
+  const auto faces = cube_faces();
+  const std::vector<std::pair<std::string, const char*>> files = {
+      {off_text(points, faces), "off"},          {obj_text(points, faces), "obj"},
+      {ascii_stl(points, faces), "stl"},         {binary_stl(points, faces, "solid"), "stl"},
+      {ascii_ply(points, faces), "ply"},         {binary_ply(points, faces, false, false), "ply"}};
+  for (const auto& [bytes, format] : files)
+    for (std::size_t n = 0; n < bytes.size(); ++n) {
+      const std::string cut = bytes.substr(0, n);
+      // Only the final newline (or the name after "endsolid") may go missing.
+      const std::string rest = bytes.substr(n), name = " cube\n";
+      const bool whole = rest.find_first_not_of(" \r\n") == std::string::npos ||
+                         (rest.size() <= name.size() && name.compare(name.size() - rest.size(), rest.size(), rest) == 0);
+      if (whole) CHECK_NOTHROW(read_bytes(cut, format));
+      else CHECK_THROWS_AS(read_bytes(cut, format), InputError);
+    }
+}
+
+// ----------------------------------------------------- surface defects --
+
+TEST_CASE("each surface defect is named with its element", "[io][validate]") {
+  const auto points = cube_points(0, 1);
+  auto faces = cube_faces();
+  auto with_point = [&](Point3 p) { auto q = points; q.push_back(p); return q; };
+  SECTION("no faces") { check_rejected(off_text(points, {}), "no faces"); }
+  SECTION("NaN and inf, with the vertex line") {
+    auto bad = points;
+    bad[3][1] = std::nan("");
+    check_rejected(off_text(bad, faces), ":6: error: NaN coordinate at vertex 3");
+    bad[3][1] = -HUGE_VAL;
+    check_rejected(off_text(bad, faces), "infinite coordinate (inf) at vertex 3");
+  }
+  SECTION("not a triangle") {
+    faces[4].push_back(7);
+    check_rejected(off_text(points, faces), ":15: error: non-triangular face (4 vertices) at face 4");
+  }
+  SECTION("index range") {
+    faces[5][1] = 8;
+    check_rejected(off_text(points, faces), "vertex index 8 out of range [0, 8) at face 5");
+    faces[5][1] = -1;
+    check_rejected(off_text(points, faces), "negative vertex index -1 at face 5");
+  }
+  SECTION("degenerate: repeated index, exactly collinear") {
+    faces.push_back({3, 3, 7});
+    check_rejected(off_text(points, faces), "degenerate triangle (repeated vertex 3) at face 12");
+    faces = cube_faces();
+    faces[0] = {0, 8, 1};
+    faces.push_back({8, 2, 1});
+    faces.push_back({0, 2, 8});
+    check_rejected(off_text(with_point({0.5, 0.5, 0}), faces), "degenerate triangle (zero area: collinear vertices) at face 13");
+  }
+  SECTION("non-manifold edge, named at its third face") {
+    faces.push_back({1, 0, 8});
+    check_rejected(off_text(with_point({0.5, -1, -1}), faces), "non-manifold edge (3 faces) at face 12 (vertices 0, 1)");
+  }
+  SECTION("open boundary") {
+    faces.resize(10);
+    check_rejected(off_text(points, faces), "open boundary (4 boundary edges) at face 1 (vertices 0, 3)");
+  }
+  SECTION("non-manifold vertex: two cubes sharing a corner") {
+    auto two = points;
+    for (const Point3& p : cube_points(1, 2)) two.push_back(p);
+    auto both = faces;
+    for (auto f : cube_faces(8)) {
+      for (long long& v : f) v = v == 8 ? 6 : v;  // weld the shared corner
+      both.push_back(f);
+    }
+    check_rejected(off_text(two, both), "non-manifold vertex 6 (its faces form 2 fans");
+  }
+  SECTION("inconsistent orientation") {
+    std::swap(faces[2][0], faces[2][1]);
+    check_rejected(off_text(points, faces), "inconsistent orientation at face 3");
+  }
+  SECTION("duplicate faces back to back") {
+    check_rejected(off_text({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {{0, 1, 2}, {0, 2, 1}}), "duplicate faces 0 and 1");
+  }
+  SECTION("unused vertex") {
+    check_rejected(off_text(with_point({5, 5, 5}), faces), ":11: error: unused vertex 8");
+  }
+  SECTION("duplicated vertices: an unwelded soup, and an unwelded touching corner") {
+    std::vector<Point3> soup;
+    Faces soup_faces;
+    for (const auto& f : faces) {
+      soup_faces.push_back({});
+      for (long long v : f) {
+        soup_faces.back().push_back(static_cast<long long>(soup.size()));
+        soup.push_back(points[v]);
+      }
+    }
+    check_rejected(off_text(soup, soup_faces), "open boundary (36 boundary edges) at face 0 (vertices 0, 1) due to duplicated vertices");
+    auto two = points;
+    for (const Point3& p : cube_points(1, 2)) two.push_back(p);
+    for (const auto& f : cube_faces(8)) faces.push_back(f);
+    check_rejected(off_text(two, faces), "duplicated vertices 6 and 8 (identical coordinates (1, 1, 1))");
+  }
+  SECTION("self-intersection, exact: overlapping and touching cubes") {
+    auto two = points;
+    for (const Point3& p : cube_points(0.5, 1.5)) two.push_back(p);
+    for (const auto& f : cube_faces(8)) faces.push_back(f);
+    check_rejected(off_text(two, faces), "self-intersection between faces");
+    two.resize(8);
+    for (const Point3& p : cube_points(0, 1, {1, 0.25, 0.5})) two.push_back(p);
+    check_rejected(off_text(two, faces), "self-intersection between faces");
+  }
+  SECTION("inward orientation") {
+    for (auto& f : faces) std::swap(f[1], f[2]);
+    check_rejected(off_text(points, faces), "inward orientation");
+  }
+}
+
+TEST_CASE("several shells, orientation and --orient", "[io][validate]") {
+  const auto outer = cube_points(0, 3);
+  const auto inner = cube_points(1, 2);
+  auto points = outer;
+  points.insert(points.end(), inner.begin(), inner.end());
+  Faces faces = cube_faces();
+  for (auto f : cube_faces(8)) {
+    std::swap(f[1], f[2]);  // the cavity's shell faces into the cavity
+    faces.push_back(f);
+  }
+  SECTION("a solid with a cavity is valid") { CHECK(read_bytes(off_text(points, faces), "off").triangles.size() == 24); }
+  SECTION("two disjoint solids are valid") {
+    auto apart = outer;
+    for (const Point3& p : cube_points(4, 5)) apart.push_back(p);
+    Faces both = cube_faces();
+    for (const auto& f : cube_faces(8)) both.push_back(f);
+    CHECK(read_bytes(off_text(apart, both), "off").triangles.size() == 24);
+  }
+  SECTION("a cavity facing outward is rejected, and reoriented with orient") {
+    Faces wrong = cube_faces();
+    for (const auto& f : cube_faces(8)) wrong.push_back(f);
+    CHECK_THROWS_WITH(read_bytes(off_text(points, wrong), "off"), Contains("inward orientation") && Contains("--orient"));
+    const SurfaceMesh s = read_bytes(off_text(points, wrong), "off", true);
+    for (std::size_t f = 0; f < faces.size(); ++f)
+      CHECK(s.triangles[f] == Triangle{int(faces[f][0]), int(faces[f][1]), int(faces[f][2])});
+    CHECK(s.points == points);
+  }
+  SECTION("an inward cube is reversed triangle by triangle with orient") {
+    Faces inward = cube_faces();
+    for (auto& f : inward) std::swap(f[1], f[2]);
+    const SurfaceMesh s = read_bytes(off_text(outer, inward), "off", true);
+    CHECK(s.triangles == kCubeTriangles);
+  }
+}
+
+TEST_CASE("geometric decisions are exact", "[io][validate]") {
+  // A tetrahedron 1e-300 high: no face is collinear, however flat.
+  const Faces tet = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {2, 0, 3}};
+  const std::vector<Point3> flat = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1e-300}};
+  CHECK(read_bytes(off_text(flat, tet), "off").triangles.size() == 4);
+  std::vector<Point3> zero = flat;
+  zero[3] = {0.5, 0.5, 0};  // on the hypotenuse: faces 2 is collinear
+  CHECK_THROWS_WITH(read_bytes(off_text(zero, tet), "off"), Contains("zero area") && Contains("face 2"));
+}
+
+TEST_CASE("validate_surface checks an in-memory surface", "[io][validate]") {
+  SurfaceMesh cube{cube_points(kLo, kHi), kCubeTriangles};
+  CHECK(tetfront::validate_surface(cube, "memory").triangles == kCubeTriangles);
+  cube.triangles.pop_back();
+  CHECK_THROWS_WITH(tetfront::validate_surface(cube, "memory"), StartsWith("memory: error: open boundary"));
+  for (Triangle& t : cube.triangles) std::swap(t[1], t[2]);
+  cube.triangles.push_back({3, 7, 4});
+  CHECK_THROWS_WITH(tetfront::validate_surface(cube, "memory"), Contains("inward orientation"));
+  const SurfaceMesh fixed = tetfront::validate_surface(cube, "memory", true);
+  CHECK(fixed.triangles == kCubeTriangles);
+}

@@ -1,0 +1,442 @@
+#include "io/tet_mesh_io.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "quality/tet_metrics.h"
+
+namespace fs = std::filesystem;
+namespace io = tetfront::io;
+using tetfront::InputError;
+using tetfront::Tet;
+using tetfront::TetMesh;
+
+namespace {
+
+// A fresh directory per test case, removed afterwards.
+struct TempDir {
+  fs::path path;
+  TempDir() {
+    static int serial = 0;
+    path = fs::temp_directory_path() /
+           ("tetfront_io_test_" + std::to_string(getpid()) + "_" + std::to_string(serial++));
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~TempDir() {
+    std::error_code ignored;  // cleanup only: a failure here must not mask the test's result
+    fs::remove_all(path, ignored);
+  }
+  std::string file(const std::string& name) const { return (path / name).string(); }
+  std::vector<std::string> entries() const {
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(path)) names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+  }
+};
+
+// Coordinates that a careless writer would not read back exactly.
+TetMesh tricky_mesh() {
+  TetMesh m;
+  m.points = {{0.1, 1.0 / 3.0, 1e-300},
+              {-0.0, 1e7 + 0.1, -2.0 / 3.0},
+              {5e-324, 1.7976931348623157e308, -1e-310},
+              {123456789.123456789, -0.1, 0.30000000000000004},
+              {1.0, 2.0, 3.0},
+              {-4.5, 6.02214076e23, 2.220446049250313e-16}};
+  m.tets = {{0, 1, 2, 3}, {1, 2, 3, 4}, {2, 3, 4, 5}};
+  m.boundary = {{0, 2, 1}, {0, 1, 3}, {5, 4, 3}};
+  m.tet_stage = {1, 2, 1};
+  return m;
+}
+
+TetMesh cube_six_tets() {
+  TetMesh m;
+  for (int v = 0; v < 8; ++v) m.points.push_back({double(v & 1), double((v >> 1) & 1), double(v >> 2)});
+  m.tets = {{0, 1, 3, 7}, {0, 3, 2, 7}, {0, 2, 6, 7}, {0, 6, 4, 7}, {0, 4, 5, 7}, {0, 5, 1, 7}};
+  return m;
+}
+
+tetfront::Point point(const TetMesh& m, int v) {
+  return tetfront::Point(m.points[v][0], m.points[v][1], m.points[v][2]);
+}
+
+bool same_bits(const std::vector<tetfront::Point3>& a, const std::vector<tetfront::Point3>& b) {
+  return a.size() == b.size() &&
+         (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof a[0]) == 0);
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+void spit(const std::string& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+// The message of the InputError that `parse` throws on `text`, or "" if none.
+template <class Parse>
+std::string error_of(Parse parse, const std::string& text, const std::string& name) {
+  try {
+    parse(text, name);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+void check_error(const std::string& message, const std::string& prefix) {
+  CAPTURE(message);
+  CHECK(message.rfind(prefix, 0) == 0);
+  CHECK(message.find('\n') == std::string::npos);
+}
+
+const char* const kExtensions[] = {".mesh", ".msh", ".vtu"};
+
+}  // namespace
+
+TEST_CASE("every format round-trips coordinates bit-exact and indices unchanged", "[io]") {
+  TempDir dir;
+  const TetMesh m = tricky_mesh();
+  for (const char* ext : kExtensions) {
+    CAPTURE(ext);
+    const std::string path = dir.file(std::string("mesh") + ext);
+    io::write_tet_mesh(m, path);
+    const TetMesh back = io::read_tet_mesh(path);
+    CHECK(same_bits(back.points, m.points));
+    CHECK(std::signbit(back.points[1][0]));  // -0.0 stays negative
+    CHECK(back.tets == m.tets);
+    if (std::string(ext) == ".vtu") {
+      CHECK(back.tet_stage == m.tet_stage);
+      CHECK(back.boundary.size() == 8);  // rebuilt: 12 tet faces, 2 shared
+    } else {
+      CHECK(back.boundary == m.boundary);
+      CHECK(back.tet_stage.empty());
+    }
+  }
+  CHECK(dir.entries() == std::vector<std::string>{"mesh.mesh", "mesh.msh", "mesh.vtu"});
+}
+
+TEST_CASE("writing twice gives the same bytes; rewriting replaces the file", "[io]") {
+  TempDir dir;
+  for (const char* ext : kExtensions) {
+    const std::string a = dir.file(std::string("a") + ext), b = dir.file(std::string("b") + ext);
+    io::write_tet_mesh(tricky_mesh(), a);
+    io::write_tet_mesh(cube_six_tets(), b);
+    io::write_tet_mesh(tricky_mesh(), b);
+    CHECK(slurp(a) == slurp(b));
+  }
+}
+
+TEST_CASE("a mesh without triangles gets its outward boundary rebuilt", "[io]") {
+  TempDir dir;
+  const TetMesh cube = cube_six_tets();
+  for (const Tet& t : cube.tets)
+    REQUIRE(tetfront::quality::signed_volume(point(cube, t[0]), point(cube, t[1]),
+                                             point(cube, t[2]), point(cube, t[3])) > 0);
+  for (const char* ext : kExtensions) {
+    CAPTURE(ext);
+    const std::string path = dir.file(std::string("cube") + ext);
+    io::write_tet_mesh(cube, path);
+    const TetMesh back = io::read_tet_mesh(path);
+    CHECK(back.tets == cube.tets);
+    CHECK(back.tet_stage.empty());  // all stages 0 in the .vtu
+    REQUIRE(back.boundary.size() == 12);
+    const tetfront::Point center(0.5, 0.5, 0.5);
+    for (const auto& f : back.boundary)
+      CHECK(CGAL::orientation(point(back, f[0]), point(back, f[1]), point(back, f[2]), center) ==
+            CGAL::NEGATIVE);
+  }
+}
+
+TEST_CASE("an empty mesh round-trips", "[io]") {
+  TempDir dir;
+  for (const char* ext : kExtensions) {
+    const std::string path = dir.file(std::string("empty") + ext);
+    io::write_tet_mesh(TetMesh{}, path);
+    const TetMesh back = io::read_tet_mesh(path);
+    CHECK(back.points.empty());
+    CHECK(back.tets.empty());
+    CHECK(back.boundary.empty());
+  }
+}
+
+TEST_CASE("the files have the layout their formats require", "[io]") {
+  TempDir dir;
+  const TetMesh m = tricky_mesh();
+  io::write_medit(m, dir.file("m.mesh"));
+  io::write_gmsh(m, dir.file("m.msh"));
+  io::write_vtu(m, dir.file("m.vtu"));
+  const std::string medit = slurp(dir.file("m.mesh"));
+  CHECK(medit.rfind("MeshVersionFormatted 2\nDimension 3\nVertices\n6\n0.10000000000000001 "
+                    "0.33333333333333331 1e-300 0\n", 0) == 0);
+  CHECK(medit.find("Triangles\n3\n1 3 2 1\n") != std::string::npos);   // 1-based, ref 1
+  CHECK(medit.find("Tetrahedra\n3\n1 2 3 4 1\n") != std::string::npos);
+  CHECK(medit.substr(medit.size() - 4) == "End\n");
+  const std::string gmsh = slurp(dir.file("m.msh"));
+  CHECK(gmsh.rfind("$MeshFormat\n4.1 0 8\n$EndMeshFormat\n", 0) == 0);
+  CHECK(gmsh.find("$Nodes\n1 6 1 6\n3 1 0 6\n1\n2\n") != std::string::npos);
+  CHECK(gmsh.find("$Elements\n2 6 1 6\n2 1 2 3\n1 1 3 2\n") != std::string::npos);
+  CHECK(gmsh.find("3 1 4 3\n4 1 2 3 4\n") != std::string::npos);
+  const std::string vtu = slurp(dir.file("m.vtu"));
+  CHECK(vtu.find("<Piece NumberOfPoints=\"6\" NumberOfCells=\"3\">") != std::string::npos);
+  CHECK(vtu.find("Name=\"connectivity\" format=\"ascii\">\n0 1 2 3\n") != std::string::npos);
+  CHECK(vtu.find("Name=\"offsets\" format=\"ascii\">\n4\n8\n12\n") != std::string::npos);
+  for (const char* name : {"sigma_min", "rho", "eta", "min_dihedral"})
+    CHECK(vtu.find(std::string("type=\"Float64\" Name=\"") + name + "\"") != std::string::npos);
+  CHECK(vtu.find("type=\"Int32\" Name=\"stage\" format=\"ascii\">\n1\n2\n1\n") != std::string::npos);
+}
+
+TEST_CASE("the .vtu cell data are the tets' quality", "[io]") {
+  TempDir dir;
+  TetMesh m;
+  m.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  m.tets = {{0, 1, 2, 3}};
+  io::write_vtu(m, dir.file("corner.vtu"));
+  const std::string vtu = slurp(dir.file("corner.vtu"));
+  auto value_of = [&](const std::string& name) {
+    const std::size_t at = vtu.find("Name=\"" + name + "\"");
+    REQUIRE(at != std::string::npos);
+    return std::stod(vtu.substr(vtu.find('>', at) + 1));
+  };
+  CHECK(value_of("rho") == Approx(std::sqrt(3.0) - 1));
+  CHECK(value_of("eta") == Approx(0.8399473666));
+  CHECK(value_of("min_dihedral") == Approx(54.7356103));
+  CHECK(value_of("stage") == 0);
+}
+
+TEST_CASE("Medit: keywords in any case, comments, skipped sections", "[io][medit]") {
+  const std::string text =
+      "# a comment line\n"
+      "meshversionformatted 1 # trailing comment\n"
+      "DIMENSION\n3\n"
+      "vertices\n4\n"
+      "0 0 0 7\n1 0 0 7\n0 1 0 7\n+0 0 1e0 7\n"
+      "Edges\n1\n1 2 0\n"
+      "Corners 1 1\n"
+      "TETRAHEDRA\n1\n1 2 3 4 0\n"
+      "end\n"
+      "anything after End is ignored\n";
+  const TetMesh m = io::parse_medit(text, "x.mesh");
+  CHECK(m.points.size() == 4);
+  CHECK(m.points[3][2] == 1.0);
+  CHECK(m.tets == std::vector<tetfront::Tet>{{0, 1, 2, 3}});
+  CHECK(m.boundary.size() == 4);
+}
+
+TEST_CASE("Gmsh 2.2 and 4.1 with sparse tags, points and lines", "[io][gmsh]") {
+  const std::string v2 =
+      "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n"
+      "$PhysicalNames\n1\n3 1 \"a b\"\n$EndPhysicalNames\n"
+      "$Nodes\n4\n10 0 0 0\n20 1 0 0\n30 0 1 0\n40 0 0 1\n$EndNodes\n"
+      "$Elements\n4\n"
+      "1 15 2 0 1 10\n"
+      "2 1 2 0 1 10 20\n"
+      "3 2 2 0 1 10 30 20\n"
+      "4 4 2 1 1 10 20 30 40\n"
+      "$EndElements\n";
+  TetMesh m = io::parse_gmsh(v2, "v2.msh");
+  CHECK(m.points.size() == 4);
+  CHECK(m.tets == std::vector<tetfront::Tet>{{0, 1, 2, 3}});
+  CHECK(m.boundary == std::vector<tetfront::Triangle>{{0, 2, 1}});
+
+  const std::string v41 =
+      "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n"
+      "$Entities\n1 0 0 1\n1 0 0 0 0\n1 0 0 0 1 1 1 0 0\n$EndEntities\n"
+      "$Nodes\n2 4 5 8\n"
+      "0 1 0 1\n5\n0 0 0\n"
+      "2 1 1 3\n6\n7\n8\n1 0 0 0.5 0.5\n0 1 0 0.5 0.5\n0 0 1 0.5 0.5\n"
+      "$EndNodes\n"
+      "$Elements\n2 2 1 2\n"
+      "0 1 15 1\n1 5\n"
+      "3 1 4 1\n2 5 6 7 8\n"
+      "$EndElements\n"
+      "$NodeData\n1\n\"x\"\n$EndNodeData\n";
+  m = io::parse_gmsh(v41, "v41.msh");
+  CHECK(m.points.size() == 4);
+  CHECK(m.points[1] == tetfront::Point3{1, 0, 0});
+  CHECK(m.tets == std::vector<tetfront::Tet>{{0, 1, 2, 3}});
+  CHECK(m.boundary.size() == 4);
+}
+
+TEST_CASE("malformed Medit files name the line", "[io][medit][errors]") {
+  const std::string head = "MeshVersionFormatted 2\nDimension 3\n";
+  const std::string four = "Vertices\n4\n0 0 0 0\n1 0 0 0\n0 1 0 0\n0 0 1 0\n";  // lines 3-8
+  auto parse = io::parse_medit;
+  check_error(error_of(parse, head + "Vertices\n2\n0 0 0 0\n1 x 0 0\n", "b.mesh"), "b.mesh:6: error:");
+  check_error(error_of(parse, head + four + "Tetrahedra\n1\n1 2 3 9 1\n", "b.mesh"), "b.mesh:11: error:");
+  check_error(error_of(parse, head + four + "Tetrahedra\n1\n0 2 3 4 1\n", "b.mesh"), "b.mesh:11: error:");
+  check_error(error_of(parse, head + four + "Tetrahedra\n2\n1 2 3 4 1\n", "b.mesh"), "b.mesh:11: error:");
+  check_error(error_of(parse, head + "Vertices\n5\n0 0 0 0\n", "b.mesh"), "b.mesh:5: error:");
+  check_error(error_of(parse, "Foo\n", "b.mesh"), "b.mesh:1: error:");
+  check_error(error_of(parse, "\n\nDimension 2\n", "b.mesh"), "b.mesh:3: error:");
+  check_error(error_of(parse, head + "Vertices\n1\nnan 0 0 0\n", "b.mesh"), "b.mesh:5: error:");
+  check_error(error_of(parse, head + "Vertices\n1\n1e999 0 0 0\n", "b.mesh"), "b.mesh:5: error:");
+  check_error(error_of(parse, head + "Vertices\n-1\n", "b.mesh"), "b.mesh:4: error:");
+  check_error(error_of(parse, head + "Hexahedra\n0\n", "b.mesh"), "b.mesh:3: error:");
+  check_error(error_of(parse, head + four + four, "b.mesh"), "b.mesh:9: error:");
+  // A huge claimed count reserves nothing and fails at the end of the file.
+  check_error(error_of(parse, head + "Vertices\n2000000000\n0 0 0 0\n", "b.mesh"), "b.mesh:5: error:");
+  check_error(error_of(parse, head + "Vertices\n99999999999999999999\n", "b.mesh"), "b.mesh:4: error:");
+}
+
+TEST_CASE("malformed Gmsh files name the line", "[io][gmsh][errors]") {
+  const std::string head = "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n";
+  const std::string nodes = "$Nodes\n1 2 1 2\n3 1 0 2\n1\n2\n0 0 0\n1 0 0\n$EndNodes\n";  // 4-11
+  auto parse = io::parse_gmsh;
+  check_error(error_of(parse, "$MeshFormat\n3.0 0 8\n$EndMeshFormat\n", "b.msh"), "b.msh:2: error:");
+  check_error(error_of(parse, "$MeshFormat\n4.1 1 8\n", "b.msh"), "b.msh:2: error:");
+  check_error(error_of(parse, "hello\n", "b.msh"), "b.msh:1: error:");
+  check_error(error_of(parse, head + "$Elements\n0 0 0 0\n$EndElements\n", "b.msh"), "b.msh:4: error:");
+  check_error(error_of(parse, head + nodes + "$Elements\n1 1 1 1\n3 1 4 1\n1 1 2 3 4\n$EndElements\n",
+                       "b.msh"), "b.msh:15: error:");  // unknown node tag 3
+  check_error(error_of(parse, head + nodes + "$Elements\n1 1 1 1\n3 1 5 1\n1 1 2 1 2 1 2 1 2\n",
+                       "b.msh"), "b.msh:15: error:");  // hexahedra are not read
+  check_error(error_of(parse, head + "$Nodes\n1 2 1 2\n3 1 0 2\n1\n1\n0 0 0\n1 0 0\n$EndNodes\n"
+                       "$Elements\n0 0 0 0\n$EndElements\n", "b.msh"), "b.msh:4: error:");  // duplicate tag
+  check_error(error_of(parse, head + "$Nodes\n1 2 1 2\n3 1 0 2\n1\n2\n0 0 0\n1 0 0\n", "b.msh"),
+              "b.msh:10: error:");
+  check_error(error_of(parse, head + "$Nodes\n1 3 1 2\n3 1 0 2\n1\n2\n0 0 0\n1 0 0\n$EndNodes\n",
+                       "b.msh"), "b.msh:10: error:");  // declared 3 nodes, has 2
+  check_error(error_of(parse, head + "$Comments\nno end\n", "b.msh"), "b.msh:4: error:");
+}
+
+TEST_CASE("malformed .vtu files name the line", "[io][vtu][errors]") {
+  auto vtu = [](const std::string& connectivity, const std::string& types,
+                const std::string& format = "ascii") {
+    return "<?xml version=\"1.0\"?>\n"                                             // 1
+           "<VTKFile type=\"UnstructuredGrid\">\n"                                 // 2
+           "<UnstructuredGrid>\n<Piece NumberOfPoints=\"4\" NumberOfCells=\"1\">\n"  // 3-4
+           "<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"" +  // 5-6
+           format + "\">\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n</DataArray>\n</Points>\n"  // 7-12
+           "<Cells>\n"                                                             // 13
+           "<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n" +   // 14
+           connectivity + "\n</DataArray>\n"                                       // 15-16
+           "<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n4\n</DataArray>\n"  // 17-19
+           "<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n" + types +  // 20-21
+           "\n</DataArray>\n</Cells>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
+  };
+  auto parse = io::parse_vtu;
+  REQUIRE(io::parse_vtu(vtu("0 1 2 3", "10"), "ok.vtu").tets.size() == 1);
+  check_error(error_of(parse, vtu("0 1 2 3", "10", "binary"), "b.vtu"), "b.vtu:6: error:");
+  check_error(error_of(parse, vtu("0 1 2 4", "10"), "b.vtu"), "b.vtu:15: error:");
+  check_error(error_of(parse, vtu("0 1 2 x", "10"), "b.vtu"), "b.vtu:15: error:");
+  check_error(error_of(parse, vtu("0 1 2 3", "12"), "b.vtu"), "b.vtu:17: error:");
+  check_error(error_of(parse, vtu("0 1 2", "10"), "b.vtu"), "b.vtu:17: error:");
+  check_error(error_of(parse, "<VTKFile type=\"PolyData\">\n</VTKFile>\n", "b.vtu"), "b.vtu:1: error:");
+  check_error(error_of(parse, "not xml at all\n", "b.vtu"), "b.vtu:1: error:");
+  check_error(error_of(parse, "<VTKFile type=\"UnstructuredGrid\">\n<Piece\n", "b.vtu"), "b.vtu:2: error:");
+}
+
+TEST_CASE("garbage and truncated files throw InputError, never crash", "[io][errors]") {
+  TempDir dir;
+  TetMesh m = tricky_mesh();
+  std::mt19937 random(12345);
+  for (const char* ext : kExtensions) {
+    CAPTURE(ext);
+    const std::string path = dir.file(std::string("t") + ext);
+    io::write_tet_mesh(m, path);
+    const std::string good = slurp(path);
+    const std::string name = std::string("g") + ext;
+    auto parse = [&](const std::string& text) {
+      const std::string e = std::string(ext);
+      if (e == ".mesh") return io::parse_medit(text, name);
+      if (e == ".msh") return io::parse_gmsh(text, name);
+      return io::parse_vtu(text, name);
+    };
+    int errors = 0;
+    for (std::size_t cut = 0; cut < good.size(); cut += 7) {
+      try {
+        parse(good.substr(0, cut));
+      } catch (const InputError& e) {
+        ++errors;
+        CHECK(std::string(e.what()).rfind(name + ":", 0) == 0);
+      }
+    }
+    CHECK(errors > 0);
+    for (int trial = 0; trial < 300; ++trial) {
+      std::string text = good;
+      for (int k = 0; k < 3; ++k) text[random() % text.size()] = static_cast<char>(random() % 256);
+      // Parsing or an InputError are both fine; anything else fails the test.
+      try {
+        parse(text);
+      } catch (const InputError&) {
+      }
+    }
+    std::string noise(4096, '\0');
+    for (char& c : noise) c = static_cast<char>(random() % 256);
+    CHECK_THROWS_AS(parse(noise), InputError);
+  }
+}
+
+TEST_CASE("a failed write leaves no file", "[io][atomic]") {
+  TempDir dir;
+  const std::string missing = dir.file("no/such/dir/out.mesh");
+  try {
+    io::write_tet_mesh(tricky_mesh(), missing);
+    FAIL("no exception");
+  } catch (const std::runtime_error& e) {
+    CHECK(std::string(e.what()).find(missing) != std::string::npos);
+  }
+  CHECK_FALSE(fs::exists(dir.path / "no"));
+  CHECK(dir.entries().empty());
+
+  // An invalid mesh is refused before anything is written; the old file stays.
+  const std::string existing = dir.file("keep.msh");
+  io::write_tet_mesh(tricky_mesh(), existing);
+  const std::string before = slurp(existing);
+  TetMesh bad = tricky_mesh();
+  bad.tets.push_back({0, 1, 2, 6});
+  CHECK_THROWS_AS(io::write_tet_mesh(bad, existing), std::runtime_error);
+  bad = tricky_mesh();
+  bad.points[0][0] = NAN;
+  CHECK_THROWS_AS(io::write_tet_mesh(bad, existing), std::runtime_error);
+  bad = tricky_mesh();
+  bad.tet_stage.pop_back();
+  CHECK_THROWS_AS(io::write_tet_mesh(bad, existing), std::runtime_error);
+  CHECK(slurp(existing) == before);
+
+  // The rename onto a directory fails: the temporary file is removed.
+  fs::create_directory(dir.path / "taken.vtu");
+  fs::create_directory(dir.path / "taken.vtu" / "inside");
+  CHECK_THROWS_AS(io::write_tet_mesh(tricky_mesh(), dir.file("taken.vtu")), std::runtime_error);
+  CHECK(dir.entries() == std::vector<std::string>{"keep.msh", "taken.vtu"});
+
+  CHECK_THROWS_AS(io::write_tet_mesh(tricky_mesh(), dir.file("x.off")), std::runtime_error);
+  CHECK(dir.entries() == std::vector<std::string>{"keep.msh", "taken.vtu"});
+}
+
+TEST_CASE("reading: dispatch by extension and unreadable paths", "[io]") {
+  TempDir dir;
+  CHECK(io::is_tet_mesh_extension("a.mesh"));
+  CHECK(io::is_tet_mesh_extension("dir.v1/a.MSH"));
+  CHECK(io::is_tet_mesh_extension("a.Vtu"));
+  CHECK_FALSE(io::is_tet_mesh_extension("a.off"));
+  CHECK_FALSE(io::is_tet_mesh_extension("mesh"));
+  CHECK_FALSE(io::is_tet_mesh_extension("a.mesh.gz"));
+
+  io::write_tet_mesh(cube_six_tets(), dir.file("upper.MESH"));
+  CHECK(io::read_tet_mesh(dir.file("upper.MESH")).tets.size() == 6);
+  check_error(error_of([](const std::string&, const std::string& p) { return io::read_tet_mesh(p); },
+                       "", dir.file("absent.mesh")),
+              dir.file("absent.mesh") + ": error:");
+  fs::create_directory(dir.path / "folder.msh");
+  CHECK_THROWS_AS(io::read_tet_mesh(dir.file("folder.msh")), InputError);
+  spit(dir.file("a.stl"), "solid");
+  CHECK_THROWS_AS(io::read_tet_mesh(dir.file("a.stl")), InputError);
+}
