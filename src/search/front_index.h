@@ -1,4 +1,4 @@
-// Spatial index of the active front faces: a Boost.Geometry R*-tree over their
+// Spatial index of the active front faces: a Boost.Geometry R-tree (quadratic split: cheap inserts) over their
 // bounding boxes, with O(log n) insert and erase. The front changes with every
 // tet, so a static CGAL AABB tree does not fit here.
 #pragma once
@@ -29,7 +29,7 @@ class FrontIndex {
     return BBox(BPoint(b.xmin(), b.ymin(), b.zmin()), BPoint(b.xmax(), b.ymax(), b.zmax()));
   }
 
-  boost::geometry::index::rtree<Value, boost::geometry::index::rstar<16>> tree_;
+  boost::geometry::index::rtree<Value, boost::geometry::index::quadratic<16>> tree_;
   mutable std::vector<Value> scratch_;  // reused by query()
 };
 

@@ -8,7 +8,6 @@ void gather_neighbourhood(const front::Front& front, int base, const CGAL::Bbox_
                           Neighbourhood& out) {
   out.faces.clear();
   out.nodes.clear();
-  out.edges.clear();
   ++out.stamp;
   front.faces_near(box, out.faces);
   out.faces.erase(std::remove(out.faces.begin(), out.faces.end(), base), out.faces.end());
@@ -21,10 +20,7 @@ void gather_neighbourhood(const front::Front& front, int base, const CGAL::Bbox_
   for (int x : front.face(base).v) add_node(x);
   for (int f : out.faces) {
     const auto& v = front.face(f).v;
-    for (int i = 0; i < 3; ++i) {
-      add_node(v[i]);
-      out.edges.emplace_back(v[i], v[(i + 1) % 3]);
-    }
+    for (int x : v) add_node(x);
   }
 }
 

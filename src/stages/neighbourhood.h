@@ -13,7 +13,6 @@ namespace tetfront::stages {
 struct Neighbourhood {
   std::vector<int> faces;                  // alive front faces, base face excluded
   std::vector<int> nodes;                  // their distinct vertices and the base face's
-  std::vector<std::pair<int, int>> edges;  // their edges; one shared by two faces twice
   std::vector<int> node_stamp;             // per vertex: the gather that last listed it
   int stamp = 0;
 };

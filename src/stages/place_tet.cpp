@@ -42,7 +42,7 @@ bool passes(const BuildState& s, const PlacementWorkspace& ws, const Candidate& 
 }  // namespace
 
 bool place_tet(BuildState& s, int base_face, const LoopCriteria& k, PlacementWorkspace& ws,
-               std::array<int, 3>& new_faces) {
+               std::array<int, 3>& new_faces, CGAL::Bbox_3& searched) {
   const std::array<int, 3> base = s.front.face(base_face).v;
   const Point& a = s.points[base[0]];
   const Point& b = s.points[base[1]];
@@ -51,8 +51,8 @@ bool place_tet(BuildState& s, int base_face, const LoopCriteria& k, PlacementWor
   const double radius = ideal.search_radius * k.search_radius_factor;
   const CGAL::Bbox_3 sphere_box = grown(ideal.point.bbox(), radius);
   const double margin = criteria_reach(k) * s.params.size;
-  gather_neighbourhood(s.front, base_face, grown(sphere_box + s.front.face(base_face).box, margin),
-                       ws.near);
+  searched = grown(sphere_box + s.front.face(base_face).box, margin);
+  gather_neighbourhood(s.front, base_face, searched, ws.near);
 
   rank_nodes(s, base, ideal.point, radius, k.min_quality, ws);  // Q1 for nodes
   Candidate cand;

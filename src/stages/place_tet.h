@@ -19,7 +19,9 @@ struct PlacementWorkspace {
 // V1-V2; failing that, with P_ideal, lowered through criteria.ideal_heights.
 // Returns false when the face is rejected; otherwise new_faces holds the
 // ids of the tet's new front faces (-1 where a face closed).
+// `searched` receives the box of the front the decision depended on: while
+// no tet is made inside it, trying the face again gives the same answer.
 bool place_tet(BuildState& state, int base_face, const LoopCriteria& criteria,
-               PlacementWorkspace& ws, std::array<int, 3>& new_faces);
+               PlacementWorkspace& ws, std::array<int, 3>& new_faces, CGAL::Bbox_3& searched);
 
 }  // namespace tetfront::stages

@@ -31,10 +31,17 @@ class CriteriaCheck {
       s.unit_normal = n / std::sqrt(n.squared_length());
       open_sides_.push_back(s);
     }
+    // Only front items within the largest bound of E's box can fail a test.
+    const double reach = std::max({k.min_face_point, k.min_edge_point, k.min_edge_edge,
+                                   k.min_point_face}) * length;
+    reach_box_ = grown(points[c.base[0]].bbox() + points[c.base[1]].bbox() +
+                           points[c.base[2]].bbox() + c.apex_point.bbox(),
+                       reach);
   }
 
   bool all() const {
-    return face_point_ok() && edge_point_and_edge_edge_ok() && point_face_ok() &&
+    // Q3-Q4 reject most often, so they go first; the verdict is the same.
+    return edge_point_and_edge_edge_ok() && face_point_ok() && point_face_ok() &&
            face_edge_angle_ok() && face_face_angle_ok();
   }
 
@@ -60,15 +67,34 @@ class CriteriaCheck {
     return v[0] == q || v[1] == q || v[2] == q;
   }
 
+  // The near front faces and nodes within reach of E.
+  bool in_reach(int f) const { return CGAL::do_overlap(front_.face(f).box, reach_box_); }
+  bool node_in_reach(int q) const { return CGAL::do_overlap(points_[q].bbox(), reach_box_); }
+
+  // Calls visit(u, w) for each edge of the near faces within reach (an edge
+  // of two such faces twice); stops and returns false when visit does.
+  template <class Visit>
+  bool all_edges(Visit visit) const {
+    for (int f : near_.faces) {
+      if (!in_reach(f)) continue;
+      const auto& v = front_.face(f).v;
+      for (int i = 0; i < 3; ++i)
+        if (!visit(v[i], v[(i + 1) % 3])) return false;
+    }
+    return true;
+  }
+
   // Q2: min d_fp, new faces to the front nodes over them (E's own vertices
   // excluded). A node whose nearest point is on an edge of the face is left
   // to Q3 (new edges) or was accepted with that edge (front edges).
   bool face_point_ok() const {
     const double bound = k_.min_face_point * length_;
     if (bound <= 0) return true;
-    for (const SideFace& s : open_sides_)
-      for (int q : near_.nodes)
-        if (!in_tet(q) && over_face_closer_than(s, points_[q], bound)) return false;
+    for (int q : near_.nodes) {
+      if (in_tet(q) || !node_in_reach(q)) continue;
+      for (const SideFace& s : open_sides_)
+        if (over_face_closer_than(s, points_[q], bound)) return false;
+    }
     return true;
   }
 
@@ -91,7 +117,8 @@ class CriteriaCheck {
   }
 
   // Q3: min d_lp, new edges to front nodes; Q4: min d_ll, new edges to
-  // front edges without a common vertex.
+  // front edges without a common vertex. E's own vertices and edges are
+  // left out: E's shape is Q1's business.
   bool edge_point_and_edge_edge_ok() const {
     const double point_bound = k_.min_edge_point * length_;
     const double edge_bound = k_.min_edge_edge * length_;
@@ -100,15 +127,15 @@ class CriteriaCheck {
       const Point& py = point(y);
       if (point_bound > 0)
         for (int q : near_.nodes)
-          if (!in_tet(q) && quality::point_segment_distance(points_[q], px, py) < point_bound)
+          if (!in_tet(q) && node_in_reach(q) &&
+              quality::point_segment_distance(points_[q], px, py) < point_bound)
             return false;
-      if (edge_bound > 0)
-        for (const auto& [u, w] : near_.edges) {
-          if (u == x || u == y || w == x || w == y) continue;
-          if (boxes_apart(px, py, points_[u], points_[w], edge_bound)) continue;
-          if (quality::segment_segment_distance(px, py, points_[u], points_[w]) < edge_bound)
-            return false;
-        }
+      const bool edges_ok = edge_bound <= 0 || all_edges([&](int u, int w) {
+        if (u == x || u == y || w == x || w == y || (in_tet(u) && in_tet(w))) return true;
+        if (boxes_apart(px, py, points_[u], points_[w], edge_bound)) return true;
+        return quality::segment_segment_distance(px, py, points_[u], points_[w]) >= edge_bound;
+      });
+      if (!edges_ok) return false;
     }
     return true;
   }
@@ -118,6 +145,7 @@ class CriteriaCheck {
     const double bound = k_.min_point_face * length_;
     if (c_.apex >= 0 || bound <= 0) return true;
     for (int f : near_.faces) {
+      if (!in_reach(f)) continue;
       const auto& v = front_.face(f).v;
       if (has(v, c_.base[0]) || has(v, c_.base[1]) || has(v, c_.base[2])) continue;
       if (quality::point_triangle_distance(c_.apex_point, points_[v[0]], points_[v[1]],
@@ -133,12 +161,13 @@ class CriteriaCheck {
   bool face_edge_angle_ok() const {
     if (k_.min_face_edge_angle <= 0) return true;
     const double sin_bound = std::sin(k_.min_face_edge_angle);
-    for (const SideFace& s : open_sides_)
-      for (const auto& [u, w] : near_.edges) {
+    for (const SideFace& s : open_sides_) {
+      const bool ok = all_edges([&](int u, int w) {
         const bool hu = has(s.v, u), hw = has(s.v, w);
-        if (hu == hw) continue;
-        if (!rises_steeply(s, hu ? u : w, hu ? w : u, sin_bound)) return false;
-      }
+        return hu == hw || rises_steeply(s, hu ? u : w, hu ? w : u, sin_bound);
+      });
+      if (!ok) return false;
+    }
     return true;
   }
 
@@ -161,7 +190,7 @@ class CriteriaCheck {
     if (k_.min_face_face_angle <= 0) return true;
     for (const SideFace& s : open_sides_)
       for (int f : near_.faces) {
-        if (closes(f)) continue;  // leaves the front with E
+        if (closes(f) || !in_reach(f)) continue;  // a closed face leaves with E
         const auto& v = front_.face(f).v;
         for (int i = 0; i < 3; ++i) {
           const int u = s.v[i], w = s.v[(i + 1) % 3];
@@ -188,6 +217,7 @@ class CriteriaCheck {
     return angle < 0 ? angle + 2 * M_PI : angle;
   }
 
+  CGAL::Bbox_3 reach_box_;  // E's box grown by the largest distance bound
   const std::vector<Point>& points_;
   const front::Front& front_;
   const Neighbourhood& near_;

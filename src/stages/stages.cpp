@@ -1,29 +1,40 @@
 #include "stages/stages.h"
-#include <cstdio>
-#include <cstdlib>
 
 #include "front/face_heap.h"
+#include "front/retry_filter.h"
 #include "stages/place_tet.h"
 
 namespace tetfront::stages {
 namespace {
 
+CGAL::Bbox_3 tet_box(const BuildState& s, const Tet& t) {
+  return s.points[t[0]].bbox() + s.points[t[1]].bbox() + s.points[t[2]].bbox() +
+         s.points[t[3]].bbox();
+}
+
 // One advancing-front pass (Alg. 3 / 4) over the faces of `active`. New
 // faces go to `rejected` keyed by area; a rejected base face goes there with
 // key 0, so the oldest faces lead the next pass (paper §2.4).
 int run_pass(BuildState& s, const LoopCriteria& k, front::FaceHeap& active,
-             front::FaceHeap& rejected, PlacementWorkspace& ws, Progress& progress, int level,
-             int loop) {
+             front::FaceHeap& rejected, front::RetryFilter& retry, PlacementWorkspace& ws,
+             Progress& progress, int level, int loop) {
   int created = 0;
   std::array<int, 3> new_faces;
+  CGAL::Bbox_3 searched;
   while (!active.empty()) {
     const int face = active.pop();
     if (!s.front.alive(face)) continue;
-    if (!place_tet(s, face, k, ws, new_faces)) {
+    if (retry.unchanged(face)) {
+      rejected.push(0.0, face);
+      continue;
+    }
+    if (!place_tet(s, face, k, ws, new_faces, searched)) {
+      retry.rejected(face, searched);
       rejected.push(0.0, face);
       continue;
     }
     ++created;
+    retry.front_changed(tet_box(s, s.tets.back()));
     for (int f : new_faces)
       if (f >= 0) rejected.push(s.front.face(f).area, f);
     progress.update(k.stage, level, loop, s.tets.size(), s.front.size());
@@ -37,12 +48,13 @@ void run_stage(BuildState& s, const std::vector<LoopCriteria>& levels, Progress&
   PlacementWorkspace ws;
   front::FaceHeap active;
   for (int f : s.front.alive_faces()) active.push(s.front.face(f).area, f);
+  front::RetryFilter retry;
   for (int level = 0; level < int(levels.size()); ++level) {
+    retry.clear();
     for (int loop = 0; loop < s.params.max_passes_per_level && s.front.size() > 0; ++loop) {
       front::FaceHeap rejected;
-      const int created = run_pass(s, levels[level], active, rejected, ws, progress,
+      const int created = run_pass(s, levels[level], active, rejected, retry, ws, progress,
                                    level + 1, loop + 1);
-      if (std::getenv("TF_TRACE")) std::fprintf(stderr, "stage %d level %d loop %d created %d front %zu tets %zu pts %zu\n", levels[level].stage, level+1, loop+1, created, s.front.size(), s.tets.size(), s.points.size());
       active = std::move(rejected);  // F_Ω <- F_Rej
       if (created == 0) break;
     }

@@ -50,11 +50,16 @@ bool is_valid(const std::vector<Point>& points, const front::Front& front,
       if (predicates::triangles_conflict(sides[i], other)) return false;
     }
   }
-  for (int q : near.nodes) {
-    if (is_tet_vertex(c, q)) continue;
-    const Point& pq = points[q];
-    if (!CGAL::do_overlap(pq.bbox(), tet_box)) continue;
-    if (predicates::in_closed_tet(pq, a, b, cc, p)) return false;
+  // A front vertex in the closed tet belongs to a face whose box meets it.
+  for (int f : near.faces) {
+    const front::FrontFace& face = front.face(f);
+    if (!CGAL::do_overlap(face.box, tet_box)) continue;
+    for (int q : face.v) {
+      if (is_tet_vertex(c, q)) continue;
+      const Point& pq = points[q];
+      if (!CGAL::do_overlap(pq.bbox(), tet_box)) continue;
+      if (predicates::in_closed_tet(pq, a, b, cc, p)) return false;
+    }
   }
   return true;
 }

@@ -1,0 +1,312 @@
+// The tetfront command-line program, run as a child process.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "io/tet_mesh_io.h"
+#include "test_paths.h"
+#include "tetfront/tetfront.h"
+
+namespace fs = std::filesystem;
+using Catch::Matchers::Contains;
+using Catch::Matchers::StartsWith;
+
+namespace {
+
+// A fresh directory per test case, removed afterwards.
+struct TempDir {
+  fs::path path;
+  TempDir() {
+    static int serial = 0;
+    path = fs::temp_directory_path() /
+           ("tetfront_cli_test_" + std::to_string(getpid()) + "_" + std::to_string(serial++));
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~TempDir() {
+    std::error_code ignored;
+    fs::remove_all(path, ignored);
+  }
+  std::string file(const std::string& name) const { return (path / name).string(); }
+  std::vector<std::string> entries() const {
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(path)) names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+  }
+};
+
+std::string quoted(const std::string& arg) {
+  std::string out = "'";
+  for (char c : arg) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+struct Run {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+// Runs the CLI with `args`; stdout and stderr go to files in `scratch`
+// (a directory other than the one whose contents a test inspects).
+Run run_cli(const std::vector<std::string>& args, const TempDir& scratch) {
+  static int serial = 0;
+  const std::string out = scratch.file("stdout" + std::to_string(serial));
+  const std::string err = scratch.file("stderr" + std::to_string(serial++));
+  std::string command = quoted(tetfront_test::cli_path());
+  for (const std::string& a : args) command += " " + quoted(a);
+  command += " > " + quoted(out) + " 2> " + quoted(err) + " < /dev/null";
+  const int status = std::system(command.c_str());
+  Run r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = read_text(out);
+  r.err = read_text(err);
+  std::remove(out.c_str());
+  std::remove(err.c_str());
+  return r;
+}
+
+// The text of the JSON object that is the value of "key" (from its '{' to
+// the matching '}'), or "" when there is none. Enough for the flat report.
+std::string object_of(const std::string& json, const std::string& key) {
+  const std::size_t at = json.find("\"" + key + "\":");
+  if (at == std::string::npos) return "";
+  const std::size_t open = json.find_first_not_of(" \n\t", at + key.size() + 3);
+  if (open == std::string::npos || json[open] != '{') return "";
+  int depth = 0;
+  for (std::size_t i = open; i < json.size(); ++i) {
+    if (json[i] == '{') ++depth;
+    if (json[i] == '}' && --depth == 0) return json.substr(open, i - open + 1);
+  }
+  return "";
+}
+
+bool has_key(const std::string& json, const std::string& key) {
+  return json.find("\"" + key + "\":") != std::string::npos;
+}
+
+// The text of the scalar value of "key" (up to ',', '}' or a newline).
+std::string value_of(const std::string& json, const std::string& key) {
+  const std::size_t at = json.find("\"" + key + "\":");
+  if (at == std::string::npos) return "";
+  std::size_t begin = json.find_first_not_of(" \t", at + key.size() + 3);
+  std::size_t end = json.find_first_of(",}\n", begin);
+  std::string v = json.substr(begin, end - begin);
+  while (!v.empty() && v.back() == ' ') v.pop_back();
+  return v;
+}
+
+bool same_bits(const std::vector<tetfront::Point3>& a, const std::vector<tetfront::Point3>& b,
+               std::size_t count) {
+  return a.size() >= count && b.size() >= count &&
+         std::memcmp(a.data(), b.data(), count * sizeof(tetfront::Point3)) == 0;
+}
+
+const std::string kCube = tetfront_test::data_path("cube_h5.off");
+
+}  // namespace
+
+TEST_CASE("cli: usage errors exit 2", "[cli]") {
+  TempDir scratch, out;
+  const std::string mesh = out.file("x.mesh");
+  struct Case {
+    std::vector<std::string> args;
+    std::string message;
+  };
+  const std::vector<Case> cases = {
+      {{}, "no command given"},
+      {{"frobnicate"}, "unknown command frobnicate"},
+      {{"mesh", kCube, "-o", mesh, "--frobnicate"}, "unknown option --frobnicate"},
+      {{"mesh", kCube}, "no output given"},
+      {{"mesh", kCube, "-o"}, "-o needs a value"},
+      {{"mesh", "-o", mesh}, "no SURFACE given"},
+      {{"mesh", kCube, "-o", mesh, "-s", "-1"}, "-s needs a positive number"},
+      {{"mesh", kCube, "-o", out.file("x.txt")}, "use .mesh, .msh or .vtu"},
+      {{"quality"}, "no MESH given"},
+      {{"quality", mesh, "--frobnicate"}, "unknown option --frobnicate"},
+  };
+  for (const Case& c : cases) {
+    std::string line;
+    for (const auto& a : c.args) line += a + " ";
+    INFO("tetfront " << line);
+    const Run r = run_cli(c.args, scratch);
+    INFO(r.err);
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, StartsWith("tetfront: ") && Contains(c.message) && Contains("usage:"));
+    CHECK(r.out.empty());
+  }
+  CHECK(out.entries().empty());
+}
+
+TEST_CASE("cli: --help and --version exit 0", "[cli]") {
+  TempDir scratch;
+  const Run help = run_cli({"--help"}, scratch);
+  CHECK(help.exit_code == 0);
+  CHECK_THAT(help.out, Contains("usage:") && Contains("exit codes"));
+  const Run version = run_cli({"--version"}, scratch);
+  CHECK(version.exit_code == 0);
+  CHECK_THAT(version.out, StartsWith("tetfront "));
+}
+
+TEST_CASE("cli: mesh writes the mesh and the report", "[cli]") {
+  TempDir scratch, out;
+  const std::string mesh = out.file("x.mesh"), report = out.file("r.json");
+  const Run r = run_cli({"mesh", kCube, "-o", mesh, "--report", report, "--quiet"}, scratch);
+  INFO(r.out << r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(fs::is_regular_file(mesh));
+  REQUIRE(fs::is_regular_file(report));
+  CHECK(out.entries() == std::vector<std::string>{"r.json", "x.mesh"});  // no temporary left
+  CHECK_THAT(r.out, Contains("certified"));
+  CHECK_THAT(r.out, Contains("input: " + kCube));
+
+  const std::string json = read_text(report);
+  INFO(json);
+  for (const char* key : {"converged", "vertices", "tets", "stage1_tets", "stage2_tets", "seconds"})
+    CHECK(has_key(json, key));
+  CHECK(value_of(json, "converged") == "true");
+  CHECK(value_of(json, "certified") == "true");
+  const long tets = std::atol(value_of(json, "tets").c_str());
+  CHECK(tets > 0);
+  CHECK(std::atol(value_of(json, "stage1_tets").c_str()) +
+            std::atol(value_of(json, "stage2_tets").c_str()) ==
+        tets);
+  CHECK(std::atol(value_of(json, "vertices").c_str()) >= 218);
+  const std::string seconds = object_of(json, "seconds");
+  INFO("seconds: " << seconds);
+  for (const char* key : {"stage1", "stage2", "total"}) CHECK(has_key(seconds, key));
+  CHECK(std::atof(value_of(seconds, "total").c_str()) > 0);
+  for (const char* measure : {"edge_length", "volume", "sigma_min", "rho", "eta", "dihedral"}) {
+    const std::string stats = object_of(json, measure);
+    INFO(measure << ": " << stats);
+    CHECK(!stats.empty());
+    for (const char* key : {"min", "mean", "max", "std", "frac_above_half"}) CHECK(has_key(stats, key));
+  }
+  CHECK(std::atof(value_of(object_of(json, "volume"), "min").c_str()) > 0);
+
+  // The mesh reads back: the input vertices first, bit-exact, in order.
+  const tetfront::SurfaceMesh surface = tetfront::read_surface(kCube);
+  const tetfront::TetMesh m = tetfront::io::read_tet_mesh(mesh);
+  CHECK(long(m.tets.size()) == tets);
+  REQUIRE(m.points.size() >= surface.points.size());
+  CHECK(same_bits(m.points, surface.points, surface.points.size()));
+  CHECK(m.boundary.size() == surface.triangles.size());
+
+  SECTION("quality reads it") {
+    const Run q = run_cli({"quality", mesh}, scratch);
+    INFO(q.err);
+    CHECK(q.exit_code == 0);
+    CHECK_THAT(q.out, Contains("tets " + std::to_string(tets)));
+    const Run qj = run_cli({"quality", mesh, "--json"}, scratch);
+    INFO(qj.err);
+    CHECK(qj.exit_code == 0);
+    CHECK_THAT(qj.out, StartsWith("{") && Contains("\"eta\":"));
+    CHECK(value_of(qj.out, "tets") == std::to_string(tets));
+  }
+}
+
+TEST_CASE("cli: .msh and .vtu outputs", "[cli]") {
+  TempDir scratch, out;
+  const tetfront::SurfaceMesh surface = tetfront::read_surface(kCube);
+  for (const char* name : {"x.msh", "x.vtu"}) {
+    INFO(name);
+    const std::string path = out.file(name);
+    const Run r = run_cli({"mesh", kCube, "-o", path, "--quiet"}, scratch);
+    INFO(r.out << r.err);
+    REQUIRE(r.exit_code == 0);
+    REQUIRE(fs::is_regular_file(path));
+    const tetfront::TetMesh m = tetfront::io::read_tet_mesh(path);
+    CHECK(!m.tets.empty());
+    CHECK(same_bits(m.points, surface.points, surface.points.size()));
+    CHECK(m.boundary.size() == surface.triangles.size());
+    const Run q = run_cli({"quality", path, "--json"}, scratch);
+    CHECK(q.exit_code == 0);
+    CHECK_THAT(q.out, Contains("\"eta\":"));
+  }
+  CHECK(out.entries() == std::vector<std::string>{"x.msh", "x.vtu"});
+}
+
+TEST_CASE("cli: two runs write byte-identical meshes", "[cli]") {
+  TempDir scratch, out;
+  const std::string a = out.file("a.mesh"), b = out.file("b.mesh");
+  REQUIRE(run_cli({"mesh", kCube, "-o", a, "--quiet"}, scratch).exit_code == 0);
+  REQUIRE(run_cli({"mesh", kCube, "-o", b, "--quiet"}, scratch).exit_code == 0);
+  const std::string ta = read_text(a), tb = read_text(b);
+  CHECK(!ta.empty());
+  CHECK(ta.size() == tb.size());
+  CHECK((ta == tb));
+}
+
+TEST_CASE("cli: output into a missing directory exits 6 and writes nothing", "[cli]") {
+  TempDir scratch, out;
+  const fs::path missing = out.path / "no_such_dir";
+  const std::string mesh = (missing / "x.mesh").string();
+  const Run r = run_cli({"mesh", kCube, "-o", mesh, "--quiet"}, scratch);
+  INFO(r.out << r.err);
+  CHECK(r.exit_code == 6);
+  CHECK_THAT(r.err, StartsWith("tetfront: error: ") && Contains(mesh));
+  CHECK_FALSE(fs::exists(missing));
+  CHECK(out.entries().empty());
+}
+
+TEST_CASE("cli: an open surface exits 3 and writes nothing", "[cli]") {
+  TempDir scratch, out;
+  // The unit cube without its top face (the two triangles of z = 1).
+  const std::string surface = scratch.file("open_cube.off");
+  {
+    std::ofstream f(surface);
+    f << "OFF\n8 10 0\n";
+    for (int v = 0; v < 8; ++v) f << (v & 1) << " " << ((v >> 1) & 1) << " " << (v >> 2) << "\n";
+    f << "3 0 2 3\n3 0 3 1\n"   // z = 0
+         "3 0 1 5\n3 0 5 4\n"   // y = 0
+         "3 2 6 7\n3 2 7 3\n"   // y = 1
+         "3 0 4 6\n3 0 6 2\n"   // x = 0
+         "3 1 3 7\n3 1 7 5\n";  // x = 1
+  }
+  const std::string mesh = out.file("x.mesh"), report = out.file("r.json");
+  const Run r = run_cli({"mesh", surface, "-o", mesh, "--report", report, "--quiet"}, scratch);
+  INFO(r.out << r.err);
+  CHECK(r.exit_code == 3);
+  CHECK_THAT(r.err, StartsWith("tetfront: " + surface) && Contains("open boundary"));
+  CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+  CHECK(r.out.empty());
+  CHECK(out.entries().empty());
+
+  // The same surface closed is accepted (the file above is right but for the
+  // missing face).
+  std::string text = read_text(surface);
+  text.replace(text.find("8 10 0"), 6, "8 12 0");
+  text += "3 4 5 7\n3 4 7 6\n";  // z = 1
+  std::ofstream(surface, std::ios::trunc) << text;
+  const Run closed = run_cli({"mesh", surface, "-o", mesh, "--quiet"}, scratch);
+  INFO(closed.out << closed.err);
+  CHECK(closed.exit_code == 0);
+  CHECK(fs::is_regular_file(mesh));
+}
+
+TEST_CASE("cli: unreadable input exits 3", "[cli]") {
+  TempDir scratch, out;
+  const std::string missing = scratch.file("no_such_file.off");
+  const Run r = run_cli({"mesh", missing, "-o", out.file("x.mesh"), "--quiet"}, scratch);
+  INFO(r.err);
+  CHECK(r.exit_code == 3);
+  CHECK_THAT(r.err, StartsWith("tetfront: ") && Contains(missing));
+  CHECK(out.entries().empty());
+  const Run q = run_cli({"quality", missing}, scratch);
+  CHECK(q.exit_code == 3);
+}

@@ -1,0 +1,158 @@
+// The mesher end to end through the public API: read_surface, mesh_surface
+// with the default Options, on the surfaces of data/.
+#include <CGAL/Exact_rational.h>
+
+#include <catch2/catch.hpp>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "kernel.h"
+#include "test_paths.h"
+#include "tetfront/tetfront.h"
+
+using tetfront::MeshResult;
+using tetfront::Point3;
+using tetfront::SurfaceMesh;
+using tetfront::TetMesh;
+
+namespace {
+
+// The exact rational type of CGAL's exact kernels (Gmpq with GMP): every
+// double is a rational, so sums of determinants of doubles are exact.
+using Exact = CGAL::Exact_rational;
+
+// 6 x the signed volume of (a, b, c, d), exactly.
+Exact six_volume(const Point3& a, const Point3& b, const Point3& c, const Point3& d) {
+  Exact u[3], v[3], w[3];
+  for (int i = 0; i < 3; ++i) {
+    u[i] = Exact(b[i]) - Exact(a[i]);
+    v[i] = Exact(c[i]) - Exact(a[i]);
+    w[i] = Exact(d[i]) - Exact(a[i]);
+  }
+  return u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
+         u[2] * (v[0] * w[1] - v[1] * w[0]);
+}
+
+// 6 x the sum of the tets' signed volumes, exactly.
+Exact six_tet_volume(const TetMesh& m) {
+  Exact sum = 0;
+  for (const tetfront::Tet& t : m.tets)
+    sum += six_volume(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]]);
+  return sum;
+}
+
+// 6 x the volume enclosed by the surface, exactly (divergence theorem: the
+// sum over the outward triangles of det(p0, p1, p2)).
+Exact six_enclosed_volume(const SurfaceMesh& s) {
+  const Point3 origin = {0, 0, 0};
+  Exact sum = 0;
+  for (const tetfront::Triangle& t : s.triangles)
+    sum += six_volume(origin, s.points[t[0]], s.points[t[1]], s.points[t[2]]);
+  return sum;
+}
+
+bool same_bits(const Point3& a, const Point3& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+bool identical(const TetMesh& a, const TetMesh& b) {
+  if (a.points.size() != b.points.size() || a.tets != b.tets || a.boundary != b.boundary ||
+      a.tet_stage != b.tet_stage)
+    return false;
+  for (std::size_t i = 0; i < a.points.size(); ++i)
+    if (!same_bits(a.points[i], b.points[i])) return false;
+  return true;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+void check_mesh(const std::string& name, double nominal_volume, double nominal_tolerance) {
+  INFO(name);
+  const SurfaceMesh surface = tetfront::read_surface(tetfront_test::data_path(name));
+  const auto start = std::chrono::steady_clock::now();
+  const MeshResult r = tetfront::mesh_surface(surface);
+  const double first_run = seconds_since(start);
+  std::cout << name << ": " << r.mesh.tets.size() << " tets (" << r.stage1_tets << " + "
+            << r.stage2_tets << "), " << r.restarts << " restarts, " << r.star_fills
+            << " star fills, " << r.retreats << " retreats, " << first_run << " s\n";
+  for (const std::string& f : r.certificate_failures) UNSCOPED_INFO("certificate: " << f);
+  INFO("front faces left: " << r.front_faces_left << ", restarts " << r.restarts);
+  REQUIRE(r.status == tetfront::Status::ok);
+  REQUIRE(r.converged);
+  REQUIRE(r.certified);
+  CHECK(r.certificate_failures.empty());
+  CHECK(r.front_faces_left == 0);
+  const TetMesh& m = r.mesh;
+  REQUIRE(!m.tets.empty());
+  CHECK(int(m.tets.size()) == r.stage1_tets + r.stage2_tets);
+  if (!m.tet_stage.empty()) {
+    REQUIRE(m.tet_stage.size() == m.tets.size());
+    for (auto s : m.tet_stage) CHECK((s == 1 || s == 2));
+  }
+
+  // The input vertices come first, bit-exact, in input order.
+  REQUIRE(m.points.size() >= surface.points.size());
+  std::size_t moved = 0;
+  for (std::size_t i = 0; i < surface.points.size(); ++i) moved += !same_bits(m.points[i], surface.points[i]);
+  CHECK(moved == 0);
+
+  // Every tet positively oriented (exactly), vertex indices in range.
+  const int n = int(m.points.size());
+  std::size_t out_of_range = 0, not_positive = 0;
+  for (const tetfront::Tet& t : m.tets) {
+    bool in_range = true;
+    for (int v : t) in_range &= v >= 0 && v < n;
+    if (!in_range) {
+      ++out_of_range;
+      continue;
+    }
+    auto p = [&](int v) { return tetfront::Point(m.points[v][0], m.points[v][1], m.points[v][2]); };
+    not_positive += CGAL::orientation(p(t[0]), p(t[1]), p(t[2]), p(t[3])) != CGAL::POSITIVE;
+  }
+  REQUIRE(out_of_range == 0);
+  CHECK(not_positive == 0);
+
+  // The tets fill exactly the enclosed volume.
+  const Exact tets = six_tet_volume(m), enclosed = six_enclosed_volume(surface);
+  REQUIRE(enclosed > 0);
+  const double relative = CGAL::to_double(CGAL::abs(tets - enclosed) / enclosed);
+  INFO("volume: tets " << CGAL::to_double(tets) / 6 << ", enclosed "
+                       << CGAL::to_double(enclosed) / 6 << ", relative difference " << relative);
+  CHECK(relative <= 1e-12);
+  CHECK(tets == enclosed);  // the identity holds exactly for a certified mesh
+  CHECK(std::abs(CGAL::to_double(enclosed) / 6 - nominal_volume) <= nominal_tolerance);
+
+  // Deterministic: a second run gives the same mesh, element by element.
+  const MeshResult again = tetfront::mesh_surface(surface);
+  REQUIRE(again.status == tetfront::Status::ok);
+  CHECK(again.mesh.points.size() == m.points.size());
+  CHECK(again.mesh.tets.size() == m.tets.size());
+  CHECK(identical(again.mesh, m));
+  CHECK(again.restarts == r.restarts);
+  CHECK(again.stage1_tets == r.stage1_tets);
+}
+
+}  // namespace
+
+TEST_CASE("mesher: cube_h5", "[stages][mesher]") { check_mesh("cube_h5.off", 1.0, 0.0); }
+
+TEST_CASE("mesher: cube_h12", "[stages][mesher]") { check_mesh("cube_h12.off", 1.0, 0.0); }
+
+TEST_CASE("mesher: sphere", "[stages][mesher]") {
+  check_mesh("sphere.off", 4.0 / 3.0 * CGAL_PI, 0.03 * 4.0 / 3.0 * CGAL_PI);
+}
+
+TEST_CASE("mesher: cube with a cavity", "[stages][mesher]") {
+  // Unit cube minus the cavity [0.3, 0.7]^3: 1 - 0.4^3 (up to the rounding of
+  // 0.3 and 0.7 in doubles).
+  check_mesh("cube_cavity.off", 1.0 - 0.064, 1e-12);
+}
+
+TEST_CASE("mesher: torus", "[stages][mesher]") {
+  check_mesh("torus.off", 2 * CGAL_PI * CGAL_PI * 1.0 * 0.4 * 0.4,
+             0.05 * 2 * CGAL_PI * CGAL_PI * 0.16);
+}
