@@ -23,6 +23,8 @@ function(tetfront_add_test concern name)
     TETFRONT_CLI="$<TARGET_FILE:tetfront>")
   add_dependencies(${target} tetfront)
   add_test(NAME ${target} COMMAND ${target})
+  # A hang must fail the run, not stall it.
+  set_tests_properties(${target} PROPERTIES TIMEOUT 900)
   if(T_LABELS)
     set_tests_properties(${target} PROPERTIES LABELS "${T_LABELS}")
   endif()

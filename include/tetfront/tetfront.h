@@ -11,8 +11,9 @@ namespace tetfront {
 
 // Reads a surface (.off, .obj, .stl ascii/binary, .ply) and validates it:
 // triangles only, no degenerate triangle, closed, edge- and vertex-manifold,
-// consistently oriented, outward (or reoriented when `orient`), free of
-// self-intersections (exact). Throws InputError naming the first defect.
+// consistently oriented, no duplicate faces, no unused or coincident
+// vertices, outward (or reoriented when `orient`), free of self-intersections
+// (exact). Throws InputError naming the first defect and where it is.
 SurfaceMesh read_surface(const std::string& path, bool orient = false);
 
 // Validates an in-memory surface as read_surface does; `name` prefixes the

@@ -37,7 +37,7 @@ int run_pass(BuildState& s, const LoopCriteria& k, front::FaceHeap& active,
     retry.front_changed(tet_box(s, s.tets.back()));
     for (int f : new_faces)
       if (f >= 0) rejected.push(s.front.face(f).area, f);
-    progress.update(k.stage, level, loop, s.tets.size(), s.front.size());
+    progress.update(k.stage, level, loop, std::size_t(s.alive_tets()), s.front.size());
   }
   return created;
 }

@@ -2,9 +2,11 @@
 // with the default Options, on the surfaces of data/.
 #include <CGAL/Exact_rational.h>
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <iostream>
 #include <string>
@@ -91,7 +93,9 @@ void check_mesh(const std::string& name, double nominal_volume, double nominal_t
   CHECK(int(m.tets.size()) == r.stage1_tets + r.stage2_tets);
   if (!m.tet_stage.empty()) {
     REQUIRE(m.tet_stage.size() == m.tets.size());
-    for (auto s : m.tet_stage) CHECK((s == 1 || s == 2));
+    CHECK(std::count_if(m.tet_stage.begin(), m.tet_stage.end(),
+                        [](std::uint8_t s) { return s != 1 && s != 2; }) == 0);
+    CHECK(std::count(m.tet_stage.begin(), m.tet_stage.end(), 1) == r.stage1_tets);
   }
 
   // The input vertices come first, bit-exact, in input order.
