@@ -15,71 +15,16 @@
 
 #include "io/tet_mesh_io.h"
 #include "test_paths.h"
+#include "test_support.h"
 #include "tetfront/tetfront.h"
 
 namespace fs = std::filesystem;
 using Catch::Matchers::Contains;
 using Catch::Matchers::StartsWith;
 
+using namespace tetfront_test;
+
 namespace {
-
-// A fresh directory per test case, removed afterwards.
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    static int serial = 0;
-    path = fs::temp_directory_path() /
-           ("tetfront_cli_test_" + std::to_string(getpid()) + "_" + std::to_string(serial++));
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ignored;
-    fs::remove_all(path, ignored);
-  }
-  std::string file(const std::string& name) const { return (path / name).string(); }
-  std::vector<std::string> entries() const {
-    std::vector<std::string> names;
-    for (const auto& e : fs::directory_iterator(path)) names.push_back(e.path().filename().string());
-    std::sort(names.begin(), names.end());
-    return names;
-  }
-};
-
-std::string quoted(const std::string& arg) {
-  std::string out = "'";
-  for (char c : arg) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
-struct Run {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-// Runs the CLI with `args`; stdout and stderr go to files in `scratch`
-// (a directory other than the one whose contents a test inspects).
-Run run_cli(const std::vector<std::string>& args, const TempDir& scratch) {
-  static int serial = 0;
-  const std::string out = scratch.file("stdout" + std::to_string(serial));
-  const std::string err = scratch.file("stderr" + std::to_string(serial++));
-  std::string command = quoted(tetfront_test::cli_path());
-  for (const std::string& a : args) command += " " + quoted(a);
-  command += " > " + quoted(out) + " 2> " + quoted(err) + " < /dev/null";
-  const int status = std::system(command.c_str());
-  Run r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = read_text(out);
-  r.err = read_text(err);
-  std::remove(out.c_str());
-  std::remove(err.c_str());
-  return r;
-}
 
 // The text of the JSON object that is the value of "key" (from its '{' to
 // the matching '}'), or "" when there is none. Enough for the flat report.

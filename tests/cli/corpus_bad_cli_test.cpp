@@ -15,107 +15,17 @@
 #include <vector>
 
 #include "test_paths.h"
+#include "corpus_expectations.h"
+#include "test_support.h"
 
 namespace fs = std::filesystem;
 using Catch::Matchers::Contains;
 using Catch::Matchers::StartsWith;
 
+using namespace tetfront_test;
+
 namespace {
 
-// The words the error for each rejected file must contain, by file stem (as
-// in tests/io/corpus_surfaces_test.cpp).
-const std::map<std::string, std::string> kExpectedDefect = {
-    {"binary_garbage", "binary"},
-    {"degenerate_repeated_index", "degenerate triangle (repeated vertex"},
-    {"degenerate_zero_area_triangle", "degenerate triangle (zero area"},
-    {"duplicated_vertices_soup", "due to duplicated vertices"},
-    {"empty", "empty file"},
-    {"header_too_many_faces", "unexpected end of file (truncated)"},
-    {"header_too_many_vertices", "header count mismatch"},
-    {"inconsistent_orientation", "inconsistent orientation"},
-    {"index_negative", "negative vertex index -1 at face 3"},
-    {"index_out_of_range", "vertex index 8 out of range [0, 8) at face 5"},
-    {"inf_coordinate", "inf"},
-    {"inward_cube", "inward orientation"},
-    {"missing_header_keyword", "missing OFF header keyword"},
-    {"nan_coordinate", "NaN coordinate at vertex 6"},
-    {"nonmanifold_edge_three_triangles", "non-manifold edge (3 faces)"},
-    {"nonmanifold_edge_two_cubes", "non-manifold edge (4 faces)"},
-    {"nonmanifold_vertex_two_cubes", "non-manifold vertex"},
-    {"open_cube_missing_face", "open boundary (4 boundary edges)"},
-    {"quad_faces_cube", "non-triangular face (4 vertices)"},
-    {"self_intersecting_two_cubes", "self-intersection between faces"},
-    {"truncated", "unexpected end of file (truncated)"},
-    {"two_cubes_touching_face", "self-intersection between faces"},
-    {"zero_volume_double_triangle", "duplicate faces"},
-    // dirty/ (and the OBJ originals in dirty/orig/)
-    {"abc_00000002_nonmanifold", "non-manifold edge"},
-    {"casting_inward", "inward orientation"},
-    {"cow_nonmanifold_vertex", "non-manifold vertex"},
-    {"lion_open", "open boundary (36 boundary edges)"},
-    {"pinion_self_intersecting", "self-intersection between faces"},
-    {"squirrel_nonmanifold_edges", "non-manifold edge"},
-    {"truck_multi_defect", "non-manifold edge"},
-    {"wingnut_self_intersecting", "self-intersection between faces"},
-};
-
-struct TempDir {
-  fs::path path;
-  explicit TempDir(const std::string& tag) {
-    path = fs::temp_directory_path() /
-           ("tetfront_corpus_cli_" + tag + "_" + std::to_string(getpid()));
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ignored;
-    fs::remove_all(path, ignored);
-  }
-  std::string file(const std::string& name) const { return (path / name).string(); }
-  std::vector<std::string> entries() const {
-    std::vector<std::string> names;
-    for (const auto& e : fs::directory_iterator(path)) names.push_back(e.path().filename().string());
-    std::sort(names.begin(), names.end());
-    return names;
-  }
-};
-
-std::vector<fs::path> files_in(const fs::path& dir) {
-  std::vector<fs::path> files;
-  for (const auto& entry : fs::directory_iterator(dir))
-    if (entry.is_regular_file() && entry.path().extension() != ".md") files.push_back(entry.path());
-  std::sort(files.begin(), files.end());
-  return files;
-}
-
-std::string quoted(const std::string& arg) {
-  std::string out = "'";
-  for (char c : arg) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
-struct Run {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-Run run_cli(const std::vector<std::string>& args, const TempDir& scratch) {
-  const std::string out = scratch.file("stdout"), err = scratch.file("stderr");
-  std::string command = quoted(tetfront_test::cli_path());
-  for (const std::string& a : args) command += " " + quoted(a);
-  command += " > " + quoted(out) + " 2> " + quoted(err) + " < /dev/null";
-  const int status = std::system(command.c_str());
-  Run r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = read_text(out);
-  r.err = read_text(err);
-  return r;
-}
 
 }  // namespace
 

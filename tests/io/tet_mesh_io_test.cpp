@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "quality/tet_metrics.h"
+#include "test_support.h"
 
 namespace fs = std::filesystem;
 namespace io = tetfront::io;
@@ -24,30 +25,9 @@ using tetfront::InputError;
 using tetfront::Tet;
 using tetfront::TetMesh;
 
-namespace {
+using namespace tetfront_test;
 
-// A fresh directory per test case, removed afterwards.
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    static int serial = 0;
-    path = fs::temp_directory_path() /
-           ("tetfront_io_test_" + std::to_string(getpid()) + "_" + std::to_string(serial++));
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ignored;  // cleanup only: a failure here must not mask the test's result
-    fs::remove_all(path, ignored);
-  }
-  std::string file(const std::string& name) const { return (path / name).string(); }
-  std::vector<std::string> entries() const {
-    std::vector<std::string> names;
-    for (const auto& e : fs::directory_iterator(path)) names.push_back(e.path().filename().string());
-    std::sort(names.begin(), names.end());
-    return names;
-  }
-};
+namespace {
 
 // Coordinates that a careless writer would not read back exactly.
 TetMesh tricky_mesh() {
