@@ -70,7 +70,10 @@ void run_fallbacks(stages::BuildState& s, const Options& o, stages::Progress& pr
   for (int round = 0; round < o.fallback_rounds && s.front.size() > 0; ++round) {
     result.star_fills += stages::fill_star_shaped_cavities(s);
     if (s.front.size() == 0) break;
-    const int removed = stages::retreat_from_front(s);
+    // Round r removes r + 1 layers, so that a cavity that Stage 2 refills
+    // the same way grows until it can be filled otherwise.
+    int removed = 0;
+    for (int layer = 0; layer <= round; ++layer) removed += stages::retreat_from_front(s);
     result.retreats += removed;
     if (removed == 0) break;
     stages::run_stage(s, s.params.stage2, progress);
