@@ -12,7 +12,7 @@
 #include <CGAL/Bbox_3.h>
 
 #include "kernel.h"
-#include "search/front_index.h"
+#include "search/box_index.h"
 
 namespace tetfront::front {
 
@@ -60,7 +60,7 @@ class Front {
   std::vector<FrontFace> faces_;
   std::unordered_map<std::array<int, 3>, int, TripleHash> face_of_vertices_;
   std::unordered_map<std::uint64_t, int> edge_counts_;
-  search::FrontIndex index_;
+  search::BoxIndex index_;
   std::size_t alive_count_ = 0;
 };
 

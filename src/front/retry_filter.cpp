@@ -1,31 +1,31 @@
 #include "front/retry_filter.h"
 
-#include <iterator>
+#include <algorithm>
 
 namespace tetfront::front {
 
-RetryFilter::BBox RetryFilter::to_box(const CGAL::Bbox_3& b) {
-  return BBox(BPoint(b.xmin(), b.ymin(), b.zmin()), BPoint(b.xmax(), b.ymax(), b.zmax()));
-}
-
 void RetryFilter::rejected(int face, const CGAL::Bbox_3& searched) {
-  if (face >= int(waiting_.size())) waiting_.resize(2 * face + 16, 0);
+  if (face >= int(waiting_.size())) {
+    waiting_.resize(2 * face + 16, 0);
+    searched_.resize(waiting_.size());
+  }
   if (waiting_[face]) return;
   waiting_[face] = 1;
-  tree_.insert({to_box(searched), face});
+  searched_[face] = searched;
+  index_.insert(face, searched);
 }
 
 void RetryFilter::front_changed(const CGAL::Bbox_3& changed) {
   hits_.clear();
-  tree_.query(boost::geometry::index::intersects(to_box(changed)), std::back_inserter(hits_));
-  for (const Value& v : hits_) {
-    waiting_[v.second] = 0;
-    tree_.remove(v);
+  index_.query(changed, hits_);
+  for (int face : hits_) {
+    waiting_[face] = 0;
+    index_.erase(face, searched_[face]);
   }
 }
 
 void RetryFilter::clear() {
-  tree_.clear();
+  index_.clear();
   std::fill(waiting_.begin(), waiting_.end(), 0);
 }
 

@@ -3,12 +3,11 @@
 // the box of front its decision read; so a pass re-tries only the faces
 // whose box some new tet touched. This saves work without changing the mesh.
 #pragma once
-#include <utility>
 #include <vector>
 
 #include <CGAL/Bbox_3.h>
-#include <boost/geometry.hpp>
-#include <boost/geometry/index/rtree.hpp>
+
+#include "search/box_index.h"
 
 namespace tetfront::front {
 
@@ -24,14 +23,10 @@ class RetryFilter {
   void clear();
 
  private:
-  using BPoint = boost::geometry::model::point<double, 3, boost::geometry::cs::cartesian>;
-  using BBox = boost::geometry::model::box<BPoint>;
-  using Value = std::pair<BBox, int>;
-  static BBox to_box(const CGAL::Bbox_3& b);
-
-  boost::geometry::index::rtree<Value, boost::geometry::index::quadratic<16>> tree_;
+  search::BoxIndex index_;
   std::vector<char> waiting_;
-  std::vector<Value> hits_;
+  std::vector<CGAL::Bbox_3> searched_;  // per waiting face, as indexed
+  std::vector<int> hits_;
 };
 
 }  // namespace tetfront::front

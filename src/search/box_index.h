@@ -1,6 +1,7 @@
-// Spatial index of the active front faces: a Boost.Geometry R-tree (quadratic split: cheap inserts) over their
-// bounding boxes, with O(log n) insert and erase. The front changes with every
-// tet, so a static CGAL AABB tree does not fit here.
+// A dynamic spatial index of boxes by id: a Boost.Geometry R-tree (quadratic
+// split: cheap inserts) with O(log n) insert and erase. It holds the front
+// faces, which change with every tet, so a static CGAL AABB tree does not
+// fit, and the retry filter's searched boxes.
 #pragma once
 #include <utility>
 #include <vector>
@@ -11,14 +12,16 @@
 
 namespace tetfront::search {
 
-class FrontIndex {
+class BoxIndex {
  public:
-  void insert(int face, const CGAL::Bbox_3& box) { tree_.insert({to_box(box), face}); }
-  void erase(int face, const CGAL::Bbox_3& box) { tree_.remove(Value{to_box(box), face}); }
+  void insert(int id, const CGAL::Bbox_3& box) { tree_.insert({to_box(box), id}); }
+  void erase(int id, const CGAL::Bbox_3& box) { tree_.remove(Value{to_box(box), id}); }
   std::size_t size() const { return tree_.size(); }
 
-  // Appends the faces whose closed boxes meet `box` (exact: boxes of doubles).
-  void query(const CGAL::Bbox_3& box, std::vector<int>& faces) const;
+  void clear() { tree_.clear(); }
+
+  // Appends the ids whose closed boxes meet `box` (exact: boxes of doubles).
+  void query(const CGAL::Bbox_3& box, std::vector<int>& ids) const;
 
  private:
   using BPoint = boost::geometry::model::point<double, 3, boost::geometry::cs::cartesian>;
