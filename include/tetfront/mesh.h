@@ -22,7 +22,8 @@ struct SurfaceMesh {
 //   bit-exact, followed by the interior (Steiner) vertices.
 // - tets: positively oriented, i.e. orientation(p0, p1, p2, p3) > 0.
 // - boundary: the boundary triangles, oriented outward.
-// - tet_stage: 1 or 2, the stage that created each tet (may be empty).
+// - tet_stage: the step that made each tet (may be empty): 1 or 2 for the
+//   advancing front's stages, 3 for a flip of the optimisation.
 struct TetMesh {
   std::vector<Point3> points;
   std::vector<Tet> tets;

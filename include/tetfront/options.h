@@ -48,6 +48,12 @@ struct Options {
   // layer of tets behind the stuck faces and running Stage 2 again.
   int fallback_rounds = 8;
 
+  // Optimisation after generation (beyond the paper): sweeps of
+  // quality-driven smoothing of interior vertices and flips (edge removal,
+  // 2-3) of the worst tets. The surface never changes.
+  bool optimize = true;
+  int optimize_passes = 10;  // at most this many sweeps; stops when one changes nothing
+
   // Safety bound on the passes of one quality level ("repeat while elements
   // are created"); each pass creates at least one tet, so this never binds
   // on a converging run.

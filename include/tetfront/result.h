@@ -25,14 +25,33 @@ class InputError : public std::runtime_error {
 };
 
 struct StageTimes {
-  double stage1 = 0, stage2 = 0, certify = 0, total = 0;  // seconds
+  double stage1 = 0, stage2 = 0, optimize = 0, certify = 0, total = 0;  // seconds
+};
+
+// The shape of a mesh in a few figures, to compare before and after the
+// optimisation.
+struct QualitySummary {
+  int tets = 0;
+  double eta_mean = 0, eta_min = 0;   // mean ratio η
+  double eta_frac_above_half = 0;     // fraction of tets with η > 0.5
+  double dihedral_min = 0, dihedral_max = 0;  // degrees
+  int dihedrals_below_10 = 0;         // dihedral angles below 10 degrees
+};
+
+struct OptimizationReport {
+  bool ran = false;
+  int passes = 0;          // sweeps run
+  int vertices_moved = 0;  // smoothing moves
+  int edges_removed = 0;   // edge removal flips (3-2, 4-4, ..., n -> 2n-4)
+  int faces_flipped = 0;   // 2-3 flips
+  QualitySummary before, after;
 };
 
 struct MeshResult {
   Status status = Status::ok;
   bool converged = false;
   TetMesh mesh;                      // whole mesh, or what was built if !converged
-  int stage1_tets = 0, stage2_tets = 0;
+  int stage1_tets = 0, stage2_tets = 0;  // as generated, before the optimisation's flips
   int restarts = 0;                  // size perturbations used
   int star_fills = 0;                // fallback: cavities filled from a kernel point
   int retreats = 0;                  // fallback: tets removed behind stuck faces
@@ -40,6 +59,7 @@ struct MeshResult {
   int front_faces_left = 0;          // 0 when converged
   bool certified = false;            // true only if the certificate ran and passed
   std::vector<std::string> certificate_failures;
+  OptimizationReport optimization;
   StageTimes seconds;
 };
 

@@ -8,6 +8,7 @@ namespace tetfront::cli {
 const char* const kUsage =
     "usage:\n"
     "  tetfront mesh SURFACE -o MESH [-s H] [--orient] [--no-certify]\n"
+    "                [--optimize-passes N] [--no-optimize]\n"
     "                [--report FILE.json] [--partial FILE] [--quiet]\n"
     "  tetfront quality MESH [--json]\n"
     "  tetfront --help | --version\n"
@@ -40,6 +41,14 @@ double positive_number(const std::string& flag, const std::string& text) {
   return value;
 }
 
+int count(const std::string& flag, const std::string& text) {
+  char* end = nullptr;
+  const long value = std::strtol(text.c_str(), &end, 10);
+  if (end == text.c_str() || *end != '\0' || value < 0 || value > 1000000)
+    throw UsageError(flag + " needs a whole number in [0, 1000000], not '" + text + "'");
+  return int(value);
+}
+
 void set_positional(std::string& slot, const std::string& arg, const char* what) {
   if (!arg.empty() && arg[0] == '-') throw UsageError("unknown option " + arg);
   if (!slot.empty()) throw UsageError(std::string("more than one ") + what + ": " + arg);
@@ -57,6 +66,8 @@ MeshArguments parse_mesh_arguments(const std::vector<std::string>& args) {
     else if (a == "-s" || a == "--size") m.options.size = positive_number(a, r.value_of(a));
     else if (a == "--orient") m.options.orient = true;
     else if (a == "--no-certify") m.options.certify = false;
+    else if (a == "--no-optimize") m.options.optimize = false;
+    else if (a == "--optimize-passes") m.options.optimize_passes = count(a, r.value_of(a));
     else if (a == "--report") m.report_json = r.value_of(a);
     else if (a == "--partial") m.partial = r.value_of(a);
     else if (a == "--quiet" || a == "-q") m.quiet = true;

@@ -21,19 +21,64 @@ const char* status_name(Status s) {
   }
 }
 
+std::string format_summary(const char* name, const QualitySummary& s) {
+  char buffer[256];
+  std::snprintf(buffer, sizeof buffer,
+                "  %-7s %8d tets  η mean %.4f min %.4f  η>0.5 %.2f%%  dihedral %.2f..%.2f°  "
+                "%d below 10°\n",
+                name, s.tets, s.eta_mean, s.eta_min, 100.0 * s.eta_frac_above_half, s.dihedral_min,
+                s.dihedral_max, s.dihedrals_below_10);
+  return buffer;
+}
+
+std::string format_optimization(const OptimizationReport& o, double seconds) {
+  if (!o.ran) return "optimisation: off\n";
+  char buffer[256];
+  std::snprintf(buffer, sizeof buffer,
+                "optimisation: %d sweeps in %.3f s: %d vertex moves, %d edge removals, %d 2-3 "
+                "flips\n",
+                o.passes, seconds, o.vertices_moved, o.edges_removed, o.faces_flipped);
+  return buffer + format_summary("before", o.before) + format_summary("after", o.after);
+}
+
+io::JsonObject summary_json(const QualitySummary& s) {
+  io::JsonObject json;
+  json.add("tets", s.tets)
+      .add("eta_mean", s.eta_mean)
+      .add("eta_min", s.eta_min)
+      .add("eta_frac_above_half", s.eta_frac_above_half)
+      .add("dihedral_min", s.dihedral_min)
+      .add("dihedral_max", s.dihedral_max)
+      .add("dihedrals_below_10_deg", s.dihedrals_below_10);
+  return json;
+}
+
+io::JsonObject optimization_json(const OptimizationReport& o) {
+  io::JsonObject json;
+  json.add("ran", o.ran)
+      .add("passes", o.passes)
+      .add("vertices_moved", o.vertices_moved)
+      .add("edges_removed", o.edges_removed)
+      .add("faces_flipped", o.faces_flipped);
+  if (o.ran) json.add("before", summary_json(o.before)).add("after", summary_json(o.after));
+  return json;
+}
+
 }  // namespace
 
 std::string format_mesh_report(const std::string& input, const SurfaceMesh& surface,
                                const MeshResult& r, const quality::QualityReport& q) {
+  const double generated = double(r.stage1_tets + r.stage2_tets);
   const double tets = double(r.mesh.tets.size());
   std::string out = "input: " + input + " (" + std::to_string(surface.points.size()) +
                     " vertices, " + std::to_string(surface.triangles.size()) + " triangles)\n";
   out += format("h_E: %.6g (restarts: %.0f)\n", r.size_used, r.restarts);
   out += format("stage 1: %.0f tets (%.1f%%) in %.3f s\n", r.stage1_tets,
-                tets > 0 ? 100.0 * r.stage1_tets / tets : 0.0, r.seconds.stage1);
+                generated > 0 ? 100.0 * r.stage1_tets / generated : 0.0, r.seconds.stage1);
   out += format("stage 2: %.0f tets (%.1f%%) in %.3f s\n", r.stage2_tets,
-                tets > 0 ? 100.0 * r.stage2_tets / tets : 0.0, r.seconds.stage2);
+                generated > 0 ? 100.0 * r.stage2_tets / generated : 0.0, r.seconds.stage2);
   out += format("fallbacks: %.0f star fills, %.0f tets retreated\n", r.star_fills, r.retreats);
+  if (r.converged) out += format_optimization(r.optimization, r.seconds.optimize);
   out += format("total: %.3f s, %.0f tets/s\n", r.seconds.total,
                 r.seconds.total > 0 ? tets / r.seconds.total : 0.0);
   out += quality::format_table(q);
@@ -52,6 +97,7 @@ std::string mesh_report_json(const MeshResult& r, const quality::QualityReport& 
   io::JsonObject seconds;
   seconds.add("stage1", r.seconds.stage1)
       .add("stage2", r.seconds.stage2)
+      .add("optimize", r.seconds.optimize)
       .add("certify", r.seconds.certify)
       .add("total", r.seconds.total);
   io::JsonArray failures;
@@ -63,6 +109,7 @@ std::string mesh_report_json(const MeshResult& r, const quality::QualityReport& 
       .add("partial", !r.converged)
       .add("stage1_tets", r.stage1_tets)
       .add("stage2_tets", r.stage2_tets)
+      .add("generated_tets", r.stage1_tets + r.stage2_tets)
       .add("restarts", r.restarts)
       .add("size", r.size_used)
       .add("star_fills", r.star_fills)
@@ -70,7 +117,9 @@ std::string mesh_report_json(const MeshResult& r, const quality::QualityReport& 
       .add("front_faces_left", r.front_faces_left)
       .add("certificate_failures", failures)
       .add("seconds", seconds);
-  return json.merge(quality::to_json_object(q)).str();
+  return json.merge(quality::to_json_object(q))
+      .add("optimization", optimization_json(r.optimization))
+      .str();
 }
 
 }  // namespace tetfront::cli

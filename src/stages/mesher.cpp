@@ -5,6 +5,8 @@
 #include <memory>
 
 #include "certify/certificate.h"
+#include "optimize/optimize_mesh.h"
+#include "quality/quality_report.h"
 #include "stages/build_state.h"
 #include "stages/retreat.h"
 #include "stages/stages.h"
@@ -80,6 +82,35 @@ void run_fallbacks(stages::BuildState& s, const Options& o, stages::Progress& pr
   }
 }
 
+QualitySummary summarize(const TetMesh& mesh) {
+  const quality::QualityReport q = quality::measure_quality(mesh);
+  QualitySummary s;
+  s.tets = int(q.tets);
+  s.eta_mean = q.eta.mean;
+  s.eta_min = q.eta.min;
+  s.eta_frac_above_half = q.eta.frac_above_half;
+  s.dihedral_min = q.dihedral.min;
+  s.dihedral_max = q.dihedral.max;
+  s.dihedrals_below_10 = int(q.dihedrals_below_10_deg);
+  return s;
+}
+
+void run_optimization(const Options& o, const SurfaceMesh& surface, MeshResult& result) {
+  const Clock::time_point t = Clock::now();
+  OptimizationReport& report = result.optimization;
+  report.ran = true;
+  report.before = summarize(result.mesh);
+  optimize::OptimizeCounts counts;
+  result.mesh = optimize::optimize_mesh(result.mesh, int(surface.points.size()),
+                                        o.optimize_passes, counts);
+  report.passes = counts.passes;
+  report.vertices_moved = counts.vertices_moved;
+  report.edges_removed = counts.edges_removed;
+  report.faces_flipped = counts.faces_flipped;
+  report.after = summarize(result.mesh);
+  result.seconds.optimize = seconds_since(t);
+}
+
 }  // namespace
 
 MeshResult mesh_surface(const SurfaceMesh& surface, const Options& options) {
@@ -108,6 +139,8 @@ MeshResult mesh_surface(const SurfaceMesh& surface, const Options& options) {
   result.stage2_tets = state->stage2_tets;
   result.mesh = to_tet_mesh(*state, surface);
   result.status = result.converged ? Status::ok : Status::not_converged;
+  if (result.converged && options.optimize && options.optimize_passes > 0)
+    run_optimization(options, surface, result);
   if (result.converged && options.certify) {
     const Clock::time_point t = Clock::now();
     const certify::Certificate c = certify::certify_mesh(result.mesh, surface.triangles);

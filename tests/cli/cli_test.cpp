@@ -128,9 +128,17 @@ TEST_CASE("cli: mesh writes the mesh and the report", "[cli]") {
   CHECK(value_of(json, "certified") == "true");
   const long tets = std::atol(value_of(json, "tets").c_str());
   CHECK(tets > 0);
+  // The stages' counts are of the generated mesh; the optimisation's flips
+  // then change the count, and its "after" summary is of the final mesh.
   CHECK(std::atol(value_of(json, "stage1_tets").c_str()) +
             std::atol(value_of(json, "stage2_tets").c_str()) ==
-        tets);
+        std::atol(value_of(json, "generated_tets").c_str()));
+  const std::string optimization = object_of(json, "optimization");
+  INFO("optimization: " << optimization);
+  CHECK(value_of(optimization, "ran") == "true");
+  CHECK(std::atol(value_of(object_of(optimization, "after"), "tets").c_str()) == tets);
+  CHECK(std::atol(value_of(object_of(optimization, "before"), "tets").c_str()) ==
+        std::atol(value_of(json, "generated_tets").c_str()));
   CHECK(std::atol(value_of(json, "vertices").c_str()) >= 218);
   const std::string seconds = object_of(json, "seconds");
   INFO("seconds: " << seconds);

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "kernel.h"
+#include "quality/quality_report.h"
 #include "test_paths.h"
 #include "tetfront/tetfront.h"
 
@@ -90,13 +91,19 @@ void check_mesh(const std::string& name, double nominal_volume, double nominal_t
   CHECK(r.front_faces_left == 0);
   const TetMesh& m = r.mesh;
   REQUIRE(!m.tets.empty());
-  CHECK(int(m.tets.size()) == r.stage1_tets + r.stage2_tets);
-  if (!m.tet_stage.empty()) {
-    REQUIRE(m.tet_stage.size() == m.tets.size());
-    CHECK(std::count_if(m.tet_stage.begin(), m.tet_stage.end(),
-                        [](std::uint8_t s) { return s != 1 && s != 2; }) == 0);
-    CHECK(std::count(m.tet_stage.begin(), m.tet_stage.end(), 1) == r.stage1_tets);
-  }
+  // The optimisation ran on the generated mesh and made it no worse.
+  const tetfront::OptimizationReport& o = r.optimization;
+  REQUIRE(o.ran);
+  CHECK(o.before.tets == r.stage1_tets + r.stage2_tets);
+  CHECK(o.after.tets == int(m.tets.size()));
+  CHECK(o.after.eta_mean >= o.before.eta_mean);
+  CHECK(o.after.eta_min >= o.before.eta_min);
+  CHECK(o.after.dihedral_min >= o.before.dihedral_min);
+  CHECK(o.after.dihedrals_below_10 <= o.before.dihedrals_below_10);
+  REQUIRE(m.tet_stage.size() == m.tets.size());
+  CHECK(std::count_if(m.tet_stage.begin(), m.tet_stage.end(),
+                      [](std::uint8_t s) { return s < 1 || s > 3; }) == 0);
+  CHECK(std::count(m.tet_stage.begin(), m.tet_stage.end(), 1) <= r.stage1_tets);
 
   // The input vertices come first, bit-exact, in input order.
   REQUIRE(m.points.size() >= surface.points.size());
@@ -143,6 +150,24 @@ void check_mesh(const std::string& name, double nominal_volume, double nominal_t
 }  // namespace
 
 TEST_CASE("mesher: cube_h5", "[stages][mesher]") { check_mesh("cube_h5.off", 1.0, 0.0); }
+
+TEST_CASE("mesher: --no-optimize gives the generated mesh", "[stages][mesher]") {
+  const SurfaceMesh surface = tetfront::read_surface(tetfront_test::data_path("cube_h5.off"));
+  tetfront::Options options;
+  options.optimize = false;
+  const MeshResult r = tetfront::mesh_surface(surface, options);
+  REQUIRE(r.status == tetfront::Status::ok);
+  CHECK_FALSE(r.optimization.ran);
+  CHECK(int(r.mesh.tets.size()) == r.stage1_tets + r.stage2_tets);
+  CHECK(std::count(r.mesh.tet_stage.begin(), r.mesh.tet_stage.end(), 1) == r.stage1_tets);
+  CHECK(std::count(r.mesh.tet_stage.begin(), r.mesh.tet_stage.end(), 2) == r.stage2_tets);
+  const MeshResult optimized = tetfront::mesh_surface(surface);
+  REQUIRE(optimized.status == tetfront::Status::ok);
+  // The optimisation starts from exactly the mesh that --no-optimize gives.
+  CHECK(optimized.optimization.before.eta_mean ==
+        tetfront::quality::measure_quality(r.mesh).eta.mean);
+  CHECK(optimized.optimization.after.eta_mean > optimized.optimization.before.eta_mean);
+}
 
 TEST_CASE("mesher: cube_h12", "[stages][mesher]") { check_mesh("cube_h12.off", 1.0, 0.0); }
 

@@ -1,0 +1,58 @@
+#include "optimize/flip_faces.h"
+
+#include <algorithm>
+#include <array>
+#include <vector>
+
+#include "optimize/objective.h"
+#include "optimize/smooth_vertices.h"
+
+namespace tetfront::optimize {
+namespace {
+
+// The other tet on face (p, q, r), or -1 on the boundary.
+int neighbour_across(const TetComplex& m, int t, int p, int q, int r) {
+  for (int u : m.tets_around_edge(p, q)) {
+    if (u == t) continue;
+    const Tet& v = m.tet(u);
+    if (std::find(v.begin(), v.end(), r) != v.end()) return u;
+  }
+  return -1;
+}
+
+}  // namespace
+
+bool flip_face_2_3(TetComplex& m, int t, int corner, double mean_eta) {
+  const Tet& tet = m.tet(t);
+  const int d = tet[corner];
+  std::array<int, 3> face{};
+  for (int i = 0, k = 0; i < 4; ++i)
+    if (i != corner) face[k++] = tet[i];
+  if (!positive(m.point(face[0]), m.point(face[1]), m.point(face[2]), m.point(d)))
+    std::swap(face[1], face[2]);  // now d is on the face's positive side
+  const int other = neighbour_across(m, t, face[0], face[1], face[2]);
+  if (other < 0) return false;
+  int e = -1;
+  for (int u : m.tet(other))
+    if (u != face[0] && u != face[1] && u != face[2]) e = u;
+  std::vector<Tet> fresh;
+  double new_worst = 2.0, new_eta_sum = 0;
+  for (int i = 0; i < 3; ++i) {
+    const Tet n = {face[i], face[(i + 1) % 3], e, d};
+    const Point &p0 = m.point(n[0]), &p1 = m.point(n[1]), &p2 = m.point(n[2]), &p3 = m.point(n[3]);
+    if (!positive(p0, p1, p2, p3)) return false;
+    const TetShape shape = tet_shape(p0, p1, p2, p3);
+    new_worst = std::min(new_worst, shape.objective);
+    new_eta_sum += shape.eta;
+    fresh.push_back(n);
+  }
+  const double old_worst = std::min(m.objective(t), m.objective(other));
+  const bool worst_gains = old_worst < kComfortableObjective && new_worst > old_worst + 1e-9;
+  const bool eta_gains = new_worst >= std::min(old_worst, kComfortableObjective) &&
+                         new_eta_sum - m.eta(t) - m.eta(other) > mean_eta + 1e-6;  // one more tet
+  if (!worst_gains && !eta_gains) return false;
+  m.replace({t, other}, fresh, kOptimizedStage);
+  return true;
+}
+
+}  // namespace tetfront::optimize

@@ -1,0 +1,27 @@
+// The measure the optimiser maximises, per tet: the smaller of the mean ratio
+// η and the normalised minimum sine of the six dihedral angles. η drives the
+// mean quality; the dihedral sine catches slivers, whose η can stay
+// moderate while an angle goes to 0 or 180 degrees. Both are 1 for the
+// regular tet. Inexact: it ranks shapes, it never decides validity.
+#pragma once
+#include "kernel.h"
+
+namespace tetfront::optimize {
+
+struct TetShape {
+  double eta = -1;        // mean ratio η; -1 when the volume is not positive
+  double objective = -1;  // min(η, min_i sin θ_i / sin θ_regular); -1 likewise
+};
+
+TetShape tet_shape(const Point& a, const Point& b, const Point& c, const Point& d);
+
+inline double tet_objective(const Point& a, const Point& b, const Point& c, const Point& d) {
+  return tet_shape(a, b, c, d).objective;
+}
+
+// True when (a, b, c, d) is positively oriented, decided exactly.
+inline bool positive(const Point& a, const Point& b, const Point& c, const Point& d) {
+  return CGAL::orientation(a, b, c, d) == CGAL::POSITIVE;
+}
+
+}  // namespace tetfront::optimize

@@ -1,0 +1,72 @@
+#include "optimize/optimize_mesh.h"
+
+#include <algorithm>
+#include <utility>
+#include <vector>
+
+#include "optimize/flip_faces.h"
+#include "optimize/remove_edges.h"
+#include "optimize/smooth_vertices.h"
+#include "optimize/tet_complex.h"
+
+namespace tetfront::optimize {
+namespace {
+
+constexpr int kTetEdges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+
+// Tries the flips on tet t; true when one was made (t is then dead).
+bool improve_tet(TetComplex& m, int t, double mean_eta, OptimizeCounts& counts) {
+  for (const auto& e : kTetEdges) {
+    if (remove_edge(m, m.tet(t)[e[0]], m.tet(t)[e[1]], mean_eta)) {
+      ++counts.edges_removed;
+      return true;
+    }
+  }
+  for (int corner = 0; corner < 4; ++corner) {
+    if (flip_face_2_3(m, t, corner, mean_eta)) {
+      ++counts.faces_flipped;
+      return true;
+    }
+  }
+  return false;
+}
+
+bool recent(const TetComplex& m, int t) {
+  const Tet& v = m.tet(t);
+  return m.recent(v[0]) || m.recent(v[1]) || m.recent(v[2]) || m.recent(v[3]);
+}
+
+// One sweep of flips over the tets below kFlipObjective, worst first.
+int flip_sweep(TetComplex& m, OptimizeCounts& counts) {
+  std::vector<std::pair<double, int>> worst;
+  double eta_sum = 0;
+  int alive = 0;
+  for (int t = 0; t < m.tet_slots(); ++t)
+    if (m.alive(t)) eta_sum += m.eta(t), ++alive;
+  const double mean_eta = alive > 0 ? eta_sum / alive : 0.0;
+  for (int t = 0; t < m.tet_slots(); ++t)
+    if (m.alive(t) && m.objective(t) < kFlipObjective && recent(m, t))
+      worst.push_back({m.objective(t), t});
+  std::sort(worst.begin(), worst.end());
+  int flips = 0;
+  for (const auto& [objective, t] : worst)
+    if (m.alive(t) && improve_tet(m, t, mean_eta, counts)) ++flips;
+  return flips;
+}
+
+}  // namespace
+
+TetMesh optimize_mesh(const TetMesh& mesh, int fixed_vertices, int max_passes,
+                      OptimizeCounts& counts) {
+  TetComplex m(mesh, fixed_vertices);
+  for (int pass = 0; pass < max_passes; ++pass) {
+    ++counts.passes;
+    m.next_sweep();
+    const int moved = smooth_vertices(m);
+    counts.vertices_moved += moved;
+    if (moved + flip_sweep(m, counts) == 0) break;
+  }
+  return m.to_tet_mesh(mesh.boundary);
+}
+
+}  // namespace tetfront::optimize

@@ -1,0 +1,27 @@
+// The optimisation pass after generation: sweeps of vertex smoothing and
+// topological flips (edge removal, 2-3 face flips) on the worst tets, until a
+// sweep changes nothing or the pass budget is spent. The first
+// `fixed_vertices` points and the boundary triangles never change: flips only
+// touch interior faces and edges, smoothing only free vertices.
+#pragma once
+#include "tetfront/mesh.h"
+
+namespace tetfront::optimize {
+
+struct OptimizeCounts {
+  int passes = 0;          // sweeps run
+  int vertices_moved = 0;  // smoothing moves
+  int edges_removed = 0;   // 3-2, 4-4, ... n -> 2n-4 flips
+  int faces_flipped = 0;   // 2-3 flips
+};
+
+// Tets below this objective get the topological moves.
+constexpr double kFlipObjective = 0.75;
+
+// Optimises `mesh` (positively oriented tets; the first `fixed_vertices`
+// points are the input surface). Deterministic: every sweep visits vertices
+// and tets in a fixed order.
+TetMesh optimize_mesh(const TetMesh& mesh, int fixed_vertices, int max_passes,
+                      OptimizeCounts& counts);
+
+}  // namespace tetfront::optimize

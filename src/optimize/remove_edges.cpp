@@ -1,0 +1,150 @@
+#include "optimize/remove_edges.h"
+
+#include <algorithm>
+#include <array>
+#include <map>
+#include <vector>
+
+#include "optimize/objective.h"
+#include "optimize/smooth_vertices.h"
+
+namespace tetfront::optimize {
+namespace {
+
+// True when (w, x, y, z), a reordering of tet t, is an even permutation of it.
+bool even_permutation(const Tet& t, const Tet& order) {
+  int position[4];
+  for (int i = 0; i < 4; ++i)
+    position[i] = int(std::find(t.begin(), t.end(), order[i]) - t.begin());
+  int inversions = 0;
+  for (int i = 0; i < 4; ++i)
+    for (int j = i + 1; j < 4; ++j) inversions += position[i] > position[j];
+  return inversions % 2 == 0;
+}
+
+// The link of edge (a, b), ordered so that each (a, b, r_i, r_{i+1}) is a tet
+// of the ring; empty when the tets do not close around the edge.
+std::vector<int> edge_link(const TetComplex& m, int a, int b, const std::vector<int>& ring) {
+  std::map<int, int> next;
+  for (int t : ring) {
+    const Tet& v = m.tet(t);
+    Tet order = {a, b, -1, -1};
+    int k = 2;
+    for (int u : v)
+      if (u != a && u != b) order[k++] = u;
+    if (!even_permutation(v, order)) std::swap(order[2], order[3]);
+    if (!next.emplace(order[2], order[3]).second) return {};
+  }
+  std::vector<int> link = {next.begin()->first};
+  while (int(link.size()) < int(ring.size())) {
+    const auto it = next.find(link.back());
+    if (it == next.end()) return {};
+    link.push_back(it->second);
+  }
+  const auto closing = next.find(link.back());
+  if (closing == next.end() || closing->second != link.front()) return {};
+  return link;
+}
+
+// The two tets made from link triangle (i, j, k): their worst objective (-1
+// unless both are positively oriented, exact) and their sum of η.
+struct TriangleShape {
+  double worst = -1, eta_sum = 0;
+};
+
+TriangleShape triangle_shape(const TetComplex& m, int a, int b, const std::vector<int>& r, int i,
+                             int j, int k) {
+  const Point &pa = m.point(a), &pb = m.point(b);
+  const Point &pi = m.point(r[i]), &pj = m.point(r[j]), &pk = m.point(r[k]);
+  if (!positive(pi, pj, pk, pb) || !positive(pk, pj, pi, pa)) return {};
+  const TetShape below = tet_shape(pi, pj, pk, pb), above = tet_shape(pk, pj, pi, pa);
+  return {std::min(below.objective, above.objective), below.eta + above.eta};
+}
+
+// Every link triangle's shape, indexed [i][j][k] for i < j < k.
+using ShapeTable = std::vector<std::vector<std::vector<TriangleShape>>>;
+
+ShapeTable shape_table(const TetComplex& m, int a, int b, const std::vector<int>& r) {
+  const int n = int(r.size());
+  ShapeTable table(n, std::vector<std::vector<TriangleShape>>(n, std::vector<TriangleShape>(n)));
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j)
+      for (int k = j + 1; k < n; ++k) table[i][j][k] = triangle_shape(m, a, b, r, i, j, k);
+  return table;
+}
+
+struct Triangulation {
+  double worst = -1;    // its worst objective
+  double eta_sum = -1;  // its sum of η; -1 when none qualifies
+  std::vector<std::array<int, 3>> triangles;  // link indices
+};
+
+// Best triangulation of the link polygon: by its worst tet (max-min) when
+// `floor` < 0, else by its sum of η among those whose tets all reach `floor`.
+Triangulation best_triangulation(const ShapeTable& table, double floor) {
+  const int n = int(table.size());
+  const bool by_sum = floor >= 0;
+  // value[i][k]: best worst-objective (or η sum) of polygon r_i .. r_k.
+  std::vector<std::vector<double>> value(n, std::vector<double>(n, by_sum ? 0.0 : 2.0));
+  std::vector<std::vector<int>> split(n, std::vector<int>(n, -1));
+  for (int span = 2; span < n; ++span)
+    for (int i = 0; i + span < n; ++i) {
+      const int k = i + span;
+      value[i][k] = -1.0;
+      for (int j = i + 1; j < k; ++j) {
+        const TriangleShape& t = table[i][j][k];
+        if (value[i][j] < 0 || value[j][k] < 0 || t.worst <= 0) continue;
+        if (by_sum && t.worst < floor) continue;
+        const double v = by_sum ? value[i][j] + value[j][k] + t.eta_sum
+                                : std::min({value[i][j], value[j][k], t.worst});
+        if (v > value[i][k]) value[i][k] = v, split[i][k] = j;
+      }
+    }
+  Triangulation result;
+  if (value[0][n - 1] < 0) return result;
+  result.worst = 2.0;
+  result.eta_sum = 0;
+  std::vector<std::array<int, 2>> pending = {{0, n - 1}};
+  while (!pending.empty()) {
+    const auto [i, k] = pending.back();
+    pending.pop_back();
+    if (k - i < 2) continue;
+    const int j = split[i][k];
+    result.triangles.push_back({i, j, k});
+    result.worst = std::min(result.worst, table[i][j][k].worst);
+    result.eta_sum += table[i][j][k].eta_sum;
+    pending.push_back({i, j});
+    pending.push_back({j, k});
+  }
+  return result;
+}
+
+}  // namespace
+
+bool remove_edge(TetComplex& m, int a, int b, double mean_eta) {
+  const std::vector<int> ring = m.tets_around_edge(a, b);
+  if (ring.size() < 3 || int(ring.size()) > kMaxEdgeRing) return false;
+  const std::vector<int> link = edge_link(m, a, b, ring);
+  if (link.empty()) return false;
+  double old_worst = 2.0, old_eta_sum = 0;
+  for (int t : ring) old_worst = std::min(old_worst, m.objective(t)), old_eta_sum += m.eta(t);
+  const ShapeTable table = shape_table(m, a, b, link);
+  Triangulation tri = best_triangulation(table, -1.0);
+  if (!(old_worst < kComfortableObjective && tri.worst > old_worst + 1e-9)) {
+    // No gain for the worst tet: take a gain in the mesh's mean η that
+    // keeps it. The flip changes the tet count by n - 4, so the mean rises
+    // when the η sum gains more than mean_eta per added tet.
+    tri = best_triangulation(table, std::min(old_worst, kComfortableObjective));
+    const double added = double(2 * (int(ring.size()) - 2)) - double(ring.size());
+    if (!(tri.eta_sum - old_eta_sum > added * mean_eta + 1e-6)) return false;
+  }
+  std::vector<Tet> fresh;
+  for (const auto& [i, j, k] : tri.triangles) {
+    fresh.push_back({link[i], link[j], link[k], b});
+    fresh.push_back({link[k], link[j], link[i], a});
+  }
+  m.replace(ring, fresh, kOptimizedStage);
+  return true;
+}
+
+}  // namespace tetfront::optimize

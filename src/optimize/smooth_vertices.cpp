@@ -1,0 +1,174 @@
+#include "optimize/smooth_vertices.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <utility>
+#include <vector>
+
+#include "optimize/objective.h"
+
+namespace tetfront::optimize {
+namespace {
+
+// Smaller gains in a star's η sum are not worth a move (nor a revisit).
+constexpr double kMinEtaGain = 1e-4;
+constexpr int kGradientSteps = 6;  // line searches per visit, at most
+constexpr double kMinObjectiveGain = 1e-12;
+
+struct StarScore {
+  double min = -1;  // worst objective
+  double sum = 0;   // sum of η, for the mean
+  bool valid = false;
+};
+
+// The face of tet t opposite v.
+std::array<int, 3> opposite_face(const Tet& t, int v) {
+  std::array<int, 3> f{};
+  int k = 0;
+  for (int u : t)
+    if (u != v) f[k++] = u;
+  return f;
+}
+
+// The apex of a regular tet on face f, on the side where `side` lies.
+Point ideal_apex(const TetComplex& m, const std::array<int, 3>& f, const Point& side) {
+  const Point& p = m.point(f[0]);
+  const Point& q = m.point(f[1]);
+  const Point& r = m.point(f[2]);
+  Vector normal = CGAL::cross_product(q - p, r - p);
+  const double length = std::sqrt(normal.squared_length());
+  if (CGAL::scalar_product(normal, side - p) < 0) normal = -normal;
+  const double mean_edge = (std::sqrt((q - p).squared_length()) +
+                            std::sqrt((r - q).squared_length()) +
+                            std::sqrt((p - r).squared_length())) / 3.0;
+  const Point centroid = CGAL::centroid(p, q, r);
+  return centroid + normal * (std::sqrt(2.0 / 3.0) * mean_edge / length);
+}
+
+// The star of v scored with v at position x; invalid unless every tet is
+// positively oriented (exact).
+StarScore score_star(const TetComplex& m, int v, const Point& x) {
+  StarScore s;
+  s.min = 2.0;
+  for (int t : m.tets_around(v)) {
+    Point p[4];
+    for (int i = 0; i < 4; ++i) p[i] = m.tet(t)[i] == v ? x : m.point(m.tet(t)[i]);
+    if (!positive(p[0], p[1], p[2], p[3])) return StarScore{};
+    const TetShape shape = tet_shape(p[0], p[1], p[2], p[3]);
+    s.min = std::min(s.min, shape.objective);
+    s.sum += shape.eta;
+  }
+  s.valid = true;
+  return s;
+}
+
+// Below kComfortableObjective the worst tet comes first; above it, the η
+// sum, as long as the worst stays comfortable. Raising the worst tet of a
+// comfortable star is no gain: it would undo the η moves, and cycle.
+bool better(const StarScore& candidate, const StarScore& current) {
+  if (!candidate.valid) return false;
+  const double floor = std::min(current.min, kComfortableObjective);
+  if (current.min < kComfortableObjective && candidate.min > current.min + kMinObjectiveGain)
+    return true;
+  return candidate.min >= floor && candidate.sum > current.sum + kMinEtaGain;
+}
+
+// Target positions for v: mean ideal apex, neighbour centroid, worst tet's apex.
+std::vector<Point> targets(const TetComplex& m, int v) {
+  const Point& x = m.point(v);
+  Vector apex_sum(0, 0, 0), neighbour_sum(0, 0, 0);
+  int neighbours = 0;
+  int worst = -1;
+  for (int t : m.tets_around(v)) {
+    apex_sum = apex_sum + (ideal_apex(m, opposite_face(m.tet(t), v), x) - CGAL::ORIGIN);
+    for (int u : m.tet(t))
+      if (u != v) neighbour_sum = neighbour_sum + (m.point(u) - CGAL::ORIGIN), ++neighbours;
+    if (worst < 0 || m.objective(t) < m.objective(worst)) worst = t;
+  }
+  const double star = double(m.tets_around(v).size());
+  return {CGAL::ORIGIN + apex_sum / star, CGAL::ORIGIN + neighbour_sum / double(neighbours),
+          ideal_apex(m, opposite_face(m.tet(worst), v), x)};
+}
+
+// The gradient of the sum of η over the star's tets (or over its worst tet
+// alone) with respect to v's position, and the mean length of v's edges:
+// d ln η = (2/3) dV / V - dS / S, with S the sum of squared edge lengths.
+std::pair<Vector, double> eta_gradient(const TetComplex& m, int v, bool worst_only) {
+  const Point& x = m.point(v);
+  Vector gradient(0, 0, 0);
+  double edge_sum = 0;
+  int worst = m.tets_around(v).front();
+  for (int t : m.tets_around(v))
+    if (m.objective(t) < m.objective(worst)) worst = t;
+  for (int t : m.tets_around(v)) {
+    if (worst_only && t != worst) continue;
+    const std::array<int, 3> f = opposite_face(m.tet(t), v);
+    const Point &p = m.point(f[0]), &q = m.point(f[1]), &r = m.point(f[2]);
+    Vector normal = CGAL::cross_product(q - p, r - p);
+    if (CGAL::scalar_product(normal, x - p) < 0) normal = -normal;
+    const double six_volume = CGAL::scalar_product(normal, x - p);
+    const double s = (x - p).squared_length() + (x - q).squared_length() +
+                     (x - r).squared_length() + (q - p).squared_length() +
+                     (r - q).squared_length() + (p - r).squared_length();
+    const double eta = 12.0 * std::cbrt(9.0 * six_volume * six_volume / 36.0) / s;
+    const Vector s_gradient = 2.0 * ((x - p) + (x - q) + (x - r));
+    gradient = gradient + eta * ((2.0 / 3.0) * normal / six_volume - s_gradient / s);
+    edge_sum += std::sqrt((x - p).squared_length()) + std::sqrt((x - q).squared_length()) +
+                std::sqrt((x - r).squared_length());
+  }
+  return {gradient, edge_sum / (3.0 * (worst_only ? 1.0 : double(m.tets_around(v).size())))};
+}
+
+// The best of the positions x + step (target - x), if better than x.
+bool move_towards_targets(TetComplex& m, int v) {
+  const Point x = m.point(v);
+  StarScore best = score_star(m, v, x);
+  Point best_position = x;
+  for (const Point& target : targets(m, v))
+    for (double step : {1.0, 0.5, 0.25}) {
+      const Point y = x + step * (target - x);
+      const StarScore s = score_star(m, v, y);
+      if (better(s, best)) best = s, best_position = y;
+    }
+  if (best_position == x) return false;
+  m.move_vertex(v, best_position);
+  return true;
+}
+
+// A line search along the gradient of the star's η sum; true if it moved.
+// Below kComfortableObjective the search follows the worst tet's gradient.
+bool gradient_step(TetComplex& m, int v) {
+  const Point x = m.point(v);
+  StarScore best = score_star(m, v, x);
+  const auto [gradient, edge] = eta_gradient(m, v, best.min < kComfortableObjective);
+  const double norm = std::sqrt(gradient.squared_length());
+  if (!(norm > 0)) return false;
+  Point best_position = x;
+  for (double step : {0.3, 0.1, 0.03, 0.01}) {
+    const Point y = x + gradient * (step * edge / norm);
+    const StarScore s = score_star(m, v, y);
+    if (better(s, best)) best = s, best_position = y;
+  }
+  if (best_position == x) return false;
+  m.move_vertex(v, best_position);
+  return true;
+}
+
+bool smooth_vertex(TetComplex& m, int v) {
+  if (m.tets_around(v).empty()) return false;
+  bool moved = move_towards_targets(m, v);
+  for (int i = 0; i < kGradientSteps && gradient_step(m, v); ++i) moved = true;
+  return moved;
+}
+
+}  // namespace
+
+int smooth_vertices(TetComplex& mesh) {
+  int moved = 0;
+  for (int v = 0; v < mesh.vertex_count(); ++v)
+    if (!mesh.is_fixed(v) && mesh.recent(v) && smooth_vertex(mesh, v)) ++moved;
+  return moved;
+}
+
+}  // namespace tetfront::optimize

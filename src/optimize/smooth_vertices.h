@@ -1,0 +1,21 @@
+// Quality-driven smoothing of the free (interior) vertices: each vertex moves
+// to the best of a few candidate positions on the segments towards targets
+// (the mean of its incident tets' ideal apexes, its neighbours' centroid, the
+// ideal apex of its worst tet), judged by the worst objective of its star.
+#pragma once
+#include "optimize/tet_complex.h"
+
+namespace tetfront::optimize {
+
+// One sweep over the free vertices whose star changed recently, in index
+// order. A move is taken when it
+// raises the star's minimum objective, or keeps that minimum above
+// min(old minimum, kComfortableObjective) while raising the star's sum.
+// Every incident tet stays positively oriented (exact). Returns the number of
+// vertices moved.
+int smooth_vertices(TetComplex& mesh);
+
+// Above this objective the sweep trades the star's minimum for its sum.
+constexpr double kComfortableObjective = 0.51;
+
+}  // namespace tetfront::optimize

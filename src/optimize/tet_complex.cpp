@@ -1,0 +1,75 @@
+#include "optimize/tet_complex.h"
+
+#include <algorithm>
+
+
+namespace tetfront::optimize {
+
+TetComplex::TetComplex(const TetMesh& mesh, int fixed_vertices)
+    : tets_of_vertex_(mesh.points.size()),
+      touched_(mesh.points.size(), 1),
+      fixed_vertices_(fixed_vertices) {
+  points_.reserve(mesh.points.size());
+  for (const Point3& p : mesh.points) points_.emplace_back(p[0], p[1], p[2]);
+  for (std::size_t t = 0; t < mesh.tets.size(); ++t)
+    add_tet(mesh.tets[t], mesh.tet_stage.empty() ? 0 : mesh.tet_stage[t]);
+}
+
+void TetComplex::add_tet(const Tet& t, std::uint8_t stage) {
+  const int id = int(tets_.size());
+  tets_.push_back(t);
+  alive_.push_back(true);
+  stage_.push_back(stage);
+  shape_.push_back(tet_shape(points_[t[0]], points_[t[1]], points_[t[2]], points_[t[3]]));
+  for (int v : t) tets_of_vertex_[v].push_back(id);
+}
+
+std::vector<int> TetComplex::tets_around_edge(int a, int b) const {
+  const std::vector<int>& around_a = tets_of_vertex_[a];
+  const std::vector<int>& around_b = tets_of_vertex_[b];
+  const std::vector<int>& shorter = around_a.size() <= around_b.size() ? around_a : around_b;
+  const int other = &shorter == &around_a ? b : a;
+  std::vector<int> result;
+  for (int t : shorter) {
+    const Tet& v = tets_[t];
+    if (v[0] == other || v[1] == other || v[2] == other || v[3] == other) result.push_back(t);
+  }
+  return result;
+}
+
+void TetComplex::move_vertex(int v, const Point& p) {
+  points_[v] = p;
+  for (int t : tets_of_vertex_[v]) {
+    const Tet& q = tets_[t];
+    shape_[t] = tet_shape(points_[q[0]], points_[q[1]], points_[q[2]], points_[q[3]]);
+    touch(q);
+  }
+}
+
+void TetComplex::replace(const std::vector<int>& old, const std::vector<Tet>& fresh,
+                         std::uint8_t stage) {
+  for (int t : old) {
+    alive_[t] = false;
+    touch(tets_[t]);
+    for (int v : tets_[t]) {
+      std::vector<int>& around = tets_of_vertex_[v];
+      around.erase(std::find(around.begin(), around.end(), t));
+    }
+  }
+  for (const Tet& t : fresh) add_tet(t, stage);
+}
+
+TetMesh TetComplex::to_tet_mesh(const std::vector<Triangle>& boundary) const {
+  TetMesh mesh;
+  mesh.points.reserve(points_.size());
+  for (const Point& p : points_) mesh.points.push_back({p.x(), p.y(), p.z()});
+  mesh.boundary = boundary;
+  for (std::size_t t = 0; t < tets_.size(); ++t) {
+    if (!alive_[t]) continue;
+    mesh.tets.push_back(tets_[t]);
+    mesh.tet_stage.push_back(stage_[t]);
+  }
+  return mesh;
+}
+
+}  // namespace tetfront::optimize

@@ -1,0 +1,71 @@
+// The mesh as the optimiser edits it: tets with their cached objective, the
+// tets around each vertex, and which vertices may move. Operations replace a
+// set of tets by another (flips) or move a vertex (smoothing); callers decide
+// validity exactly before they commit a change.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "kernel.h"
+#include "optimize/objective.h"
+#include "tetfront/mesh.h"
+
+namespace tetfront::optimize {
+
+class TetComplex {
+ public:
+  // The first `fixed_vertices` points (the input surface) never move.
+  TetComplex(const TetMesh& mesh, int fixed_vertices);
+
+  int vertex_count() const { return int(points_.size()); }
+  int tet_slots() const { return int(tets_.size()); }  // alive or not
+  const Point& point(int v) const { return points_[v]; }
+  bool is_fixed(int v) const { return v < fixed_vertices_; }
+  const Tet& tet(int t) const { return tets_[t]; }
+  bool alive(int t) const { return alive_[t]; }
+  double objective(int t) const { return shape_[t].objective; }
+  double eta(int t) const { return shape_[t].eta; }
+  const std::vector<int>& tets_around(int v) const { return tets_of_vertex_[v]; }
+
+  // The alive tets containing both a and b.
+  std::vector<int> tets_around_edge(int a, int b) const;
+
+  // Moves vertex v (not fixed); refreshes the objective of its tets.
+  void move_vertex(int v, const Point& p);
+
+  // Kills the tets `old` and adds `fresh` (positively oriented) with `stage`.
+  void replace(const std::vector<int>& old, const std::vector<Tet>& fresh, std::uint8_t stage);
+
+  // Sweeps: a vertex is "recent" when its star changed in this sweep or the
+  // one before; a sweep need not revisit the others, whose moves it already
+  // tried on the same configuration.
+  void next_sweep() { ++sweep_; }
+  bool recent(int v) const { return touched_[v] >= sweep_ - 1; }
+
+  // Stage tag of tet t (1, 2, or kOptimizedStage for tets made by a flip).
+  std::uint8_t stage(int t) const { return stage_[t]; }
+
+  // The alive tets in slot order, the points (input ones bit-exact).
+  TetMesh to_tet_mesh(const std::vector<Triangle>& boundary) const;
+
+ private:
+  void add_tet(const Tet& t, std::uint8_t stage);
+  void touch(const Tet& t) {
+    for (int v : t) touched_[v] = sweep_;
+  }
+
+  std::vector<Point> points_;
+  std::vector<Tet> tets_;
+  std::vector<bool> alive_;
+  std::vector<TetShape> shape_;
+  std::vector<std::uint8_t> stage_;
+  std::vector<std::vector<int>> tets_of_vertex_;
+  std::vector<int> touched_;  // per vertex, the last sweep that changed its star
+  int sweep_ = 1;
+  int fixed_vertices_;
+};
+
+// TetMesh::tet_stage value of a tet made by the optimiser's flips.
+constexpr std::uint8_t kOptimizedStage = 3;
+
+}  // namespace tetfront::optimize
