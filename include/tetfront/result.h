@@ -44,6 +44,7 @@ struct OptimizationReport {
   int vertices_moved = 0;  // smoothing moves
   int edges_removed = 0;   // edge removal flips (3-2, 4-4, ..., n -> 2n-4)
   int faces_flipped = 0;   // 2-3 flips
+  int edges_collapsed = 0; // short edges collapsed, each removing a Steiner vertex
   QualitySummary before, after;
 };
 

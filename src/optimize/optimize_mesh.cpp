@@ -1,9 +1,11 @@
 #include "optimize/optimize_mesh.h"
 
 #include <algorithm>
+#include <array>
 #include <utility>
 #include <vector>
 
+#include "optimize/collapse_edges.h"
 #include "optimize/flip_faces.h"
 #include "optimize/remove_edges.h"
 #include "optimize/smooth_vertices.h"
@@ -14,7 +16,20 @@ namespace {
 
 constexpr int kTetEdges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
 
-// Tries the flips on tet t; true when one was made (t is then dead).
+// Tet t's edges, shortest first.
+std::vector<std::array<int, 2>> edges_by_length(const TetComplex& m, int t) {
+  std::vector<std::pair<double, std::array<int, 2>>> edges;
+  for (const auto& e : kTetEdges) {
+    const int a = m.tet(t)[e[0]], b = m.tet(t)[e[1]];
+    edges.push_back({(m.point(a) - m.point(b)).squared_length(), {a, b}});
+  }
+  std::sort(edges.begin(), edges.end());
+  std::vector<std::array<int, 2>> result;
+  for (const auto& e : edges) result.push_back(e.second);
+  return result;
+}
+
+// Tries the flips, then the collapses, on tet t; true when one was made (t is then dead).
 bool improve_tet(TetComplex& m, int t, double mean_eta, OptimizeCounts& counts) {
   for (const auto& e : kTetEdges) {
     if (remove_edge(m, m.tet(t)[e[0]], m.tet(t)[e[1]], mean_eta)) {
@@ -25,6 +40,12 @@ bool improve_tet(TetComplex& m, int t, double mean_eta, OptimizeCounts& counts) 
   for (int corner = 0; corner < 4; ++corner) {
     if (flip_face_2_3(m, t, corner, mean_eta)) {
       ++counts.faces_flipped;
+      return true;
+    }
+  }
+  for (const auto& e : edges_by_length(m, t)) {
+    if (collapse_edge(m, e[0], e[1], mean_eta) || collapse_edge(m, e[1], e[0], mean_eta)) {
+      ++counts.edges_collapsed;
       return true;
     }
   }

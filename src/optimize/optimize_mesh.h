@@ -1,8 +1,9 @@
 // The optimisation pass after generation: sweeps of vertex smoothing and
-// topological flips (edge removal, 2-3 face flips) on the worst tets, until a
-// sweep changes nothing or the pass budget is spent. The first
+// topological moves (edge removal, 2-3 face flips, short-edge collapse) on
+// the worst tets, until a sweep changes nothing or the pass budget is spent.
+// The first
 // `fixed_vertices` points and the boundary triangles never change: flips only
-// touch interior faces and edges, smoothing only free vertices.
+// touch interior faces and edges, smoothing and collapses only free vertices.
 #pragma once
 #include "tetfront/mesh.h"
 
@@ -13,6 +14,7 @@ struct OptimizeCounts {
   int vertices_moved = 0;  // smoothing moves
   int edges_removed = 0;   // 3-2, 4-4, ... n -> 2n-4 flips
   int faces_flipped = 0;   // 2-3 flips
+  int edges_collapsed = 0; // short edges collapsed (a Steiner vertex removed)
 };
 
 // Tets below this objective get the topological moves.

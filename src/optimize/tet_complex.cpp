@@ -60,13 +60,20 @@ void TetComplex::replace(const std::vector<int>& old, const std::vector<Tet>& fr
 }
 
 TetMesh TetComplex::to_tet_mesh(const std::vector<Triangle>& boundary) const {
+  // Collapsed vertices are left out; the others keep their order.
   TetMesh mesh;
-  mesh.points.reserve(points_.size());
-  for (const Point& p : points_) mesh.points.push_back({p.x(), p.y(), p.z()});
+  std::vector<int> new_index(points_.size(), -1);
+  for (std::size_t v = 0; v < points_.size(); ++v) {
+    if (!is_fixed(int(v)) && tets_of_vertex_[v].empty()) continue;
+    new_index[v] = int(mesh.points.size());
+    mesh.points.push_back({points_[v].x(), points_[v].y(), points_[v].z()});
+  }
   mesh.boundary = boundary;
   for (std::size_t t = 0; t < tets_.size(); ++t) {
     if (!alive_[t]) continue;
-    mesh.tets.push_back(tets_[t]);
+    Tet tet = tets_[t];
+    for (int& v : tet) v = new_index[v];
+    mesh.tets.push_back(tet);
     mesh.tet_stage.push_back(stage_[t]);
   }
   return mesh;

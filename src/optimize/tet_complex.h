@@ -45,7 +45,8 @@ class TetComplex {
   // Stage tag of tet t (1, 2, or kOptimizedStage for tets made by a flip).
   std::uint8_t stage(int t) const { return stage_[t]; }
 
-  // The alive tets in slot order, the points (input ones bit-exact).
+  // The alive tets in slot order; the points (input ones bit-exact) but
+  // those of collapsed vertices, renumbered in order.
   TetMesh to_tet_mesh(const std::vector<Triangle>& boundary) const;
 
  private:

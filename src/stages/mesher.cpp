@@ -107,6 +107,7 @@ void run_optimization(const Options& o, const SurfaceMesh& surface, MeshResult& 
   report.vertices_moved = counts.vertices_moved;
   report.edges_removed = counts.edges_removed;
   report.faces_flipped = counts.faces_flipped;
+  report.edges_collapsed = counts.edges_collapsed;
   report.after = summarize(result.mesh);
   result.seconds.optimize = seconds_since(t);
 }

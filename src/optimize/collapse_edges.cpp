@@ -1,0 +1,120 @@
+#include "optimize/collapse_edges.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <vector>
+
+#include "optimize/objective.h"
+#include "optimize/smooth_vertices.h"
+
+namespace tetfront::optimize {
+namespace {
+
+template <class T>
+void sort_unique(std::vector<T>& v) {
+  std::sort(v.begin(), v.end());
+  v.erase(std::unique(v.begin(), v.end()), v.end());
+}
+
+template <class T>
+std::size_t common(const std::vector<T>& a, const std::vector<T>& b) {
+  std::size_t n = 0;
+  for (auto i = a.begin(), j = b.begin(); i != a.end() && j != b.end();) {
+    if (*i < *j) ++i;
+    else if (*j < *i) ++j;
+    else ++n, ++i, ++j;
+  }
+  return n;
+}
+
+// The link of vertex w, as sorted vertex, edge and triangle lists.
+struct Link {
+  std::vector<int> vertices;
+  std::vector<std::array<int, 2>> edges;
+  std::vector<std::array<int, 3>> triangles;
+};
+
+Link link_of(const TetComplex& m, int w) {
+  Link link;
+  for (int t : m.tets_around(w)) {
+    std::array<int, 3> f{};
+    for (int i = 0, k = 0; i < 4; ++i)
+      if (m.tet(t)[i] != w) f[k++] = m.tet(t)[i];
+    std::sort(f.begin(), f.end());
+    link.triangles.push_back(f);
+    link.edges.push_back({f[0], f[1]});
+    link.edges.push_back({f[0], f[2]});
+    link.edges.push_back({f[1], f[2]});
+    link.vertices.insert(link.vertices.end(), f.begin(), f.end());
+  }
+  sort_unique(link.vertices);
+  sort_unique(link.edges);
+  sort_unique(link.triangles);
+  return link;
+}
+
+// Lk(u) ∩ Lk(v) = Lk(uv): the common link vertices are the ring's, the
+// common link edges the ring's opposite edges, and no triangle is common.
+bool link_condition(const TetComplex& m, int u, int v, const std::vector<int>& ring) {
+  const Link lu = link_of(m, u), lv = link_of(m, v);
+  std::vector<int> ring_vertices;
+  std::vector<std::array<int, 2>> ring_edges;
+  for (int t : ring) {
+    std::array<int, 2> e{};
+    for (int i = 0, k = 0; i < 4; ++i)
+      if (m.tet(t)[i] != u && m.tet(t)[i] != v) e[k++] = m.tet(t)[i];
+    std::sort(e.begin(), e.end());
+    ring_edges.push_back(e);
+    ring_vertices.insert(ring_vertices.end(), e.begin(), e.end());
+  }
+  sort_unique(ring_vertices);
+  sort_unique(ring_edges);
+  return common(lu.vertices, lv.vertices) == ring_vertices.size() &&
+         common(lu.edges, lv.edges) == ring_edges.size() &&
+         common(lu.triangles, lv.triangles) == 0;
+}
+
+double mean_edge_around(const TetComplex& m, int u) {
+  double sum = 0;
+  int count = 0;
+  for (int t : m.tets_around(u))
+    for (int w : m.tet(t))
+      if (w != u) sum += std::sqrt((m.point(w) - m.point(u)).squared_length()), ++count;
+  return count > 0 ? sum / count : 0.0;
+}
+
+}  // namespace
+
+bool collapse_edge(TetComplex& m, int u, int v, double mean_eta) {
+  if (m.is_fixed(u)) return false;
+  const double length = std::sqrt((m.point(v) - m.point(u)).squared_length());
+  if (!(length < kShortEdge * mean_edge_around(m, u))) return false;
+  const std::vector<int> star = m.tets_around(u);
+  const std::vector<int> ring = m.tets_around_edge(u, v);
+  if (ring.empty() || !link_condition(m, u, v, ring)) return false;
+  double old_worst = 2.0, old_eta_sum = 0, new_worst = 2.0, new_eta_sum = 0;
+  std::vector<Tet> fresh;
+  for (int t : star) {
+    old_worst = std::min(old_worst, m.objective(t));
+    old_eta_sum += m.eta(t);
+    if (std::find(ring.begin(), ring.end(), t) != ring.end()) continue;
+    Tet n = m.tet(t);
+    std::replace(n.begin(), n.end(), u, v);
+    const Point &p0 = m.point(n[0]), &p1 = m.point(n[1]), &p2 = m.point(n[2]), &p3 = m.point(n[3]);
+    if (!positive(p0, p1, p2, p3)) return false;
+    const TetShape shape = tet_shape(p0, p1, p2, p3);
+    new_worst = std::min(new_worst, shape.objective);
+    new_eta_sum += shape.eta;
+    fresh.push_back(n);
+  }
+  const bool worst_gains = old_worst < kComfortableObjective && new_worst > old_worst + 1e-9;
+  const double added = double(fresh.size()) - double(star.size());
+  const bool eta_gains = new_worst >= std::min(old_worst, kComfortableObjective) &&
+                         new_eta_sum - old_eta_sum > added * mean_eta + 1e-6;
+  if (!worst_gains && !eta_gains) return false;
+  m.replace(star, fresh, kOptimizedStage);
+  return true;
+}
+
+}  // namespace tetfront::optimize
