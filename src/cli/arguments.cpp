@@ -10,10 +10,14 @@ const char* const kUsage =
     "  tetfront mesh SURFACE -o MESH [-s H] [--orient] [--no-certify]\n"
     "                [--report FILE.json] [--partial FILE] [--quiet]\n"
     "  tetfront quality MESH [--json]\n"
+    "  tetfront check MESH [--surface SURFACE] [--json] [--mark BAD.vtu]\n"
+    "  tetfront check SURFACE [--json]\n"
     "  tetfront --help | --version\n"
     "SURFACE: .off .obj .stl .ply; MESH: .mesh (Medit) .msh (Gmsh 4.1) .vtu (VTK)\n"
     "exit codes: 0 ok, 2 usage, 3 invalid input, 4 not converged,\n"
-    "            5 certificate failed, 6 output not written\n";
+    "            5 certificate failed, 6 output not written;\n"
+    "check: 0 valid, 1 defects found, 2 usage, 3 unreadable or malformed file;\n"
+    "       MESH also .vtk (legacy) and TetGen .node/.ele\n";
 
 namespace {
 

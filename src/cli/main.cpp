@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   try {
     if (command == "mesh") return cli::run_mesh(args);
     if (command == "quality") return cli::run_quality(args);
+    if (command == "check") return cli::run_check(args);
     if (command == "--help" || command == "-h") {
       std::fputs(cli::kUsage, stdout);
       return 0;

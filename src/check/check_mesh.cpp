@@ -1,0 +1,28 @@
+// check_tet_mesh: the families of mesh_checks.h in order.
+#include <stdexcept>
+
+#include "check/mesh_checks.h"
+
+namespace tetfront {
+
+CheckReport check_tet_mesh(const TetMesh& mesh, const SurfaceMesh* surface,
+                           const TetCheckOptions& options) {
+  if (surface)
+    for (const Triangle& t : surface->triangles)
+      for (const int v : t)
+        if (v < 0 || v >= static_cast<int>(surface->points.size()))
+          throw std::invalid_argument("check_tet_mesh: surface triangle index out of range");
+  check::DefectLog log;
+  check::MeshState state(mesh);
+  log.figure("vertices", std::to_string(mesh.points.size()), static_cast<double>(mesh.points.size()));
+  log.figure("tets", std::to_string(mesh.tets.size()), static_cast<double>(mesh.tets.size()));
+  check::check_vertices(state, log);
+  check::check_orientation(state, log);
+  const std::vector<check::BoundaryFace> boundary = check::check_faces(state, log);
+  log.figure("boundary_faces", std::to_string(boundary.size()), static_cast<double>(boundary.size()));
+  if (options.overlap) check::check_contacts(state, log);
+  if (surface) check::check_against_surface(state, boundary, *surface, log);
+  return log.finish();
+}
+
+}  // namespace tetfront

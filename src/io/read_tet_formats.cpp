@@ -1,0 +1,409 @@
+#include "io/read_tet_formats.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <charconv>
+#include <climits>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+
+#include "io/tet_mesh_io.h"
+
+namespace tetfront::io {
+namespace {
+
+std::string printable(std::string_view token) {
+  std::string out;
+  for (const char c : token.substr(0, 32)) out += std::isprint(static_cast<unsigned char>(c)) ? c : '?';
+  if (token.size() > 32) out += "...";
+  return out;
+}
+
+// Text and binary reading with line numbers: tokens separated by blanks,
+// '#' comments (TetGen) when enabled, and raw big-endian values (VTK).
+class ByteCursor {
+ public:
+  ByteCursor(std::string_view bytes, const std::string& name, bool hash_comments)
+      : bytes_(bytes), name_(name), comments_(hash_comments) {}
+
+  [[noreturn]] void fail(const std::string& what) const {
+    throw InputError(name_ + ":" + std::to_string(line_) + ": error: " + what);
+  }
+
+  bool at_end() {
+    skip_blanks(true);
+    return pos_ == bytes_.size();
+  }
+
+  // The next token; within the current line only when `same_line`.
+  std::string_view token(const char* expected, bool same_line = false) {
+    skip_blanks(!same_line);
+    if (pos_ == bytes_.size() || bytes_[pos_] == '\n')
+      fail(std::string(pos_ == bytes_.size() ? "unexpected end of file" : "unexpected end of line") +
+           ", expected " + expected);
+    const std::size_t begin = pos_;
+    while (pos_ < bytes_.size() && !std::isspace(static_cast<unsigned char>(bytes_[pos_])) &&
+           !(comments_ && bytes_[pos_] == '#'))
+      ++pos_;
+    return bytes_.substr(begin, pos_ - begin);
+  }
+
+  // The rest of the current line (the newline consumed), for VTK headers.
+  std::string_view line(const char* expected) {
+    if (pos_ == bytes_.size()) fail(std::string("unexpected end of file, expected ") + expected);
+    const std::size_t end = std::min(bytes_.find('\n', pos_), bytes_.size());
+    std::string_view text = bytes_.substr(pos_, end - pos_);
+    if (!text.empty() && text.back() == '\r') text.remove_suffix(1);
+    pos_ = std::min(end + 1, bytes_.size());
+    ++line_;
+    return text;
+  }
+
+  double real(const char* what, bool same_line = false) {
+    const std::string_view t = token(what, same_line);
+    const std::string_view digits = !t.empty() && t[0] == '+' ? t.substr(1) : t;
+    double value = 0;
+    const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
+    if (error != std::errc() || end != digits.data() + digits.size())
+      fail(std::string("expected ") + what + " (a number), found '" + printable(t) + "'");
+    return value;
+  }
+
+  long long integer(const char* what, long long lo, long long hi, bool same_line = false) {
+    const std::string_view t = token(what, same_line);
+    const std::string_view digits = !t.empty() && t[0] == '+' ? t.substr(1) : t;
+    long long value = 0;
+    const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
+    if (error != std::errc() || end != digits.data() + digits.size())
+      fail(std::string("expected ") + what + " (an integer), found '" + printable(t) + "'");
+    if (value < lo || value > hi)
+      fail(std::string(what) + " " + std::to_string(value) + " is out of range [" + std::to_string(lo) +
+           ", " + std::to_string(hi) + "]");
+    return value;
+  }
+
+  void skip_rest_of_line() {
+    while (pos_ < bytes_.size() && bytes_[pos_] != '\n') ++pos_;
+  }
+
+  // `count` big-endian values of `size` bytes, as unsigned integers.
+  template <class Visit>
+  void big_endian(std::size_t count, int size, const char* what, Visit visit) {
+    if (count > (bytes_.size() - pos_) / size)
+      fail(std::string("binary ") + what + " truncated (" + std::to_string(count) + " values of " +
+           std::to_string(size) + " bytes declared)");
+    for (std::size_t i = 0; i < count; ++i) {
+      std::uint64_t v = 0;
+      for (int k = 0; k < size; ++k) v = v << 8 | static_cast<unsigned char>(bytes_[pos_++]);
+      visit(v);
+    }
+  }
+
+  // After binary data: the rest of its line (usually just the newline).
+  void end_binary_block() {
+    while (pos_ < bytes_.size() && bytes_[pos_] != '\n') ++pos_;
+    if (pos_ < bytes_.size()) ++pos_;
+    ++line_;
+  }
+
+  // A claimed count bounded by what the remaining bytes can hold.
+  std::size_t capped(std::size_t claimed, std::size_t bytes_per_item) const {
+    return std::min(claimed, (bytes_.size() - pos_) / bytes_per_item + 1);
+  }
+
+ private:
+  void skip_blanks(bool across_lines) {
+    while (pos_ < bytes_.size()) {
+      const char c = bytes_[pos_];
+      if (c == '\n') {
+        if (!across_lines) return;
+        ++line_;
+        ++pos_;
+      } else if (std::isspace(static_cast<unsigned char>(c))) {
+        ++pos_;
+      } else if (comments_ && c == '#') {
+        skip_rest_of_line();
+      } else {
+        return;
+      }
+    }
+  }
+
+  std::string_view bytes_;
+  const std::string& name_;
+  bool comments_;
+  std::size_t pos_ = 0;
+  int line_ = 1;
+};
+
+// Outward faces of a positively oriented tet, opposite each vertex.
+constexpr int kOutwardFaces[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
+
+// The faces used by exactly one tet, in tet order (as tet_mesh_io.h does).
+void complete_boundary(TetMesh& mesh) {
+  if (!mesh.boundary.empty()) return;
+  std::vector<std::pair<std::array<int, 3>, std::size_t>> faces;
+  faces.reserve(4 * mesh.tets.size());
+  for (std::size_t t = 0; t < mesh.tets.size(); ++t)
+    for (int f = 0; f < 4; ++f) {
+      std::array<int, 3> key = {mesh.tets[t][kOutwardFaces[f][0]], mesh.tets[t][kOutwardFaces[f][1]],
+                                mesh.tets[t][kOutwardFaces[f][2]]};
+      std::sort(key.begin(), key.end());
+      faces.emplace_back(key, 4 * t + f);
+    }
+  std::sort(faces.begin(), faces.end());
+  std::vector<std::size_t> single;
+  for (std::size_t b = 0, e = 0; b < faces.size(); b = e) {
+    for (e = b + 1; e < faces.size() && faces[e].first == faces[b].first; ++e) {
+    }
+    if (e == b + 1) single.push_back(faces[b].second);
+  }
+  std::sort(single.begin(), single.end());
+  for (const std::size_t slot : single) {
+    const Tet& t = mesh.tets[slot / 4];
+    const int* f = kOutwardFaces[slot % 4];
+    mesh.boundary.push_back({t[f[0]], t[f[1]], t[f[2]]});
+  }
+}
+
+// ----- VTK legacy
+
+struct VtkHeader {
+  bool binary = false;
+};
+
+VtkHeader read_vtk_header(ByteCursor& in) {
+  const std::string_view magic = in.line("the '# vtk DataFile' line");
+  if (magic.substr(0, 15) != "# vtk DataFile ") in.fail("not a VTK legacy file (no '# vtk DataFile' line)");
+  in.line("a title line");
+  const std::string_view format = in.token("ASCII or BINARY");
+  VtkHeader header;
+  if (format == "BINARY") header.binary = true;
+  else if (format != "ASCII") in.fail("expected ASCII or BINARY, found '" + printable(format) + "'");
+  in.skip_rest_of_line();
+  if (in.token("DATASET") != "DATASET") in.fail("expected DATASET");
+  const std::string_view type = in.token("a dataset type", true);
+  if (type != "UNSTRUCTURED_GRID") in.fail("dataset " + printable(type) + " is not supported (UNSTRUCTURED_GRID is)");
+  return header;
+}
+
+double bits_to_real(std::uint64_t bits, int size) {
+  if (size == 8) {
+    double d;
+    std::memcpy(&d, &bits, 8);
+    return d;
+  }
+  const std::uint32_t b32 = static_cast<std::uint32_t>(bits);
+  float f;
+  std::memcpy(&f, &b32, 4);
+  return f;
+}
+
+void read_vtk_points(ByteCursor& in, const VtkHeader& h, TetMesh& mesh) {
+  const auto count = static_cast<std::size_t>(in.integer("a point count", 0, INT_MAX, true));
+  const std::string_view type = in.token("a point type", true);
+  int size = 0;
+  if (type == "float") size = 4;
+  else if (type == "double") size = 8;
+  else in.fail("point type " + printable(type) + " is not supported (float, double are)");
+  in.skip_rest_of_line();
+  mesh.points.reserve(in.capped(count, h.binary ? 3 * size : 6));
+  if (h.binary) {
+    in.end_binary_block();
+    std::vector<double> values;
+    values.reserve(in.capped(3 * count, size));
+    in.big_endian(3 * count, size, "points", [&](std::uint64_t v) { values.push_back(bits_to_real(v, size)); });
+    for (std::size_t i = 0; i < count; ++i) mesh.points.push_back({values[3 * i], values[3 * i + 1], values[3 * i + 2]});
+    in.end_binary_block();
+    return;
+  }
+  for (std::size_t i = 0; i < count; ++i) {
+    const double x = in.real("a coordinate"), y = in.real("a coordinate"), z = in.real("a coordinate");
+    mesh.points.push_back({x, y, z});
+  }
+}
+
+// CELLS n size: n cells, each "k i1 .. ik", size integers in all.
+std::vector<std::vector<long long>> read_vtk_cells(ByteCursor& in, const VtkHeader& h, std::size_t points) {
+  const auto count = static_cast<std::size_t>(in.integer("a cell count", 0, INT_MAX, true));
+  const auto total = static_cast<std::size_t>(in.integer("a cell list size", 0, INT_MAX, true));
+  in.skip_rest_of_line();
+  std::vector<long long> list;
+  list.reserve(in.capped(total, h.binary ? 4 : 2));
+  if (h.binary) {
+    in.end_binary_block();
+    in.big_endian(total, 4, "cells", [&](std::uint64_t v) { list.push_back(static_cast<std::int32_t>(v)); });
+    in.end_binary_block();
+  } else {
+    for (std::size_t i = 0; i < total; ++i) list.push_back(in.integer("a cell entry", 0, INT_MAX));
+  }
+  std::vector<std::vector<long long>> cells;
+  cells.reserve(std::min(count, list.size()));
+  std::size_t at = 0;
+  for (std::size_t c = 0; c < count; ++c) {
+    if (at >= list.size()) in.fail("CELLS list ends before cell " + std::to_string(c));
+    const long long k = list[at++];
+    if (k < 0 || static_cast<std::size_t>(k) > list.size() - at)
+      in.fail("cell " + std::to_string(c) + " has a bad vertex count " + std::to_string(k));
+    std::vector<long long> cell(list.begin() + at, list.begin() + at + k);
+    for (const long long v : cell)
+      if (v < 0 || static_cast<std::size_t>(v) >= points)
+        in.fail("cell " + std::to_string(c) + " has vertex index " + std::to_string(v) + " out of range (" +
+                std::to_string(points) + " points)");
+    at += k;
+    cells.push_back(std::move(cell));
+  }
+  if (at != list.size()) in.fail("CELLS declares " + std::to_string(total) + " integers but its cells use " + std::to_string(at));
+  return cells;
+}
+
+std::vector<long long> read_vtk_types(ByteCursor& in, const VtkHeader& h, std::size_t cells) {
+  const auto count = static_cast<std::size_t>(in.integer("a cell type count", 0, INT_MAX, true));
+  if (count != cells) in.fail("CELL_TYPES has " + std::to_string(count) + " entries for " + std::to_string(cells) + " cells");
+  in.skip_rest_of_line();
+  std::vector<long long> types;
+  types.reserve(in.capped(count, h.binary ? 4 : 2));
+  if (h.binary) {
+    in.end_binary_block();
+    in.big_endian(count, 4, "cell types", [&](std::uint64_t v) { types.push_back(static_cast<std::int32_t>(v)); });
+    in.end_binary_block();
+  } else {
+    for (std::size_t i = 0; i < count; ++i) types.push_back(in.integer("a cell type", 0, 255));
+  }
+  return types;
+}
+
+}  // namespace
+
+TetMesh parse_vtk_legacy(std::string_view bytes, const std::string& name) {
+  ByteCursor in(bytes, name, false);
+  const VtkHeader header = read_vtk_header(in);
+  TetMesh mesh;
+  bool have_points = false;
+  std::vector<std::vector<long long>> cells;
+  bool have_cells = false, have_types = false;
+  while (!in.at_end() && !have_types) {
+    const std::string_view keyword = in.token("a section keyword");
+    if (keyword == "POINTS") {
+      if (have_points) in.fail("a second POINTS section");
+      read_vtk_points(in, header, mesh);
+      have_points = true;
+    } else if (keyword == "CELLS") {
+      if (!have_points) in.fail("CELLS before POINTS");
+      if (have_cells) in.fail("a second CELLS section");
+      cells = read_vtk_cells(in, header, mesh.points.size());
+      have_cells = true;
+    } else if (keyword == "CELL_TYPES") {
+      if (!have_cells) in.fail("CELL_TYPES before CELLS");
+      const std::vector<long long> types = read_vtk_types(in, header, cells.size());
+      for (std::size_t c = 0; c < cells.size(); ++c) {
+        const auto& v = cells[c];
+        if (types[c] == 10 && v.size() == 4) mesh.tets.push_back({int(v[0]), int(v[1]), int(v[2]), int(v[3])});
+        else if (types[c] == 5 && v.size() == 3) mesh.boundary.push_back({int(v[0]), int(v[1]), int(v[2])});
+        else if (types[c] < 1 || types[c] > 4)
+          in.fail("cell " + std::to_string(c) + " of type " + std::to_string(types[c]) + " with " +
+                  std::to_string(v.size()) + " vertices is not supported (tets, triangles, points, lines are)");
+      }
+      have_types = true;
+    } else if (keyword == "FIELD" || keyword == "METADATA") {
+      in.fail(printable(keyword) + " before CELL_TYPES is not supported");
+    } else {
+      in.fail("unexpected keyword '" + printable(keyword) + "'");
+    }
+  }
+  if (!have_points) in.fail("no POINTS section");
+  if (!have_types) in.fail(have_cells ? "no CELL_TYPES section" : "no CELLS section");
+  complete_boundary(mesh);
+  return mesh;
+}
+
+TetMesh parse_tetgen(std::string_view node, const std::string& node_name, std::string_view ele,
+                     const std::string& ele_name) {
+  TetMesh mesh;
+  ByteCursor nodes(node, node_name, true);
+  const auto count = static_cast<std::size_t>(nodes.integer("a node count", 0, INT_MAX));
+  if (nodes.integer("a dimension", 0, INT_MAX, true) != 3) nodes.fail("only dimension 3 is supported");
+  const long long attributes = nodes.integer("an attribute count", 0, 1000, true);
+  const long long markers = nodes.integer("a boundary marker flag", 0, 1, true);
+  mesh.points.reserve(nodes.capped(count, 8));
+  long long base = 0;
+  for (std::size_t i = 0; i < count; ++i) {
+    const long long index = nodes.integer("a node number", 0, LLONG_MAX - INT_MAX);
+    if (i == 0) base = index;
+    if (index != base + static_cast<long long>(i))
+      nodes.fail("node number " + std::to_string(index) + ", expected " + std::to_string(base + i));
+    const double x = nodes.real("a coordinate", true), y = nodes.real("a coordinate", true), z = nodes.real("a coordinate", true);
+    for (long long k = 0; k < attributes + markers; ++k) nodes.real("an attribute or marker", true);
+    mesh.points.push_back({x, y, z});
+  }
+  ByteCursor tets(ele, ele_name, true);
+  const auto tet_count = static_cast<std::size_t>(tets.integer("a tet count", 0, INT_MAX));
+  const long long corners = tets.integer("nodes per tet", 4, 10, true);
+  if (corners != 4 && corners != 10) tets.fail("nodes per tet must be 4 or 10");
+  const long long tet_attributes = tets.integer("an attribute count", 0, 1000, true);
+  mesh.tets.reserve(tets.capped(tet_count, 10));
+  const long long last = base + static_cast<long long>(mesh.points.size()) - 1;
+  for (std::size_t i = 0; i < tet_count; ++i) {
+    tets.integer("a tet number", LLONG_MIN, LLONG_MAX);
+    Tet t;
+    for (int k = 0; k < 4; ++k) t[k] = static_cast<int>(tets.integer("a node number", base, last, true) - base);
+    for (long long k = 4; k < corners; ++k) tets.integer("a node number", base, last, true);
+    for (long long k = 0; k < tet_attributes; ++k) tets.real("an attribute", true);
+    mesh.tets.push_back(t);
+  }
+  complete_boundary(mesh);
+  return mesh;
+}
+
+namespace {
+
+std::string lower_extension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
+std::string read_bytes(const std::string& path) {
+  FILE* file = std::fopen(path.c_str(), "rb");
+  if (!file) throw InputError(path + ": error: cannot open: " + std::strerror(errno));
+  std::string bytes;
+  char chunk[1 << 16];
+  std::size_t got;
+  while ((got = std::fread(chunk, 1, sizeof chunk, file)) > 0) bytes.append(chunk, got);
+  const bool failed = std::ferror(file);
+  const int error = errno;
+  std::fclose(file);
+  if (failed) throw InputError(path + ": error: cannot read: " + std::strerror(error));
+  return bytes;
+}
+
+// The path with its extension replaced, keeping the letter case style.
+std::string sibling(const std::string& path, const char* lower, const char* upper) {
+  const std::filesystem::path p(path);
+  const std::string ext = p.extension().string();
+  const bool is_upper = !ext.empty() && std::isupper(static_cast<unsigned char>(ext.back()));
+  return std::filesystem::path(p).replace_extension(is_upper ? upper : lower).string();
+}
+
+}  // namespace
+
+bool is_checkable_mesh(const std::string& path) {
+  const std::string ext = lower_extension(path);
+  return is_tet_mesh_extension(path) || ext == ".vtk" || ext == ".node" || ext == ".ele";
+}
+
+TetMesh read_checkable_mesh(const std::string& path) {
+  const std::string ext = lower_extension(path);
+  if (ext == ".vtk") return parse_vtk_legacy(read_bytes(path), path);
+  if (ext == ".node" || ext == ".ele") {
+    const std::string node = sibling(path, ".node", ".NODE"), ele = sibling(path, ".ele", ".ELE");
+    return parse_tetgen(read_bytes(node), node, read_bytes(ele), ele);
+  }
+  return read_tet_mesh(path);
+}
+
+}  // namespace tetfront::io
