@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets of the tet-mesh readers with Debian's clang
+# (not part of the default gcc build):  tests/fuzz/build.sh [OUT_DIR]
+# then e.g.:  OUT_DIR/fuzz_vtk -max_total_time=300 -rss_limit_mb=2048 CORPUS_DIR
+set -euo pipefail
+root="$(cd "$(dirname "$0")/../.." && pwd)"
+out="${1:-$root/build-fuzz}"
+mkdir -p "$out"
+cxx="${CXX_FUZZ:-clang++-14}"
+flags=(-std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
+       -I"$root/src" -I"$root/include" -DCGAL_DISABLE_ROUNDING_MATH_CHECK)
+sources=("$root"/src/io/tet_mesh_io.cpp "$root"/src/io/read_tet_formats.cpp
+         "$root"/src/quality/tet_metrics.cpp "$root"/src/predicates/*.cpp "$root"/src/check/*.cpp)
+# One object set, shared by every target.
+objects=()
+for s in "${sources[@]}"; do
+  o="$out/$(basename "${s%.cpp}").o"
+  "$cxx" "${flags[@]/-fsanitize=fuzzer,/-fsanitize=fuzzer-no-link,}" -c "$s" -o "$o"
+  objects+=("$o")
+done
+for format in medit gmsh vtu vtk tetgen; do
+  "$cxx" "${flags[@]}" -DTETFRONT_FUZZ_FORMAT="\"$format\"" "$root/tests/fuzz/fuzz_reader.cpp" \
+    "${objects[@]}" -lgmp -lmpfr -o "$out/fuzz_$format"
+done
+echo "built: $(ls "$out"/fuzz_* | tr '\n' ' ')"

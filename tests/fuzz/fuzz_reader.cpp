@@ -1,0 +1,43 @@
+// libFuzzer target for one tet-mesh reader, chosen at compile time by
+// TETFRONT_FUZZ_FORMAT (medit, gmsh, vtu, vtk, tetgen). A malformed input
+// must throw InputError; anything else (a crash, a sanitizer report, another
+// exception) is a finding. What parses is then checked, so the checker also
+// meets arbitrary meshes.
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+#include "io/read_tet_formats.h"
+#include "io/tet_mesh_io.h"
+#include "tetfront/check.h"
+
+namespace {
+
+tetfront::TetMesh parse(std::string_view bytes) {
+  using namespace tetfront::io;
+  const std::string name = "fuzz";
+  const std::string format = TETFRONT_FUZZ_FORMAT;
+  if (format == "medit") return parse_medit(bytes, name);
+  if (format == "gmsh") return parse_gmsh(bytes, name);
+  if (format == "vtu") return parse_vtu(bytes, name);
+  if (format == "vtk") return parse_vtk_legacy(bytes, name);
+  // tetgen: the .node text, a NUL byte, then the .ele text.
+  const std::size_t split = std::min(bytes.find('\0'), bytes.size());
+  return parse_tetgen(bytes.substr(0, split), name + ".node",
+                      bytes.substr(std::min(split + 1, bytes.size())), name + ".ele");
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string_view bytes(reinterpret_cast<const char*>(data), size);
+  tetfront::TetMesh mesh;
+  try {
+    mesh = parse(bytes);
+  } catch (const tetfront::InputError&) {
+    return 0;  // the expected outcome for garbage
+  }
+  if (mesh.tets.size() <= 64) tetfront::check_tet_mesh(mesh, nullptr);
+  return 0;
+}
