@@ -1,0 +1,70 @@
+// Acceptance 1: check --surface on meshes that TetGen and Gmsh make from the
+// cube, sphere and torus of data/. Skips (and says so) where a mesher is
+// not installed.
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+
+#include "test_support.h"
+
+using namespace tetfront_test;
+
+namespace {
+
+bool installed(const std::string& probe) {
+  return std::system((probe + " > /dev/null 2>&1").c_str()) == 0;
+}
+
+int run_shell(const std::string& command) {
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+const char* const kSurfaces[] = {"cube_h5", "sphere", "torus"};
+
+}  // namespace
+
+TEST_CASE("TetGen meshes: -pYq keeps the surface, -pq loses input triangles") {
+  if (!installed("command -v tetgen")) {
+    WARN("SKIPPED: tetgen is not installed");
+    return;
+  }
+  TempDir dir("peer_tetgen");
+  for (const char* name : kSurfaces) {
+    INFO(name);
+    const std::string off = dir.file(std::string(name) + ".off");
+    fs::copy_file(data_path(std::string(name) + ".off"), off);
+    REQUIRE(run_shell("cd " + shell_quoted(dir.path.string()) + " && tetgen -pYq " + shell_quoted(off) + " > /dev/null") == 0);
+    const Run kept = run_cli({"check", dir.file(std::string(name) + ".1.ele"), "--surface", off}, dir);
+    CHECK(kept.exit_code == 0);
+    CHECK(kept.out.find("verdict: valid") != std::string::npos);
+  }
+  // Without -Y TetGen retriangulates the cube's flat sides.
+  const std::string off = dir.file("cube_pq.off");
+  fs::copy_file(data_path("cube_h5.off"), off);
+  REQUIRE(run_shell("cd " + shell_quoted(dir.path.string()) + " && tetgen -pq " + shell_quoted(off) + " > /dev/null") == 0);
+  const Run lost = run_cli({"check", dir.file("cube_pq.1.ele"), "--surface", off}, dir);
+  CHECK(lost.exit_code == 1);
+  CHECK(lost.out.find("FAIL") != std::string::npos);
+  CHECK(lost.out.find("surface triangles that are not boundary faces") != std::string::npos);
+  CHECK(lost.out.find("verdict: valid") == std::string::npos);
+}
+
+TEST_CASE("Gmsh meshes (Delaunay and HXT, one thread) keep the surface") {
+  if (!installed("/usr/bin/python3 -c 'import gmsh'")) {
+    WARN("SKIPPED: python3-gmsh is not installed");
+    return;
+  }
+  TempDir dir("peer_gmsh");
+  const std::string script = std::string(TETFRONT_DATA_DIR) + "/../tests/check/gmsh_volume.py";
+  for (const char* name : kSurfaces)
+    for (const char* algorithm : {"1", "10"}) {
+      INFO(name << " algorithm " << algorithm);
+      const std::string vtk = dir.file(std::string(name) + algorithm + ".vtk");
+      REQUIRE(run_shell("/usr/bin/python3 " + shell_quoted(script) + " " + shell_quoted(data_path(std::string(name) + ".off")) +
+                        " " + shell_quoted(vtk) + " " + algorithm + " 1") == 0);
+      const Run run = run_cli({"check", vtk, "--surface", data_path(std::string(name) + ".off")}, dir);
+      CHECK(run.exit_code == 0);
+      CHECK(run.out.find("verdict: valid") != std::string::npos);
+    }
+}
