@@ -11,6 +11,7 @@ const char* const kUsage =
     "                [--report FILE.json] [--partial FILE] [--quiet]\n"
     "  tetfront quality MESH [--json]\n"
     "  tetfront check MESH [--surface SURFACE] [--json] [--mark BAD.vtu]\n"
+    "                 [--no-overlap] [--timing]\n"
     "  tetfront check SURFACE [--json]\n"
     "  tetfront --help | --version\n"
     "SURFACE: .off .obj .stl .ply; MESH: .mesh (Medit) .msh (Gmsh 4.1) .vtu (VTK)\n"

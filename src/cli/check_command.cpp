@@ -1,5 +1,6 @@
 // tetfront check: validate a tet mesh (optionally against its surface) or a
 // triangle surface, and print what is wrong.
+#include <chrono>
 #include <cstdio>
 #include <stdexcept>
 
@@ -23,6 +24,8 @@ struct CheckArguments {
   std::string surface;  // --surface SURFACE
   std::string mark;     // --mark BAD.vtu
   bool json = false;
+  bool overlap = true;   // --no-overlap skips the box-pair contact tests
+  bool timing = false;   // --timing prints the read and check seconds on stderr
 };
 
 CheckArguments parse_check_arguments(const std::vector<std::string>& args) {
@@ -35,6 +38,8 @@ CheckArguments parse_check_arguments(const std::vector<std::string>& args) {
     };
     if (a == "--json") c.json = true;
     else if (a == "--surface") c.surface = value();
+    else if (a == "--no-overlap") c.overlap = false;
+    else if (a == "--timing") c.timing = true;
     else if (a == "--mark") c.mark = value();
     else if (!a.empty() && a[0] == '-') throw UsageError("unknown option " + a);
     else if (!c.input.empty()) throw UsageError("check: more than one input: " + a);
@@ -99,14 +104,22 @@ SurfaceSoup soup_for_check(const io::Soup& soup) {
 int run_check(const std::vector<std::string>& raw) {
   const CheckArguments args = parse_check_arguments(raw);
   CheckReport report;
+  using Clock = std::chrono::steady_clock;
+  const auto seconds_since = [](Clock::time_point t) {
+    return std::chrono::duration<double>(Clock::now() - t).count();
+  };
   if (io::is_checkable_mesh(args.input)) {
+    const auto read_start = Clock::now();
     const TetMesh mesh = io::read_checkable_mesh(args.input);
-    if (args.surface.empty()) {
-      report = check_tet_mesh(mesh, nullptr);
-    } else {
-      const SurfaceMesh surface = read_surface(args.surface);
-      report = check_tet_mesh(mesh, &surface);
-    }
+    const SurfaceMesh surface = args.surface.empty() ? SurfaceMesh() : read_surface(args.surface);
+    const double read_seconds = seconds_since(read_start);
+    const auto check_start = Clock::now();
+    TetCheckOptions options;
+    options.overlap = args.overlap;
+    report = check_tet_mesh(mesh, args.surface.empty() ? nullptr : &surface, options);
+    if (args.timing)
+      std::fprintf(stderr, "timing: tets %zu read_seconds %.3f check_seconds %.3f\n", mesh.tets.size(),
+                   read_seconds, seconds_since(check_start));
     if (!args.mark.empty()) {
       try {
         check::write_mark_vtu(mesh, report, args.mark);

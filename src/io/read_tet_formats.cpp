@@ -30,8 +30,9 @@ class ByteCursor {
   ByteCursor(std::string_view bytes, const std::string& name, bool hash_comments)
       : bytes_(bytes), name_(name), comments_(hash_comments) {}
 
-  [[noreturn]] void fail(const std::string& what) const {
-    throw InputError(name_ + ":" + std::to_string(line_) + ": error: " + what);
+  [[noreturn]] void fail(const std::string& what) const { fail_at(line_, what); }
+  [[noreturn]] void fail_at(int line, const std::string& what) const {
+    throw InputError(name_ + ":" + std::to_string(line) + ": error: " + what);
   }
 
   bool at_end() {
@@ -178,7 +179,7 @@ struct VtkHeader {
 
 VtkHeader read_vtk_header(ByteCursor& in) {
   const std::string_view magic = in.line("the '# vtk DataFile' line");
-  if (magic.substr(0, 15) != "# vtk DataFile ") in.fail("not a VTK legacy file (no '# vtk DataFile' line)");
+  if (magic.substr(0, 15) != "# vtk DataFile ") in.fail_at(1, "not a VTK legacy file (no '# vtk DataFile' line)");
   in.line("a title line");
   const std::string_view format = in.token("ASCII or BINARY");
   VtkHeader header;
