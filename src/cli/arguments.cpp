@@ -11,10 +11,15 @@ const char* const kUsage =
     "                [--optimize-passes N] [--no-optimize]\n"
     "                [--report FILE.json] [--partial FILE] [--quiet]\n"
     "  tetfront quality MESH [--json]\n"
+    "  tetfront check MESH [--surface SURFACE] [--json] [--mark BAD.vtu]\n"
+    "                 [--no-overlap] [--timing]\n"
+    "  tetfront check SURFACE [--json]\n"
     "  tetfront --help | --version\n"
     "SURFACE: .off .obj .stl .ply; MESH: .mesh (Medit) .msh (Gmsh 4.1) .vtu (VTK)\n"
     "exit codes: 0 ok, 2 usage, 3 invalid input, 4 not converged,\n"
-    "            5 certificate failed, 6 output not written\n";
+    "            5 certificate failed, 6 output not written;\n"
+    "check: 0 valid, 1 defects found, 2 usage, 3 unreadable or malformed file;\n"
+    "       MESH also .vtk (legacy) and TetGen .node/.ele\n";
 
 namespace {
 
