@@ -2,15 +2,21 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <stdexcept>
 
 namespace tetfront::cli {
 
 const char* const kUsage =
     "usage:\n"
     "  tetfront mesh SURFACE -o MESH [-s H] [--orient] [--no-certify]\n"
-    "                [--report FILE.json] [--partial FILE] [--quiet]\n"
-    "  tetfront quality MESH [--json]\n"
+    "                [--report FILE.json] [--partial FILE] [--quiet] [PICTURES]\n"
+    "  tetfront quality MESH [--json] [PICTURES]\n"
     "  tetfront --help | --version\n"
+    "PICTURES: --plot FILE.svg               histograms of sigma_min, rho, eta, V, l\n"
+    "          --slice AXIS=POS FILE.svg     section by the plane AXIS=POS (x, y, z);\n"
+    "                                        repeatable\n"
+    "          --slice-measure M             colour of the sections: sigma_min\n"
+    "                                        (default), rho or eta\n"
     "SURFACE: .off .obj .stl .ply; MESH: .mesh (Medit) .msh (Gmsh 4.1) .vtu (VTK)\n"
     "exit codes: 0 ok, 2 usage, 3 invalid input, 4 not converged,\n"
     "            5 certificate failed, 6 output not written\n";
@@ -46,6 +52,38 @@ void set_positional(std::string& slot, const std::string& arg, const char* what)
   slot = arg;
 }
 
+const std::string& svg_file(const std::string& flag, const std::string& path) {
+  const std::string suffix = ".svg";
+  if (path.size() <= suffix.size() || path.compare(path.size() - suffix.size(), suffix.size(), suffix) != 0)
+    throw UsageError(flag + " needs a .svg file, not '" + path + "'");
+  return path;
+}
+
+// Takes the picture option `flag` and its values; false if `flag` is none.
+bool take_picture_option(const std::string& flag, ArgumentReader& r, PictureArguments& p) {
+  if (flag == "--plot") {
+    p.histogram_svg = svg_file(flag, r.value_of(flag));
+  } else if (flag == "--slice") {
+    const std::string& plane_text = r.value_of(flag);
+    SliceRequest slice;
+    try {
+      slice.plane = plot::parse_slice_plane(plane_text);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("--slice: ") + e.what());
+    }
+    slice.svg = svg_file(flag, r.value_of(flag));
+    p.slices.push_back(slice);
+  } else if (flag == "--slice-measure") {
+    const std::string& name = r.value_of(flag);
+    const auto measure = plot::measure_by_name(name);
+    if (!measure) throw UsageError("--slice-measure needs sigma_min, rho or eta, not '" + name + "'");
+    p.slice_measure = *measure;
+  } else {
+    return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 MeshArguments parse_mesh_arguments(const std::vector<std::string>& args) {
@@ -60,6 +98,7 @@ MeshArguments parse_mesh_arguments(const std::vector<std::string>& args) {
     else if (a == "--report") m.report_json = r.value_of(a);
     else if (a == "--partial") m.partial = r.value_of(a);
     else if (a == "--quiet" || a == "-q") m.quiet = true;
+    else if (take_picture_option(a, r, m.pictures)) continue;
     else set_positional(m.surface, a, "surface");
   }
   if (m.surface.empty()) throw UsageError("mesh: no SURFACE given");
@@ -74,6 +113,7 @@ QualityArguments parse_quality_arguments(const std::vector<std::string>& args) {
   while (!r.done()) {
     const std::string& a = r.take();
     if (a == "--json") q.json = true;
+    else if (take_picture_option(a, r, q.pictures)) continue;
     else set_positional(q.mesh, a, "mesh");
   }
   if (q.mesh.empty()) throw UsageError("quality: no MESH given");

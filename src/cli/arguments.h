@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "plot/quality_samples.h"
+#include "plot/slice_svg.h"
 #include "tetfront/options.h"
 
 namespace tetfront::cli {
@@ -13,6 +15,19 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// --slice AXIS=POS FILE.svg
+struct SliceRequest {
+  plot::SlicePlane plane;
+  std::string svg;
+};
+
+// The pictures of a mesh, for both commands.
+struct PictureArguments {
+  std::string histogram_svg;                          // --plot FILE.svg
+  std::vector<SliceRequest> slices;                   // --slice AXIS=POS FILE.svg, repeatable
+  plot::Measure slice_measure = plot::Measure::sigma_min;  // --slice-measure NAME
+};
+
 struct MeshArguments {
   std::string surface;      // SURFACE
   std::string output;       // -o MESH
@@ -20,11 +35,13 @@ struct MeshArguments {
   std::string partial;      // --partial FILE
   bool quiet = false;       // --quiet
   Options options;
+  PictureArguments pictures;
 };
 
 struct QualityArguments {
   std::string mesh;
   bool json = false;
+  PictureArguments pictures;
 };
 
 MeshArguments parse_mesh_arguments(const std::vector<std::string>& args);

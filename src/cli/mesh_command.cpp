@@ -1,5 +1,6 @@
 // tetfront mesh: read, validate, mesh, certify, write, report.
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <stdexcept>
 
@@ -7,6 +8,8 @@
 #include "cli/commands.h"
 #include "cli/report.h"
 #include "io/tet_mesh_io.h"
+#include "plot/histogram_svg.h"
+#include "plot/slice_svg.h"
 #include "quality/quality_report.h"
 #include "tetfront/tetfront.h"
 
@@ -15,17 +18,29 @@ namespace {
 
 const int kOutputFailed = 6;
 
-void write_report_json(const std::string& path, const std::string& json) {
+// Writes `text` to a temporary file renamed onto `path`, so that no partial
+// file is left. Throws std::runtime_error naming the path on failure.
+void write_text_file(const std::string& path, const std::string& text) {
   const std::string temporary = path + ".tmp";
   {
     std::ofstream out(temporary, std::ios::binary);
-    out << json << '\n';
+    out << text;
     if (!out) throw std::runtime_error("cannot write " + path);
   }
   if (std::rename(temporary.c_str(), path.c_str()) != 0) {
     std::remove(temporary.c_str());
     throw std::runtime_error("cannot write " + path);
   }
+}
+
+// The --plot and --slice pictures of `mesh`, headed by the file name of `source`.
+void write_pictures(const TetMesh& mesh, const PictureArguments& pictures,
+                    const std::string& source) {
+  const std::string title = std::filesystem::path(source).filename().string();
+  if (!pictures.histogram_svg.empty())
+    write_text_file(pictures.histogram_svg, plot::quality_histograms_svg(mesh, title));
+  for (const SliceRequest& slice : pictures.slices)
+    write_text_file(slice.svg, plot::slice_svg(mesh, slice.plane, pictures.slice_measure, title));
 }
 
 }  // namespace
@@ -40,9 +55,15 @@ int run_mesh(const std::vector<std::string>& raw) {
   std::fputs(format_mesh_report(args.surface, surface, result, quality).c_str(), stdout);
   try {
     if (!args.report_json.empty())
-      write_report_json(args.report_json, mesh_report_json(result, quality));
-    if (result.status == Status::ok) io::write_tet_mesh(result.mesh, args.output);
-    else if (!result.converged && !args.partial.empty()) io::write_tet_mesh(result.mesh, args.partial);
+      write_text_file(args.report_json, mesh_report_json(result, quality) + "\n");
+    // The pictures show the mesh that is written, the partial one included.
+    if (result.status == Status::ok) {
+      io::write_tet_mesh(result.mesh, args.output);
+      write_pictures(result.mesh, args.pictures, args.surface);
+    } else if (!result.converged && !args.partial.empty()) {
+      io::write_tet_mesh(result.mesh, args.partial);
+      write_pictures(result.mesh, args.pictures, args.surface);
+    }
   } catch (const std::runtime_error& e) {
     std::fprintf(stderr, "tetfront: error: %s\n", e.what());
     return kOutputFailed;
@@ -64,6 +85,12 @@ int run_quality(const std::vector<std::string>& raw) {
   const quality::QualityReport report = quality::measure_quality(mesh);
   std::fputs((args.json ? quality::to_json(report) + "\n" : quality::format_table(report)).c_str(),
              stdout);
+  try {
+    write_pictures(mesh, args.pictures, args.mesh);
+  } catch (const std::runtime_error& e) {
+    std::fprintf(stderr, "tetfront: error: %s\n", e.what());
+    return kOutputFailed;
+  }
   return 0;
 }
 
