@@ -14,6 +14,7 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(TetfrontDependencies)
 
 option(TETFRONT_BUILD_TESTS "Build the Catch2 tests" ON)
+option(TETFRONT_BUILD_PYTHON "Build the Python module (pybind11)" OFF)
 
 file(GLOB_RECURSE TETFRONT_LIB_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
@@ -22,17 +23,27 @@ list(FILTER TETFRONT_LIB_SOURCES EXCLUDE REGEX "/src/cli/")
 add_library(tetfront_lib STATIC ${TETFRONT_LIB_SOURCES})
 set_target_properties(tetfront_lib PROPERTIES OUTPUT_NAME tetfront)
 target_include_directories(tetfront_lib
-  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(tetfront_lib PUBLIC CGAL::CGAL Boost::boost)
 target_compile_options(tetfront_lib PRIVATE -Wall -Wextra)
 add_library(tetfront::tetfront ALIAS tetfront_lib)
+# Installed as tetfront::tetfront, the same name as the alias in this tree.
+set_target_properties(tetfront_lib PROPERTIES EXPORT_NAME tetfront)
 
 file(GLOB TETFRONT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(tetfront ${TETFRONT_CLI_SOURCES})
 target_include_directories(tetfront PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(tetfront PRIVATE tetfront_lib)
 target_compile_options(tetfront PRIVATE -Wall -Wextra)
+
+include(TetfrontInstall)
+
+if(TETFRONT_BUILD_PYTHON)
+  # The module is a shared object that links the static library.
+  set_target_properties(tetfront_lib PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  add_subdirectory(python)
+endif()
 
 if(TETFRONT_BUILD_TESTS)
   enable_testing()

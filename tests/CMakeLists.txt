@@ -43,3 +43,7 @@ foreach(f ${TETFRONT_TEST_FILES})
     tetfront_add_test(${concern} ${name})
   endif()
 endforeach()
+
+# Tests that are not Catch2 executables: the installed CMake package, and the
+# Python module's pytest suite.
+add_subdirectory(package)
