@@ -47,3 +47,6 @@ endforeach()
 # Tests that are not Catch2 executables: the installed CMake package, and the
 # Python module's pytest suite.
 add_subdirectory(package)
+if(TETFRONT_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()

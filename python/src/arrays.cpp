@@ -1,0 +1,100 @@
+#include "arrays.h"
+
+#include <cmath>
+#include <string>
+
+namespace tetfront::python {
+namespace {
+
+std::string shape_of(const py::array& a) {
+  std::string text = "(";
+  for (py::ssize_t d = 0; d < a.ndim(); ++d) text += (d ? ", " : "") + std::to_string(a.shape(d));
+  return text + (a.ndim() == 1 ? ",)" : ")");
+}
+
+[[noreturn]] void fail(const char* name, const std::string& what) {
+  throw py::value_error(std::string(name) + ": error: " + what);
+}
+
+// numpy.asarray(object), checked for shape (N, columns) and a dtype kind in `kinds`.
+py::array as_table(const py::handle& object, const char* name, py::ssize_t columns,
+                   const char* kinds, const char* expected) {
+  const py::array a = py::module_::import("numpy").attr("asarray")(object);
+  const char kind = a.dtype().kind();
+  const bool kind_ok = std::string(kinds).find(kind) != std::string::npos;
+  if (a.ndim() != 2 || a.shape(1) != columns || !kind_ok)
+    fail(name, std::string("expected ") + expected + " array of shape (N, " +
+                   std::to_string(columns) + "), got shape " + shape_of(a) + " and dtype " +
+                   std::string(py::str(a.dtype())));
+  return a;
+}
+
+// Indices of `columns` per row, each in [0, vertex_count).
+template <std::size_t columns>
+std::vector<std::array<int, columns>> indices_from_array(const py::handle& object,
+                                                         const char* name, const char* element,
+                                                         std::size_t vertex_count) {
+  const py::array table = as_table(object, name, columns, "iu", "an integer");
+  const auto a = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>::ensure(table);
+  if (!a) fail(name, "indices do not fit in int64");
+  const auto n = static_cast<std::int64_t>(vertex_count);
+  const auto view = a.unchecked<2>();
+  std::vector<std::array<int, columns>> rows(static_cast<std::size_t>(view.shape(0)));
+  for (py::ssize_t r = 0; r < view.shape(0); ++r)
+    for (std::size_t k = 0; k < columns; ++k) {
+      const std::int64_t i = view(r, k);
+      const std::string at = " at " + std::string(element) + " " + std::to_string(r);
+      if (i < 0) fail(name, "negative vertex index " + std::to_string(i) + at);
+      if (i >= n)
+        fail(name, "vertex index " + std::to_string(i) + " out of range [0, " +
+                       std::to_string(n) + ")" + at);
+      rows[r][k] = static_cast<int>(i);  // i < n, and n fits an int: see points_from_array
+    }
+  return rows;
+}
+
+}  // namespace
+
+std::vector<Point3> points_from_array(const py::handle& object, const char* name) {
+  const py::array table = as_table(object, name, 3, "f", "a float");
+  const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(table);
+  const auto view = a.unchecked<2>();
+  if (view.shape(0) > py::ssize_t(INT32_MAX)) fail(name, "more than 2^31-1 points");
+  std::vector<Point3> points(static_cast<std::size_t>(view.shape(0)));
+  for (py::ssize_t r = 0; r < view.shape(0); ++r)
+    for (int k = 0; k < 3; ++k) {
+      const double x = view(r, k);
+      if (std::isnan(x)) fail(name, "NaN coordinate at vertex " + std::to_string(r));
+      if (std::isinf(x)) fail(name, "infinite coordinate (inf) at vertex " + std::to_string(r));
+      points[r][k] = x;
+    }
+  return points;
+}
+
+std::vector<Triangle> triangles_from_array(const py::handle& object, const char* name,
+                                           std::size_t vertex_count) {
+  return indices_from_array<3>(object, name, "face", vertex_count);
+}
+
+std::vector<Tet> tets_from_array(const py::handle& object, const char* name,
+                                 std::size_t vertex_count) {
+  return indices_from_array<4>(object, name, "tet", vertex_count);
+}
+
+py::array_t<double> points_to_array(const std::vector<Point3>& points) {
+  py::array_t<double> a({py::ssize_t(points.size()), py::ssize_t(3)});
+  auto view = a.mutable_unchecked<2>();
+  for (std::size_t r = 0; r < points.size(); ++r)
+    for (int k = 0; k < 3; ++k) view(r, k) = points[r][k];
+  return a;
+}
+
+py::array_t<std::int64_t> tets_to_array(const std::vector<Tet>& tets) {
+  py::array_t<std::int64_t> a({py::ssize_t(tets.size()), py::ssize_t(4)});
+  auto view = a.mutable_unchecked<2>();
+  for (std::size_t r = 0; r < tets.size(); ++r)
+    for (int k = 0; k < 4; ++k) view(r, k) = tets[r][k];
+  return a;
+}
+
+}  // namespace tetfront::python

@@ -1,0 +1,35 @@
+// numpy arrays to and from tetfront's plain mesh types. Every check raises
+// ValueError (py::value_error) with a one-line message that names the
+// argument, e.g. "triangles: error: vertex index 8 out of range [0, 8) at
+// face 5", the same wording as the CLI's surface validation.
+#pragma once
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "tetfront/mesh.h"
+
+namespace tetfront::python {
+
+namespace py = pybind11;
+
+// `object` (anything numpy.asarray takes) as N x 3 points. Requires a floating
+// dtype, shape (N, 3) and finite values.
+std::vector<Point3> points_from_array(const py::handle& object, const char* name);
+
+// `object` as N x K vertex indices, K = 3 (triangles, "face") or 4 (tets,
+// "tet"). Requires an integer dtype, shape (N, K) and every index in
+// [0, vertex_count).
+std::vector<Triangle> triangles_from_array(const py::handle& object, const char* name,
+                                           std::size_t vertex_count);
+std::vector<Tet> tets_from_array(const py::handle& object, const char* name,
+                                 std::size_t vertex_count);
+
+// float64 (N, 3) and int64 (N, 4) copies.
+py::array_t<double> points_to_array(const std::vector<Point3>& points);
+py::array_t<std::int64_t> tets_to_array(const std::vector<Tet>& tets);
+
+}  // namespace tetfront::python

@@ -1,0 +1,168 @@
+// The Python module tetfront._tetfront (re-exported by the package tetfront):
+// mesh, mesh_file, quality, plot_quality and plot_slice on numpy arrays.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include <string>
+
+#include "arrays.h"
+#include "cli/report.h"
+#include "options_kwargs.h"
+#include "plot/histogram_svg.h"
+#include "plot/slice_svg.h"
+#include "quality/quality_report.h"
+#include "tetfront/tetfront.h"
+
+namespace tetfront::python {
+namespace {
+
+// The report as a dict, parsed from the same JSON text as `--report`.
+py::dict json_dict(const std::string& json) {
+  return py::module_::import("json").attr("loads")(json);
+}
+
+// Raises `exception_type` with message `what` and the report as `.report`.
+[[noreturn]] void raise_with_report(const py::object& exception_type, const std::string& what,
+                                    const py::dict& report) {
+  py::object error = exception_type(what);
+  error.attr("report") = report;
+  PyErr_SetObject(exception_type.ptr(), error.ptr());
+  throw py::error_already_set();
+}
+
+// Raises KeyboardInterrupt (or what a signal handler raised) if Ctrl-C came
+// while the GIL was released; the mesher has no hook to stop earlier.
+void raise_pending_signals() {
+  if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+}
+
+// Meshes a surface that is not yet validated; the work runs without the GIL.
+py::tuple mesh_surface_to_python(const SurfaceMesh& unchecked, const std::string& name,
+                                 const MeshKeywords& k, const py::module_& module) {
+  MeshResult result;
+  quality::QualityReport quality;
+  std::string json;
+  {
+    py::gil_scoped_release release;
+    const SurfaceMesh surface = validate_surface(unchecked, name, k.options.orient);
+    result = mesh_surface(surface, k.options);
+    quality = quality::measure_quality(result.mesh);
+    json = cli::mesh_report_json(result, quality);
+  }
+  raise_pending_signals();
+  const py::dict report = json_dict(json);
+  if (result.status == Status::not_converged && !k.partial)
+    raise_with_report(module.attr("ConvergenceError"),
+                      "convergence deficiency: " + std::to_string(result.front_faces_left) +
+                          " front faces left after " + std::to_string(result.restarts) +
+                          " restarts; no mesh returned (partial=True returns what was built)",
+                      report);
+  if (result.status == Status::certificate_failed) {
+    std::string what = "certificate failed (a bug); no mesh returned";
+    for (const std::string& failure : result.certificate_failures) what += "; " + failure;
+    raise_with_report(module.attr("CertificateError"), what, report);
+  }
+  return py::make_tuple(points_to_array(result.mesh.points), tets_to_array(result.mesh.tets),
+                        report);
+}
+
+TetMesh tet_mesh_from_arrays(const py::handle& points, const py::handle& tets) {
+  TetMesh mesh;
+  mesh.points = points_from_array(points, "points");
+  mesh.tets = tets_from_array(tets, "tets", mesh.points.size());
+  return mesh;
+}
+
+const char* const kMeshDoc = R"(Fills a closed triangle surface with tetrahedra.
+
+points: float array (N, 3); triangles: integer array (M, 3), outward oriented.
+size: h_E, the element size (None: the mean boundary edge length).
+options: the fields of tetfront::Options by name, and partial=True to get the
+mesh built so far instead of ConvergenceError.
+Returns (points float64 (P, 3), tets int64 (T, 4), report dict); the input
+points come first, bit-exact; the report has the keys of `--report` JSON.
+Raises ValueError for malformed arrays, InputError (a ValueError) for an
+invalid surface, ConvergenceError and CertificateError (RuntimeErrors with a
+.report). The GIL is released while meshing.)";
+
+}  // namespace
+}  // namespace tetfront::python
+
+PYBIND11_MODULE(_tetfront, m) {
+  namespace py = pybind11;
+  using namespace tetfront;
+  using namespace tetfront::python;
+  m.doc() = "tetfront: two-stage advancing-front tetrahedral meshing (numpy in, numpy out)";
+  py::register_exception<InputError>(m, "InputError", PyExc_ValueError);
+  m.attr("ConvergenceError") = py::reinterpret_steal<py::object>(
+      PyErr_NewException("tetfront.ConvergenceError", PyExc_RuntimeError, nullptr));
+  m.attr("CertificateError") = py::reinterpret_steal<py::object>(
+      PyErr_NewException("tetfront.CertificateError", PyExc_RuntimeError, nullptr));
+
+  m.def(
+      "mesh",
+      [m](const py::object& points, const py::object& triangles, const py::object& size,
+          const py::kwargs& kwargs) {
+        const MeshKeywords k = mesh_keywords(size, kwargs);
+        SurfaceMesh surface;
+        surface.points = points_from_array(points, "points");
+        surface.triangles = triangles_from_array(triangles, "triangles", surface.points.size());
+        return mesh_surface_to_python(surface, "surface", k, m);
+      },
+      py::arg("points"), py::arg("triangles"), py::arg("size") = py::none(), kMeshDoc);
+
+  m.def(
+      "mesh_file",
+      [m](const std::string& path, const py::object& size, const py::kwargs& kwargs) {
+        const MeshKeywords k = mesh_keywords(size, kwargs);
+        SurfaceMesh surface;
+        {
+          py::gil_scoped_release release;
+          surface = read_surface(path, k.options.orient);
+        }
+        return mesh_surface_to_python(surface, path, k, m);
+      },
+      py::arg("path"), py::arg("size") = py::none(),
+      "Reads a surface (.off .obj .stl .ply) and meshes it as mesh() does; an unreadable or\n"
+      "invalid file raises InputError with the CLI's message.");
+
+  m.def(
+      "quality",
+      [](const py::object& points, const py::object& tets) {
+        const TetMesh mesh = tet_mesh_from_arrays(points, tets);
+        std::string json;
+        {
+          py::gil_scoped_release release;
+          json = quality::to_json(quality::measure_quality(mesh));
+        }
+        return json_dict(json);
+      },
+      py::arg("points"), py::arg("tets"),
+      "The quality report of any tet mesh as a dict, the JSON of `tetfront quality --json`.");
+
+  m.def(
+      "plot_quality",
+      [](const py::object& points, const py::object& tets, const std::string& title) {
+        const TetMesh mesh = tet_mesh_from_arrays(points, tets);
+        py::gil_scoped_release release;
+        return plot::quality_histograms_svg(mesh, title);
+      },
+      py::arg("points"), py::arg("tets"), py::arg("title") = "mesh",
+      "SVG text of the quality histograms (σ_min, ρ, η, V/μ, ℓ/μ), as `--plot`.");
+
+  m.def(
+      "plot_slice",
+      [](const py::object& points, const py::object& tets, const std::string& plane,
+         const std::string& measure, const std::string& title) {
+        const TetMesh mesh = tet_mesh_from_arrays(points, tets);
+        const auto colour_by = plot::measure_by_name(measure);
+        if (!colour_by)
+          throw py::value_error("measure needs sigma_min, rho or eta, not '" + measure + "'");
+        const plot::SlicePlane slice_plane = plot::parse_slice_plane(plane);
+        py::gil_scoped_release release;
+        return plot::slice_svg(mesh, slice_plane, *colour_by, title);
+      },
+      py::arg("points"), py::arg("tets"), py::arg("plane"), py::arg("measure") = "sigma_min",
+      py::arg("title") = "mesh",
+      "SVG text of the section by plane 'AXIS=POS' (e.g. 'z=0.5'), as `--slice`.");
+}

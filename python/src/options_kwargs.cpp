@@ -1,0 +1,105 @@
+#include "options_kwargs.h"
+
+#include <cmath>
+#include <string>
+
+namespace tetfront::python {
+namespace {
+
+std::string type_name(const py::handle& value) {
+  return py::str(py::type::handle_of(value).attr("__name__"));
+}
+
+bool to_bool(const std::string& key, const py::handle& value) {
+  if (!py::isinstance<py::bool_>(value))
+    throw py::type_error(key + " must be a bool, not " + type_name(value));
+  return value.cast<bool>();
+}
+
+int to_count(const std::string& key, const py::handle& value) {
+  if (py::isinstance<py::bool_>(value) || !py::isinstance<py::int_>(value))
+    throw py::type_error(key + " must be an int, not " + type_name(value));
+  const long long n = value.cast<long long>();
+  if (n < 0 || n > 1000000000) throw py::value_error(key + " must be in [0, 1e9], not " + std::to_string(n));
+  return int(n);
+}
+
+double to_number(const std::string& key, const py::handle& value) {
+  if (py::isinstance<py::bool_>(value) ||
+      !(py::isinstance<py::int_>(value) || py::isinstance<py::float_>(value)))
+    throw py::type_error(key + " must be a number, not " + type_name(value));
+  const double x = value.cast<double>();
+  if (!std::isfinite(x)) throw py::value_error(key + " must be finite");
+  return x;
+}
+
+template <std::size_t n>
+std::array<double, n> to_numbers(const std::string& key, const py::handle& value) {
+  if (!py::isinstance<py::sequence>(value) || py::isinstance<py::str>(value) ||
+      py::len(value) != n)
+    throw py::type_error(key + " must be a sequence of " + std::to_string(n) + " numbers");
+  std::array<double, n> numbers;
+  const py::sequence items = py::reinterpret_borrow<py::sequence>(value);
+  for (std::size_t i = 0; i < n; ++i) numbers[i] = to_number(key, items[i]);
+  return numbers;
+}
+
+// Sets the field named `key`; false if there is none.
+bool set_option(Options& o, const std::string& key, const py::handle& v) {
+  if (key == "orient") o.orient = to_bool(key, v);
+  else if (key == "certify") o.certify = to_bool(key, v);
+  else if (key == "progress") o.progress = to_bool(key, v);
+  else if (key == "max_restarts") o.max_restarts = to_count(key, v);
+  else if (key == "fallback_rounds") o.fallback_rounds = to_count(key, v);
+  else if (key == "max_passes_per_level") o.max_passes_per_level = to_count(key, v);
+  else if (key == "restart_deltas") o.restart_deltas = to_numbers<6>(key, v);
+  else if (key == "stage1_min_quality") o.stage1_min_quality = to_numbers<4>(key, v);
+  else if (key == "stage2_min_quality") o.stage2_min_quality = to_numbers<4>(key, v);
+  else if (key == "min_face_point_distance") o.min_face_point_distance = to_number(key, v);
+  else if (key == "min_edge_point_distance") o.min_edge_point_distance = to_number(key, v);
+  else if (key == "min_edge_edge_distance") o.min_edge_edge_distance = to_number(key, v);
+  else if (key == "min_face_edge_angle_deg") o.min_face_edge_angle_deg = to_number(key, v);
+  else if (key == "min_face_face_angle_deg") o.min_face_face_angle_deg = to_number(key, v);
+  else if (key == "criteria_decay") o.criteria_decay = to_number(key, v);
+  else if (key == "min_point_face_distance") o.min_point_face_distance = to_number(key, v);
+  else if (key == "point_face_distance_decay") o.point_face_distance_decay = to_number(key, v);
+  else if (key == "ideal_height_shrink") o.ideal_height_shrink = to_number(key, v);
+  else if (key == "ideal_height_floor") o.ideal_height_floor = to_number(key, v);
+  else return false;
+  return true;
+}
+
+}  // namespace
+
+const char* mesh_keyword_names() {
+  return "orient, certify, progress, max_restarts, fallback_rounds, max_passes_per_level, "
+         "restart_deltas, stage1_min_quality, stage2_min_quality, min_face_point_distance, "
+         "min_edge_point_distance, min_edge_edge_distance, min_face_edge_angle_deg, "
+         "min_face_face_angle_deg, criteria_decay, min_point_face_distance, "
+         "point_face_distance_decay, ideal_height_shrink, ideal_height_floor, partial";
+}
+
+MeshKeywords mesh_keywords(const py::object& size, const py::kwargs& kwargs) {
+  MeshKeywords k;
+  // Python's progress line would interleave with a notebook's output; ask for it.
+  k.options.progress = false;
+  if (!size.is_none()) {
+    const bool number = !py::isinstance<py::bool_>(size) &&
+                        (py::isinstance<py::int_>(size) || py::isinstance<py::float_>(size));
+    const double h = number ? size.cast<double>() : 0.0;
+    if (!number || !std::isfinite(h) || h <= 0)
+      throw py::value_error("size needs a positive number, not '" +
+                            std::string(py::str(size)) + "'");
+    k.options.size = h;
+  }
+  for (const auto& [key_object, value] : kwargs) {
+    const std::string key = py::str(key_object);
+    if (key == "partial") k.partial = to_bool(key, value);
+    else if (!set_option(k.options, key, value))
+      throw py::type_error("unexpected keyword argument '" + key + "'; the options are size, " +
+                           mesh_keyword_names());
+  }
+  return k;
+}
+
+}  // namespace tetfront::python

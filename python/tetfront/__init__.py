@@ -1,0 +1,34 @@
+"""tetfront: two-stage advancing-front tetrahedral meshing on CGAL.
+
+    import numpy as np, tetfront
+    points, tets, report = tetfront.mesh(surface_points, surface_triangles, size=0.1)
+    points, tets, report = tetfront.mesh_file("data/cube_h12.off")
+    tetfront.quality(points, tets)          # dict, as `tetfront quality --json`
+    svg = tetfront.plot_quality(points, tets)
+    svg = tetfront.plot_slice(points, tets, "z=0.5", measure="eta")
+
+Errors: ValueError for malformed arrays; InputError (a ValueError) for an
+invalid surface or file, with the CLI's message; ConvergenceError and
+CertificateError (RuntimeErrors) carry the report as `.report`.
+"""
+from ._tetfront import (
+    CertificateError,
+    ConvergenceError,
+    InputError,
+    mesh,
+    mesh_file,
+    plot_quality,
+    plot_slice,
+    quality,
+)
+
+__all__ = [
+    "CertificateError",
+    "ConvergenceError",
+    "InputError",
+    "mesh",
+    "mesh_file",
+    "plot_quality",
+    "plot_slice",
+    "quality",
+]

@@ -1,0 +1,147 @@
+"""tetfront.mesh, mesh_file and quality on the bundled surfaces."""
+import json
+import subprocess
+import sys
+import threading
+import time
+from pathlib import Path
+
+import meshio
+import numpy as np
+import pytest
+
+import tetfront
+from conftest import check_mesh_of, cli_json, read_off
+
+
+@pytest.fixture(scope="module")
+def cube(data_dir):
+    return read_off(data_dir / "cube_h5.off")
+
+
+@pytest.fixture(scope="module")
+def cube_mesh(cube):
+    return tetfront.mesh(*cube)
+
+
+def test_mesh_of_numpy_arrays_fills_the_cube(cube, cube_mesh):
+    points, tets, report = cube_mesh
+    assert report["converged"] and report["certified"] and report["status"] == "ok"
+    assert tets.dtype == np.int64
+    assert report["tets"] == len(tets) and report["vertices"] == len(points)
+    assert report["stage1_tets"] + report["stage2_tets"] == len(tets)
+    check_mesh_of(*cube, points, tets)
+
+
+def test_report_is_the_cli_report(data_dir, cube_mesh, cli, tmp_path):
+    """Same keys as `--report`, and the same values but the timings."""
+    surface = data_dir / "cube_h5.off"
+    cli_run = cli("mesh", surface, "-o", tmp_path / "cube.mesh", "--quiet",
+                  "--report", tmp_path / "report.json")
+    assert cli_run.returncode == 0, cli_run.stderr
+    cli_report = json.loads((tmp_path / "report.json").read_text())
+    report = cube_mesh[2]
+    assert list(report) == list(cli_report)
+    del report["seconds"], cli_report["seconds"]
+    assert report == cli_report
+
+
+def test_mesh_file_equals_mesh_of_arrays(data_dir, cube_mesh):
+    points, tets, _ = tetfront.mesh_file(str(data_dir / "cube_h5.off"))
+    assert np.array_equal(points, cube_mesh[0])
+    assert np.array_equal(tets, cube_mesh[1])
+
+
+def test_size_and_options_reach_the_mesher(cube, cube_mesh):
+    coarse_points, coarse_tets, report = tetfront.mesh(*cube, size=0.4, certify=False)
+    assert report["size"] == 0.4
+    assert not report["certified"]
+    assert len(coarse_tets) < len(cube_mesh[1])
+    check_mesh_of(*cube, coarse_points, coarse_tets)
+
+
+def test_no_convergence_raises_or_returns_the_partial_mesh(cube):
+    # No pass per level, no restart, no fallback: the front cannot empty.
+    stuck = dict(max_passes_per_level=0, max_restarts=0, fallback_rounds=0)
+    with pytest.raises(tetfront.ConvergenceError, match="convergence deficiency") as caught:
+        tetfront.mesh(*cube, **stuck)
+    assert caught.value.report["converged"] is False
+    assert caught.value.report["front_faces_left"] == len(cube[1])
+    points, tets, report = tetfront.mesh(*cube, partial=True, **stuck)
+    assert report["partial"] is True and len(tets) == 0
+
+
+def test_quality_is_the_cli_quality(cube_mesh, cli, tmp_path):
+    points, tets, report = cube_mesh
+    quality = tetfront.quality(points, tets)
+    for key in ("vertices", "edges", "faces", "tets", "sigma_min", "rho", "eta", "volume"):
+        assert quality[key] == report[key], key
+    # The same mesh read back by the CLI from a .mesh file that meshio wrote.
+    meshio.write(tmp_path / "cube.mesh", meshio.Mesh(points, [("tetra", tets)]))
+    cli_quality = cli_json(cli("quality", tmp_path / "cube.mesh", "--json"))
+    assert cli_quality["tets"] == quality["tets"]
+    assert cli_quality["edges"] == quality["edges"]
+    assert cli_quality["eta"]["mean"] == pytest.approx(quality["eta"]["mean"], rel=1e-12)
+
+
+def test_meshing_releases_the_gil(data_dir):
+    """A Python thread keeps running while the mesher works: its longest
+    pause is a small part of the meshing time."""
+    surface = read_off(data_dir / "cube_h12.off")
+    ticks, done = [], threading.Event()
+
+    def tick():
+        while not done.is_set():
+            ticks.append(time.monotonic())
+            time.sleep(0.001)
+
+    ticker = threading.Thread(target=tick)
+    ticker.start()
+    start = time.monotonic()
+    try:
+        tetfront.mesh(*surface, certify=False)
+    finally:
+        elapsed = time.monotonic() - start
+        done.set()
+        ticker.join()
+    stamps = [start] + [t for t in ticks if start < t < start + elapsed] + [start + elapsed]
+    longest_pause = max(np.diff(stamps))
+    assert elapsed > 0.5, "the run is too short to tell"
+    assert longest_pause < 0.25 * elapsed, (longest_pause, elapsed)
+
+
+def test_plots_are_svg_text(cube_mesh):
+    points, tets, _ = cube_mesh
+    histograms = tetfront.plot_quality(points, tets, title="cube")
+    assert histograms.startswith("<?xml") and "σ_min" in histograms
+    section = tetfront.plot_slice(points, tets, "y=0.5", measure="rho")
+    assert "section y=0.5" in section and "<polygon" in section
+    with pytest.raises(ValueError, match="slice plane 'w=1'"):
+        tetfront.plot_slice(points, tets, "w=1")
+    with pytest.raises(ValueError, match="measure needs sigma_min, rho or eta"):
+        tetfront.plot_slice(points, tets, "z=0.5", measure="volume")
+
+
+def test_ctrl_c_during_meshing_raises_keyboard_interrupt(data_dir):
+    """SIGINT while the mesher runs gives KeyboardInterrupt, not a crash or a
+    result. The mesher has no cancellation hook, so the exception comes when
+    the meshing call returns, not at once; run in a child interpreter so a
+    stray signal cannot hit this test process."""
+    script = f"""
+import os, signal, sys, threading
+import tetfront
+sys.path.insert(0, {str(Path(__file__).parent)!r})
+from conftest import read_off
+surface = read_off({str(data_dir / "cube_h12.off")!r})
+threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT)).start()
+try:
+    tetfront.mesh(*surface, certify=False)
+except KeyboardInterrupt:
+    print("interrupted")
+    sys.exit(0)
+print("not interrupted")
+sys.exit(1)
+"""
+    run = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True,
+                         timeout=300)
+    assert run.returncode == 0 and run.stdout.strip() == "interrupted", run.stdout + run.stderr
