@@ -87,16 +87,17 @@ void draw_panel(SvgDocument& svg, const Panel& p, const Histogram& h, double mea
   const double scale = draw_axes(svg, p, h, count_top);
   const double x0 = p.x + kLeft, y0 = p.y + kPanelHeight - kBottom;
   const double bar = (kPanelWidth - kLeft - kRight) / h.counts.size();
+  // The mean first, so that the bars and their counts stay readable over it.
+  if (std::isfinite(mean) && mean >= h.lo && mean <= h.hi) {
+    const double x = x0 + (mean - h.lo) / (h.hi - h.lo) * bar * h.counts.size();
+    svg.line(x, y0, x, p.y + kTop, "#d62728", 1.2);
+    svg.text(x + 3, p.y + kTop + 9, "μ = " + format("%.3f", mean), 10);
+  }
   for (std::size_t b = 0; b < h.counts.size(); ++b) {
     if (h.counts[b] == 0) continue;
     const double height = h.counts[b] * scale;
     svg.rect(x0 + b * bar + 0.5, y0 - height, bar - 1, height, "#4c78a8");
     svg.text(x0 + (b + 0.5) * bar + 3, y0 - height - 3, count_text(h.counts[b]), 8, "start", -90);
-  }
-  if (std::isfinite(mean) && mean >= h.lo && mean <= h.hi) {
-    const double x = x0 + (mean - h.lo) / (h.hi - h.lo) * bar * h.counts.size();
-    svg.line(x, y0, x, p.y + kTop, "#d62728", 1.2);
-    svg.text(x + 3, p.y + kTop + 9, "μ = " + format("%.3f", mean), 10);
   }
   if (h.outside + h.not_finite > 0)
     svg.text(p.x + kPanelWidth - kRight, p.y + kTop - 4,
@@ -116,9 +117,9 @@ void draw_summary(SvgDocument& svg, double x, double y, const TetMesh& mesh,
       "edges: " + count_text(s.edge_length.size()),
       "bins: " + count_text(kBins) + " per histogram",
       "fraction of tets > 0.5:",
-      "  σ_min " + format("%.3f", frac_above_half(s.sigma_min)) +
-          "   ρ " + format("%.3f", frac_above_half(s.rho)) +
-          "   η " + format("%.3f", frac_above_half(s.eta)),
+      "σ_min " + format("%.3f", frac_above_half(s.sigma_min)) +
+          ", ρ " + format("%.3f", frac_above_half(s.rho)) +
+          ", η " + format("%.3f", frac_above_half(s.eta)),
       "mean ℓ: " + format("%.4g", mean_of(s.edge_length)),
       "mean V: " + format("%.4g", mean_of(s.volume)),
   };

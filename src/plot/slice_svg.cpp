@@ -12,7 +12,7 @@ namespace tetfront::plot {
 namespace {
 
 constexpr double kDrawSize = 560;  // the longer side of the section's drawing
-constexpr double kMargin = 40, kTitleHeight = 40, kLegendWidth = 130;
+constexpr double kMargin = 52, kTitleHeight = 40, kLegendWidth = 130;
 
 std::string format(const char* fmt, double value) {
   char buffer[64];
