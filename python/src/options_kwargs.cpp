@@ -6,6 +6,13 @@
 namespace tetfront::python {
 namespace {
 
+// A real number other than a bool: a Python int or float, or a numpy scalar
+// that converts like one (np.float64, np.int64, ...).
+bool is_real_number(const py::handle& value) {
+  return !PyBool_Check(value.ptr()) &&
+         (PyFloat_Check(value.ptr()) || PyLong_Check(value.ptr()) || PyIndex_Check(value.ptr()));
+}
+
 std::string type_name(const py::handle& value) {
   return py::str(py::type::handle_of(value).attr("__name__"));
 }
@@ -25,10 +32,9 @@ int to_count(const std::string& key, const py::handle& value) {
 }
 
 double to_number(const std::string& key, const py::handle& value) {
-  if (py::isinstance<py::bool_>(value) ||
-      !(py::isinstance<py::int_>(value) || py::isinstance<py::float_>(value)))
+  if (!is_real_number(value))
     throw py::type_error(key + " must be a number, not " + type_name(value));
-  const double x = value.cast<double>();
+  const double x = py::float_(py::reinterpret_borrow<py::object>(value));
   if (!std::isfinite(x)) throw py::value_error(key + " must be finite");
   return x;
 }
@@ -84,9 +90,8 @@ MeshKeywords mesh_keywords(const py::object& size, const py::kwargs& kwargs) {
   // Python's progress line would interleave with a notebook's output; ask for it.
   k.options.progress = false;
   if (!size.is_none()) {
-    const bool number = !py::isinstance<py::bool_>(size) &&
-                        (py::isinstance<py::int_>(size) || py::isinstance<py::float_>(size));
-    const double h = number ? size.cast<double>() : 0.0;
+    const bool number = is_real_number(size);
+    const double h = number ? double(py::float_(size)) : 0.0;
     if (!number || !std::isfinite(h) || h <= 0)
       throw py::value_error("size needs a positive number, not '" +
                             std::string(py::str(size)) + "'");

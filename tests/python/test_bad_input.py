@@ -122,6 +122,8 @@ def test_bad_options(cube):
     for size in (0, -1.0, float("nan"), float("inf"), "big", True):
         with pytest.raises(ValueError, match="size needs a positive number"):
             tetfront.mesh(*cube, size=size)
+    _, _, report = tetfront.mesh(*cube, size=np.float64(0.4), certify=False)
+    assert report["size"] == 0.4
     with pytest.raises(ValueError, match="max_restarts must be in"):
         tetfront.mesh(*cube, max_restarts=-1)
 
