@@ -2,7 +2,9 @@
 #   1. cmake --install the build tree into a fresh temporary prefix;
 #   2. configure and build tests/package/consumer against that prefix only;
 #   3. run the consumer on a bundled surface and the installed CLI.
-# Inputs (-D): BUILD_DIR, CONSUMER_DIR, WORK_DIR, SURFACE, GENERATOR.
+#   4. when PYTHON is not empty, import the installed Python package and mesh.
+# Inputs (-D): BUILD_DIR, CONSUMER_DIR, WORK_DIR, SURFACE, GENERATOR, and
+# PYTHON (the interpreter, or empty) with PYTHON_INSTALL_DIR.
 foreach(var BUILD_DIR CONSUMER_DIR WORK_DIR SURFACE GENERATOR)
   if(NOT DEFINED ${var})
     message(FATAL_ERROR "run_package_test.cmake needs -D${var}=...")
@@ -48,5 +50,16 @@ message(STATUS "${out}")
 run_step("installed CLI" ${prefix}/bin/tetfront --version)
 if(NOT out MATCHES "^tetfront [0-9]")
   message(FATAL_ERROR "installed CLI printed: ${out}")
+endif()
+# (No ';' in the Python code: run_step's arguments are a CMake list.)
+if(PYTHON)
+  set(package_dir ${prefix}/${PYTHON_INSTALL_DIR})
+  run_step("installed Python package" ${CMAKE_COMMAND} -E env PYTHONPATH=${package_dir}
+           ${PYTHON} -c "import tetfront\nprint(tetfront.__file__)\nprint(len(tetfront.mesh_file('${SURFACE}')[1]), 'tets')")
+  string(FIND "${out}" "${package_dir}/tetfront/__init__.py" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "tetfront was not imported from ${package_dir}:\n${out}")
+  endif()
+  message(STATUS "${out}")
 endif()
 file(REMOVE_RECURSE ${WORK_DIR})
