@@ -29,7 +29,8 @@ def test_mesh_of_numpy_arrays_fills_the_cube(cube, cube_mesh):
     assert report["converged"] and report["certified"] and report["status"] == "ok"
     assert tets.dtype == np.int64
     assert report["tets"] == len(tets) and report["vertices"] == len(points)
-    assert report["stage1_tets"] + report["stage2_tets"] == len(tets)
+    assert report["stage1_tets"] + report["stage2_tets"] == report["generated_tets"]
+    assert report["optimization"]["after"]["tets"] == len(tets)
     check_mesh_of(*cube, points, tets)
 
 
