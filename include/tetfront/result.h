@@ -36,6 +36,7 @@ struct QualitySummary {
   double eta_frac_above_half = 0;     // fraction of tets with η > 0.5
   double dihedral_min = 0, dihedral_max = 0;  // degrees
   int dihedrals_below_10 = 0;         // dihedral angles below 10 degrees
+  int tets_with_dihedral_below_10 = 0;  // tets with at least one
 };
 
 struct OptimizationReport {

@@ -50,7 +50,8 @@ io::JsonObject summary_json(const QualitySummary& s) {
       .add("eta_frac_above_half", s.eta_frac_above_half)
       .add("dihedral_min", s.dihedral_min)
       .add("dihedral_max", s.dihedral_max)
-      .add("dihedrals_below_10_deg", s.dihedrals_below_10);
+      .add("dihedrals_below_10_deg", s.dihedrals_below_10)
+      .add("tets_with_dihedral_below_10_deg", s.tets_with_dihedral_below_10);
   return json;
 }
 

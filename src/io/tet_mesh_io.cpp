@@ -733,7 +733,8 @@ GmshVersion read_gmsh_format(Cursor& in) {
   GmshVersion result;
   if (version == "4.1") {
     result = GmshVersion::v41;
-  } else if (version == "2" || version == "2.0" || version == "2.1" || version == "2.2") {
+  } else if (version == "2" || version == "2.0" || version == "2.1" || version == "2.2" ||
+             version == "2.000000") {  // Netgen's Gmsh2 export writes 2.000000
     result = GmshVersion::v2;
   } else {
     in.fail("unsupported .msh version '" + printable(version) + "' (4.1 and 2.2 are read)");

@@ -84,37 +84,71 @@ double mean_edge_around(const TetComplex& m, int u) {
   return count > 0 ? sum / count : 0.0;
 }
 
+struct MergedScore {
+  bool valid = false;  // every tet positively oriented (exact)
+  double worst = 2.0, eta_sum = 0;
+};
+
+// The merged vertex v's tets scored with v at x.
+MergedScore score_merged(const TetComplex& m, int v, const Point& x, const std::vector<Tet>& fresh,
+                         const std::vector<Tet>& kept_of_v) {
+  MergedScore s;
+  for (const std::vector<Tet>* group : {&fresh, &kept_of_v})
+    for (const Tet& t : *group) {
+      Point p[4];
+      for (int i = 0; i < 4; ++i) p[i] = t[i] == v ? x : m.point(t[i]);
+      if (!positive(p[0], p[1], p[2], p[3])) return MergedScore{};
+      const TetShape shape = tet_shape(p[0], p[1], p[2], p[3]);
+      s.worst = std::min(s.worst, shape.objective);
+      s.eta_sum += shape.eta;
+    }
+  s.valid = true;
+  return s;
+}
+
 }  // namespace
 
-bool collapse_edge(TetComplex& m, int u, int v, double mean_eta) {
+bool collapse_edge(TetComplex& m, int u, int v, double mean_eta, bool any_length) {
   if (m.is_fixed(u)) return false;
   const double length = std::sqrt((m.point(v) - m.point(u)).squared_length());
-  if (!(length < kShortEdge * mean_edge_around(m, u))) return false;
+  if (!any_length && !(length < kShortEdge * mean_edge_around(m, u))) return false;
   const std::vector<int> star = m.tets_around(u);
   const std::vector<int> ring = m.tets_around_edge(u, v);
   if (ring.empty() || !link_condition(m, u, v, ring)) return false;
-  double old_worst = 2.0, old_eta_sum = 0, new_worst = 2.0, new_eta_sum = 0;
-  std::vector<Tet> fresh;
+  // The merged vertex's tets: u's outside the ring with v for u, and v's
+  // outside the ring; they replace the union of both stars.
+  std::vector<Tet> fresh, kept_of_v;
+  double old_worst = 2.0, old_eta_sum = 0;
   for (int t : star) {
     old_worst = std::min(old_worst, m.objective(t));
     old_eta_sum += m.eta(t);
     if (std::find(ring.begin(), ring.end(), t) != ring.end()) continue;
     Tet n = m.tet(t);
     std::replace(n.begin(), n.end(), u, v);
-    const Point &p0 = m.point(n[0]), &p1 = m.point(n[1]), &p2 = m.point(n[2]), &p3 = m.point(n[3]);
-    if (!positive(p0, p1, p2, p3)) return false;
-    const TetShape shape = tet_shape(p0, p1, p2, p3);
-    new_worst = std::min(new_worst, shape.objective);
-    new_eta_sum += shape.eta;
     fresh.push_back(n);
   }
-  const bool worst_gains = old_worst < kComfortableObjective && new_worst > old_worst + 1e-9;
-  const double added = double(fresh.size()) - double(star.size());
-  const bool eta_gains = new_worst >= std::min(old_worst, kComfortableObjective) &&
-                         new_eta_sum - old_eta_sum > added * mean_eta + 1e-6;
-  if (!worst_gains && !eta_gains) return false;
-  m.replace(star, fresh, kOptimizedStage);
-  return true;
+  for (int t : m.tets_around(v)) {
+    if (std::find(ring.begin(), ring.end(), t) != ring.end()) continue;
+    old_worst = std::min(old_worst, m.objective(t));
+    old_eta_sum += m.eta(t);
+    kept_of_v.push_back(m.tet(t));
+  }
+  const double added = -double(ring.size());
+  // v stays, or (when free) moves to the edge's midpoint.
+  std::vector<Point> positions = {m.point(v)};
+  if (!m.is_fixed(v)) positions.push_back(CGAL::midpoint(m.point(u), m.point(v)));
+  for (const Point& x : positions) {
+    const MergedScore s = score_merged(m, v, x, fresh, kept_of_v);
+    if (!s.valid) continue;
+    const bool worst_gains = old_worst < kComfortableObjective && s.worst > old_worst + 1e-9;
+    const bool eta_gains = s.worst >= std::min(old_worst, kComfortableObjective) &&
+                           s.eta_sum - old_eta_sum > added * mean_eta + 1e-6;
+    if (!worst_gains && !eta_gains) continue;
+    m.replace(star, fresh, kOptimizedStage);
+    if (!(x == m.point(v))) m.move_vertex(v, x);
+    return true;
+  }
+  return false;
 }
 
 }  // namespace tetfront::optimize

@@ -43,8 +43,11 @@ bool improve_tet(TetComplex& m, int t, double mean_eta, OptimizeCounts& counts) 
       return true;
     }
   }
+  // An uncomfortable tet may lose any of its edges, not only a short one.
+  const bool any_length = m.objective(t) < kComfortableObjective;
   for (const auto& e : edges_by_length(m, t)) {
-    if (collapse_edge(m, e[0], e[1], mean_eta) || collapse_edge(m, e[1], e[0], mean_eta)) {
+    if (collapse_edge(m, e[0], e[1], mean_eta, any_length) ||
+        collapse_edge(m, e[1], e[0], mean_eta, any_length)) {
       ++counts.edges_collapsed;
       return true;
     }

@@ -208,6 +208,10 @@ QualityReport measure_quality(const TetMesh& mesh) {
   report.dihedral = summarize(samples.dihedral, true);
   report.dihedrals_below_10_deg = static_cast<std::size_t>(std::count_if(
       samples.dihedral.begin(), samples.dihedral.end(), [](double a) { return a < 10.0; }));
+  for (std::size_t t = 0; t + 6 <= samples.dihedral.size(); t += 6)
+    report.tets_with_dihedral_below_10_deg +=
+        std::any_of(samples.dihedral.begin() + t, samples.dihedral.begin() + t + 6,
+                    [](double a) { return a < 10.0; });
   return report;
 }
 
@@ -225,7 +229,7 @@ std::string format_table(const QualityReport& r) {
   out += table_row("η", r.eta);
   out += table_row("dihedral", r.dihedral);
   out += "dihedral angles in degrees; " + std::to_string(r.dihedrals_below_10_deg) +
-         " below 10°\n";
+         " below 10°, in " + std::to_string(r.tets_with_dihedral_below_10_deg) + " tets\n";
   out += "normalised = value / μ; frac>0.5 is of x/μ for ℓ, V and dihedral, of x for the rest\n";
   return out;
 }
@@ -234,6 +238,7 @@ io::JsonObject to_json_object(const QualityReport& r) {
   io::JsonObject object;
   object.add("vertices", r.vertices).add("edges", r.edges).add("faces", r.faces);
   object.add("tets", r.tets).add("dihedrals_below_10_deg", r.dihedrals_below_10_deg);
+  object.add("tets_with_dihedral_below_10_deg", r.tets_with_dihedral_below_10_deg);
   object.add("edge_length", stats_json(r.edge_length));
   object.add("volume", stats_json(r.volume));
   object.add("sigma_min", stats_json(r.sigma_min));

@@ -34,7 +34,8 @@ struct QualityReport {
   Stats rho;          // ρ = 3 r / R
   Stats eta;          // η, mean ratio
   Stats dihedral;     // interior dihedral angles in degrees, all six per tet
-  std::size_t dihedrals_below_10_deg = 0;
+  std::size_t dihedrals_below_10_deg = 0;          // angles
+  std::size_t tets_with_dihedral_below_10_deg = 0;  // tets with at least one
 };
 
 // Measures every tet of the mesh. Throws std::invalid_argument when a tet
@@ -45,6 +46,7 @@ QualityReport measure_quality(const TetMesh& mesh);
 std::string format_table(const QualityReport& report);
 
 // {"vertices", "edges", "faces", "tets", "dihedrals_below_10_deg",
+//  "tets_with_dihedral_below_10_deg",
 //  "edge_length", "volume", "sigma_min", "rho", "eta", "dihedral"}, each
 // measure an object {"min", "mean", "max", "std", "frac_above_half",
 // "norm_min", "norm_max", "norm_std"}. The object form lets a caller add keys.

@@ -92,6 +92,7 @@ QualitySummary summarize(const TetMesh& mesh) {
   s.dihedral_min = q.dihedral.min;
   s.dihedral_max = q.dihedral.max;
   s.dihedrals_below_10 = int(q.dihedrals_below_10_deg);
+  s.tets_with_dihedral_below_10 = int(q.tets_with_dihedral_below_10_deg);
   return s;
 }
 

@@ -140,6 +140,7 @@ TEST_CASE("a sliver shows in the dihedral count and the fractions", "[quality]")
   m.tets = {{0, 1, 2, 3}};
   const q::QualityReport r = q::measure_quality(m);
   CHECK(r.dihedrals_below_10_deg == 4);
+  CHECK(r.tets_with_dihedral_below_10_deg == 1);
   CHECK(r.sigma_min.frac_above_half == 0.0);
   CHECK(r.rho.frac_above_half == 0.0);
   CHECK(r.eta.frac_above_half == 0.0);
