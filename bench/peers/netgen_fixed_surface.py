@@ -47,9 +47,24 @@ def main():
         mesh.Add(Element2D(face_index, [ids[a], ids[b], ids[c]]))
     mesh.GenerateVolumeMesh(MeshingParameters(maxh=h))
     seconds = time.perf_counter() - start
-    mesh.Export(out, "Gmsh2 Format")
+    write_medit(mesh, out)
     print(f"seconds {seconds:.3f}")
     print(f"tets {len(mesh.Elements3D())}")
+
+
+def write_medit(mesh, path):
+    points = [tuple(p.p) for p in mesh.Points()]
+    tets = [[v.nr - 1 for v in e.vertices] for e in mesh.Elements3D()]
+    with open(path, "w") as f:
+        f.write("MeshVersionFormatted 2\nDimension 3\n")
+        f.write(f"Vertices\n{len(points)}\n")
+        for p in points:
+            f.write(f"{p[0]!r} {p[1]!r} {p[2]!r} 0\n")
+        f.write(f"Tetrahedra\n{len(tets)}\n")
+        for a, b, c, d in tets:
+            # Netgen's tets are negatively oriented: swap two vertices.
+            f.write(f"{b + 1} {a + 1} {c + 1} {d + 1} 1\n")
+        f.write("End\n")
 
 
 if __name__ == "__main__":
