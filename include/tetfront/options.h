@@ -3,6 +3,7 @@
 // paper's symbol. Lengths are relative to the element size h_E unless noted.
 #pragma once
 #include <array>
+#include <functional>
 
 namespace tetfront {
 
@@ -21,6 +22,12 @@ struct Options {
 
   // Print progress on stderr when it is a terminal.
   bool progress = true;
+
+  // Polled now and then while meshing (every 256 tets, between passes and
+  // between optimisation sweeps); when it returns true, mesh_surface stops
+  // and returns Status::cancelled with what was built. Empty: never stops.
+  // It runs on the meshing thread.
+  std::function<bool()> should_stop;
 
   // Restarts by size perturbation (paper §2): h_E <- h_E (1 + delta_k) for
   // the k-th restart, |delta_k| <= 0.15.

@@ -15,6 +15,7 @@ enum class Status : int {
   invalid_input = 3,        // unreadable file or invalid surface
   not_converged = 4,        // front not empty after all restarts
   certificate_failed = 5,   // the exact certificate found a defect (a bug)
+  cancelled = 7,            // Options::should_stop asked to stop (library only)
 };
 
 // Thrown by the readers and the surface validation. what() is one line that

@@ -17,6 +17,7 @@ const char* status_name(Status s) {
     case Status::ok: return "ok";
     case Status::not_converged: return "not_converged";
     case Status::certificate_failed: return "certificate_failed";
+    case Status::cancelled: return "cancelled";
     default: return "error";
   }
 }

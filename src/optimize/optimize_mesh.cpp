@@ -81,9 +81,9 @@ int flip_sweep(TetComplex& m, OptimizeCounts& counts) {
 }  // namespace
 
 TetMesh optimize_mesh(const TetMesh& mesh, int fixed_vertices, int max_passes,
-                      OptimizeCounts& counts) {
+                      const std::function<bool()>& should_stop, OptimizeCounts& counts) {
   TetComplex m(mesh, fixed_vertices);
-  for (int pass = 0; pass < max_passes; ++pass) {
+  for (int pass = 0; pass < max_passes && !should_stop(); ++pass) {
     ++counts.passes;
     m.next_sweep();
     const int moved = smooth_vertices(m);

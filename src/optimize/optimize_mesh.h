@@ -5,6 +5,8 @@
 // `fixed_vertices` points and the boundary triangles never change: flips only
 // touch interior faces and edges, smoothing and collapses only free vertices.
 #pragma once
+#include <functional>
+
 #include "tetfront/mesh.h"
 
 namespace tetfront::optimize {
@@ -22,8 +24,9 @@ constexpr double kFlipObjective = 0.75;
 
 // Optimises `mesh` (positively oriented tets; the first `fixed_vertices`
 // points are the input surface). Deterministic: every sweep visits vertices
-// and tets in a fixed order.
+// and tets in a fixed order. `should_stop` is asked before each sweep; the
+// mesh returned is valid whenever it stops.
 TetMesh optimize_mesh(const TetMesh& mesh, int fixed_vertices, int max_passes,
-                      OptimizeCounts& counts);
+                      const std::function<bool()>& should_stop, OptimizeCounts& counts);
 
 }  // namespace tetfront::optimize

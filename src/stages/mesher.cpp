@@ -69,7 +69,8 @@ TetMesh to_tet_mesh(const stages::BuildState& s, const SurfaceMesh& surface) {
 // After Stage 2: star-fill cavities, else retreat and run Stage 2 again.
 void run_fallbacks(stages::BuildState& s, const Options& o, stages::Progress& progress,
                    MeshResult& result) {
-  for (int round = 0; round < o.fallback_rounds && s.front.size() > 0; ++round) {
+  for (int round = 0; round < o.fallback_rounds && s.front.size() > 0 && !progress.poll();
+       ++round) {
     result.star_fills += stages::fill_star_shaped_cavities(s);
     if (s.front.size() == 0) break;
     // Round r removes r + 1 layers, so that a cavity that Stage 2 refills
@@ -96,14 +97,16 @@ QualitySummary summarize(const TetMesh& mesh) {
   return s;
 }
 
-void run_optimization(const Options& o, const SurfaceMesh& surface, MeshResult& result) {
+void run_optimization(const Options& o, const SurfaceMesh& surface, stages::Progress& progress,
+                      MeshResult& result) {
   const Clock::time_point t = Clock::now();
   OptimizationReport& report = result.optimization;
   report.ran = true;
   report.before = summarize(result.mesh);
   optimize::OptimizeCounts counts;
   result.mesh = optimize::optimize_mesh(result.mesh, int(surface.points.size()),
-                                        o.optimize_passes, counts);
+                                        o.optimize_passes, [&] { return progress.poll(); },
+                                        counts);
   report.passes = counts.passes;
   report.vertices_moved = counts.vertices_moved;
   report.edges_removed = counts.edges_removed;
@@ -119,7 +122,7 @@ MeshResult mesh_surface(const SurfaceMesh& surface, const Options& options) {
   const Clock::time_point start = Clock::now();
   MeshResult result;
   const double base_size = options.size > 0 ? options.size : mean_edge_length(surface);
-  stages::Progress progress(options.progress);
+  stages::Progress progress(options.progress, options.should_stop);
   std::unique_ptr<stages::BuildState> state;
   for (int k = 0; k <= options.max_restarts; ++k) {
     result.restarts = k;
@@ -129,11 +132,12 @@ MeshResult mesh_surface(const SurfaceMesh& surface, const Options& options) {
     Clock::time_point t = Clock::now();
     stages::run_stage(*state, state->params.stage1, progress);
     result.seconds.stage1 += seconds_since(t);
+    if (progress.stopped()) break;
     t = Clock::now();
     stages::run_stage(*state, state->params.stage2, progress);
     run_fallbacks(*state, options, progress, result);
     result.seconds.stage2 += seconds_since(t);
-    if (state->front.size() == 0) break;
+    if (state->front.size() == 0 || progress.stopped()) break;
   }
   result.converged = state->front.size() == 0;
   result.front_faces_left = int(state->front.size());
@@ -141,9 +145,10 @@ MeshResult mesh_surface(const SurfaceMesh& surface, const Options& options) {
   result.stage2_tets = state->stage2_tets;
   result.mesh = to_tet_mesh(*state, surface);
   result.status = result.converged ? Status::ok : Status::not_converged;
-  if (result.converged && options.optimize && options.optimize_passes > 0)
-    run_optimization(options, surface, result);
-  if (result.converged && options.certify) {
+  if (result.converged && options.optimize && options.optimize_passes > 0 && !progress.stopped())
+    run_optimization(options, surface, progress, result);
+  if (progress.stopped()) result.status = Status::cancelled;
+  if (result.converged && options.certify && !progress.stopped()) {
     const Clock::time_point t = Clock::now();
     const certify::Certificate c = certify::certify_mesh(result.mesh, surface.triangles);
     result.seconds.certify = seconds_since(t);

@@ -3,18 +3,27 @@
 #include <cstdio>
 #include <unistd.h>
 
+#include <utility>
+
 namespace tetfront::stages {
 
-Progress::Progress(bool enabled)
+Progress::Progress(bool enabled, std::function<bool()> should_stop)
     : enabled_(enabled && isatty(STDERR_FILENO)),
       start_(std::chrono::steady_clock::now()),
-      last_(start_) {}
+      last_(start_),
+      should_stop_(std::move(should_stop)) {}
+
+bool Progress::poll() {
+  if (!stopped_ && should_stop_ && should_stop_()) stopped_ = true;
+  return stopped_;
+}
 
 Progress::~Progress() {
   if (shown_) std::fputs("\r\033[K", stderr);
 }
 
 void Progress::update(int stage, int level, int loop, std::size_t tets, std::size_t front) {
+  if (++updates_ % 256 == 0) poll();  // every 256 tets: cheap, and prompt enough
   if (!enabled_) return;
   const auto now = std::chrono::steady_clock::now();
   if (now - last_ < std::chrono::milliseconds(200)) return;

@@ -1,20 +1,29 @@
 // The progress line on stderr: stage, level, loop, tets, front size, rate.
 // Shown only when enabled and stderr is a terminal; it never affects the mesh.
+// It also polls the caller's stop request (Options::should_stop).
 #pragma once
 #include <chrono>
+#include <functional>
 
 namespace tetfront::stages {
 
 class Progress {
  public:
-  explicit Progress(bool enabled);
+  Progress(bool enabled, std::function<bool()> should_stop);
   ~Progress();
   void update(int stage, int level, int loop, std::size_t tets, std::size_t front);
+
+  // Asks should_stop now; true once it has returned true.
+  bool poll();
+  bool stopped() const { return stopped_; }
 
  private:
   bool enabled_;
   bool shown_ = false;
   std::chrono::steady_clock::time_point start_, last_;
+  std::function<bool()> should_stop_;
+  bool stopped_ = false;
+  unsigned updates_ = 0;
 };
 
 }  // namespace tetfront::stages

@@ -21,7 +21,7 @@ int run_pass(BuildState& s, const LoopCriteria& k, front::FaceHeap& active,
   int created = 0;
   std::array<int, 3> new_faces;
   CGAL::Bbox_3 searched;
-  while (!active.empty()) {
+  while (!active.empty() && !progress.stopped()) {
     const int face = active.pop();
     if (!s.front.alive(face)) continue;
     if (retry.unchanged(face)) {
@@ -52,6 +52,7 @@ void run_stage(BuildState& s, const std::vector<LoopCriteria>& levels, Progress&
   for (int level = 0; level < int(levels.size()); ++level) {
     retry.clear();
     for (int loop = 0; loop < s.params.max_passes_per_level && s.front.size() > 0; ++loop) {
+      if (progress.poll()) return;
       front::FaceHeap rejected;
       const int created = run_pass(s, levels[level], active, rejected, retry, ws, progress,
                                    level + 1, loop + 1);

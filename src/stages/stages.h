@@ -7,7 +7,8 @@
 namespace tetfront::stages {
 
 // Runs the loops of `levels` in order on the state's front. The front's
-// faces enter the first pass in heap order (smallest area first).
+// faces enter the first pass in heap order (smallest area first). Returns
+// early, leaving the front open, once progress.stopped().
 void run_stage(BuildState& state, const std::vector<LoopCriteria>& levels, Progress& progress);
 
 }  // namespace tetfront::stages

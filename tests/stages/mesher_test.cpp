@@ -169,6 +169,28 @@ TEST_CASE("mesher: --no-optimize gives the generated mesh", "[stages][mesher]") 
   CHECK(optimized.optimization.after.eta_mean > optimized.optimization.before.eta_mean);
 }
 
+TEST_CASE("mesher: should_stop cancels, in generation and in optimisation", "[stages][mesher]") {
+  const SurfaceMesh surface = tetfront::read_surface(tetfront_test::data_path("cube_h12.off"));
+  for (int stop_at : {1, 3, 40}) {
+    INFO("stop at poll " << stop_at);
+    int polls = 0;
+    tetfront::Options options;
+    options.should_stop = [&] { return ++polls >= stop_at; };
+    const MeshResult r = tetfront::mesh_surface(surface, options);
+    CHECK(r.status == tetfront::Status::cancelled);
+    CHECK_FALSE(r.certified);
+    CHECK(polls == stop_at);  // asked no more once it said stop
+  }
+  // Never stopping polls, and changes nothing.
+  int polls = 0;
+  tetfront::Options options;
+  options.should_stop = [&] { return ++polls < 0; };
+  const MeshResult r = tetfront::mesh_surface(surface, options);
+  CHECK(r.status == tetfront::Status::ok);
+  CHECK(polls > 40);
+  CHECK(identical(r.mesh, tetfront::mesh_surface(surface).mesh));
+}
+
 TEST_CASE("mesher: cube_h12", "[stages][mesher]") { check_mesh("cube_h12.off", 1.0, 0.0); }
 
 TEST_CASE("mesher: sphere", "[stages][mesher]") {
