@@ -3,6 +3,8 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include <functional>
+#include <optional>
 #include <string>
 
 #include "arrays.h"
@@ -31,24 +33,43 @@ py::dict json_dict(const std::string& json) {
 }
 
 // Raises KeyboardInterrupt (or what a signal handler raised) if Ctrl-C came
-// while the GIL was released; the mesher has no hook to stop earlier.
+// while the GIL was released.
 void raise_pending_signals() {
   if (PyErr_CheckSignals() != 0) throw py::error_already_set();
 }
 
-// Meshes a surface that is not yet validated; the work runs without the GIL.
+// Options::should_stop for a run without the GIL: takes the GIL for a moment
+// to run Python's signal handlers; a handler's exception (KeyboardInterrupt)
+// is kept in `raised` and stops the mesher.
+std::function<bool()> stop_on_python_signals(std::optional<py::error_already_set>& raised) {
+  return [&raised] {
+    py::gil_scoped_acquire acquire;
+    if (PyErr_CheckSignals() == 0) return false;
+    raised.emplace();  // fetches and clears the pending exception
+    return true;
+  };
+}
+
+// Meshes a surface that is not yet validated; the work runs without the GIL
+// and stops at once on Ctrl-C.
 py::tuple mesh_surface_to_python(const SurfaceMesh& unchecked, const std::string& name,
                                  const MeshKeywords& k, const py::module_& module) {
   MeshResult result;
   quality::QualityReport quality;
   std::string json;
+  std::optional<py::error_already_set> raised;
+  Options options = k.options;
+  options.should_stop = stop_on_python_signals(raised);
   {
     py::gil_scoped_release release;
-    const SurfaceMesh surface = validate_surface(unchecked, name, k.options.orient);
-    result = mesh_surface(surface, k.options);
-    quality = quality::measure_quality(result.mesh);
-    json = cli::mesh_report_json(result, quality);
+    const SurfaceMesh surface = validate_surface(unchecked, name, options.orient);
+    result = mesh_surface(surface, options);
+    if (result.status != Status::cancelled) {
+      quality = quality::measure_quality(result.mesh);
+      json = cli::mesh_report_json(result, quality);
+    }
   }
+  if (raised) throw *raised;
   raise_pending_signals();
   const py::dict report = json_dict(json);
   if (result.status == Status::not_converged && !k.partial)

@@ -124,25 +124,28 @@ def test_plots_are_svg_text(cube_mesh):
 
 
 def test_ctrl_c_during_meshing_raises_keyboard_interrupt(data_dir):
-    """SIGINT while the mesher runs gives KeyboardInterrupt, not a crash or a
-    result. The mesher has no cancellation hook, so the exception comes when
-    the meshing call returns, not at once; run in a child interpreter so a
-    stray signal cannot hit this test process."""
+    """SIGINT while the mesher runs stops it at once with KeyboardInterrupt,
+    not a crash or a result: the mesher polls Python's signal handlers
+    (Options::should_stop). The cube at size 0.01 is about 2M tets, minutes
+    of work, so only a prompt stop ends the child within the timeout. The
+    child interpreter keeps a stray signal off this test process, and shows
+    that meshing works again after the interrupt."""
     script = f"""
 import os, signal, sys, threading
 import tetfront
 sys.path.insert(0, {str(Path(__file__).parent)!r})
 from conftest import read_off
-surface = read_off({str(data_dir / "cube_h12.off")!r})
-threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT)).start()
+surface = read_off({str(data_dir / "cube_h5.off")!r})
+threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT)).start()
 try:
-    tetfront.mesh(*surface, certify=False)
+    tetfront.mesh(*surface, size=0.01, certify=False)
 except KeyboardInterrupt:
-    print("interrupted")
+    points, tets, report = tetfront.mesh(*surface)
+    print("interrupted" if report["certified"] else "not certified after the interrupt")
     sys.exit(0)
 print("not interrupted")
 sys.exit(1)
 """
     run = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True,
-                         timeout=300)
+                         timeout=120)
     assert run.returncode == 0 and run.stdout.strip() == "interrupted", run.stdout + run.stderr
