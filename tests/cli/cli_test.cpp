@@ -82,6 +82,9 @@ TEST_CASE("cli: usage errors exit 2", "[cli]") {
       {{"mesh", "-o", mesh}, "no SURFACE given"},
       {{"mesh", kCube, "-o", mesh, "-s", "-1"}, "-s needs a positive number"},
       {{"mesh", kCube, "-o", out.file("x.txt")}, "use .mesh, .msh or .vtu"},
+      {{"mesh", kCube, "-o", mesh, "--optimize-passes", "two"}, "--optimize-passes needs a whole"},
+      {{"mesh", kCube, "-o", mesh, "--optimize-passes", "-1"}, "--optimize-passes needs a whole"},
+      {{"mesh", kCube, "-o", mesh, "--optimize-passes"}, "--optimize-passes needs a value"},
       {{"quality"}, "no MESH given"},
       {{"quality", mesh, "--frobnicate"}, "unknown option --frobnicate"},
   };
@@ -171,6 +174,24 @@ TEST_CASE("cli: mesh writes the mesh and the report", "[cli]") {
     CHECK_THAT(qj.out, StartsWith("{") && Contains("\"eta\":"));
     CHECK(value_of(qj.out, "tets") == std::to_string(tets));
   }
+}
+
+TEST_CASE("cli: --no-optimize and --optimize-passes", "[cli]") {
+  TempDir scratch, out;
+  const Run off = run_cli({"mesh", kCube, "-o", out.file("a.mesh"), "--no-optimize", "--quiet",
+                           "--report", out.file("a.json")},
+                          scratch);
+  INFO(off.out << off.err);
+  REQUIRE(off.exit_code == 0);
+  CHECK_THAT(off.out, Contains("optimisation: off") && Contains("certified"));
+  CHECK(value_of(object_of(read_text(out.file("a.json")), "optimization"), "ran") == "false");
+  const Run one = run_cli({"mesh", kCube, "-o", out.file("b.mesh"), "--optimize-passes", "1",
+                           "--quiet"},
+                          scratch);
+  INFO(one.out << one.err);
+  REQUIRE(one.exit_code == 0);
+  CHECK_THAT(one.out, Contains("optimisation: 1 sweeps") && Contains("certified"));
+  CHECK(read_text(out.file("a.mesh")) != read_text(out.file("b.mesh")));
 }
 
 TEST_CASE("cli: .msh and .vtu outputs", "[cli]") {
