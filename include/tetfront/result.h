@@ -47,6 +47,7 @@ struct OptimizationReport {
   int edges_removed = 0;   // edge removal flips (3-2, 4-4, ..., n -> 2n-4)
   int faces_flipped = 0;   // 2-3 flips
   int edges_collapsed = 0; // short edges collapsed, each removing a Steiner vertex
+  int edges_split = 0;     // edges split by a new Steiner vertex (last resort on a bad tet)
   QualitySummary before, after;
 };
 

@@ -37,9 +37,9 @@ std::string format_optimization(const OptimizationReport& o, double seconds) {
   char buffer[256];
   std::snprintf(buffer, sizeof buffer,
                 "optimisation: %d sweeps in %.3f s: %d vertex moves, %d edge removals, %d 2-3 "
-                "flips, %d edge collapses\n",
+                "flips, %d edge collapses, %d edge splits\n",
                 o.passes, seconds, o.vertices_moved, o.edges_removed, o.faces_flipped,
-                o.edges_collapsed);
+                o.edges_collapsed, o.edges_split);
   return buffer + format_summary("before", o.before) + format_summary("after", o.after);
 }
 
@@ -63,7 +63,8 @@ io::JsonObject optimization_json(const OptimizationReport& o) {
       .add("vertices_moved", o.vertices_moved)
       .add("edges_removed", o.edges_removed)
       .add("faces_flipped", o.faces_flipped)
-      .add("edges_collapsed", o.edges_collapsed);
+      .add("edges_collapsed", o.edges_collapsed)
+      .add("edges_split", o.edges_split);
   if (o.ran) json.add("before", summary_json(o.before)).add("after", summary_json(o.after));
   return json;
 }

@@ -9,6 +9,7 @@
 #include "optimize/flip_faces.h"
 #include "optimize/remove_edges.h"
 #include "optimize/smooth_vertices.h"
+#include "optimize/split_edges.h"
 #include "optimize/tet_complex.h"
 
 namespace tetfront::optimize {
@@ -49,6 +50,15 @@ bool improve_tet(TetComplex& m, int t, double mean_eta, OptimizeCounts& counts) 
     if (collapse_edge(m, e[0], e[1], mean_eta, any_length) ||
         collapse_edge(m, e[1], e[0], mean_eta, any_length)) {
       ++counts.edges_collapsed;
+      return true;
+    }
+  }
+  if (!any_length) return false;
+  // Last resort: a new vertex on an edge, longest first.
+  const std::vector<std::array<int, 2>> edges = edges_by_length(m, t);
+  for (auto e = edges.rbegin(); e != edges.rend(); ++e) {
+    if (split_edge(m, (*e)[0], (*e)[1])) {
+      ++counts.edges_split;
       return true;
     }
   }

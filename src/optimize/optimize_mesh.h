@@ -1,7 +1,7 @@
 // The optimisation pass after generation: sweeps of vertex smoothing and
-// topological moves (edge removal, 2-3 face flips, short-edge collapse) on
-// the worst tets, until a sweep changes nothing or the pass budget is spent.
-// The first
+// topological moves (edge removal, 2-3 face flips, short-edge collapse, edge
+// split) on the worst tets, until a sweep changes nothing or the pass budget
+// is spent. The first
 // `fixed_vertices` points and the boundary triangles never change: flips only
 // touch interior faces and edges, smoothing and collapses only free vertices.
 #pragma once
@@ -17,6 +17,7 @@ struct OptimizeCounts {
   int edges_removed = 0;   // 3-2, 4-4, ... n -> 2n-4 flips
   int faces_flipped = 0;   // 2-3 flips
   int edges_collapsed = 0; // short edges collapsed (a Steiner vertex removed)
+  int edges_split = 0;     // edges split by a new Steiner vertex
 };
 
 // Tets below this objective get the topological moves.

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <array>
-#include <map>
 #include <vector>
 
 #include "optimize/objective.h"
@@ -10,41 +9,6 @@
 
 namespace tetfront::optimize {
 namespace {
-
-// True when (w, x, y, z), a reordering of tet t, is an even permutation of it.
-bool even_permutation(const Tet& t, const Tet& order) {
-  int position[4];
-  for (int i = 0; i < 4; ++i)
-    position[i] = int(std::find(t.begin(), t.end(), order[i]) - t.begin());
-  int inversions = 0;
-  for (int i = 0; i < 4; ++i)
-    for (int j = i + 1; j < 4; ++j) inversions += position[i] > position[j];
-  return inversions % 2 == 0;
-}
-
-// The link of edge (a, b), ordered so that each (a, b, r_i, r_{i+1}) is a tet
-// of the ring; empty when the tets do not close around the edge.
-std::vector<int> edge_link(const TetComplex& m, int a, int b, const std::vector<int>& ring) {
-  std::map<int, int> next;
-  for (int t : ring) {
-    const Tet& v = m.tet(t);
-    Tet order = {a, b, -1, -1};
-    int k = 2;
-    for (int u : v)
-      if (u != a && u != b) order[k++] = u;
-    if (!even_permutation(v, order)) std::swap(order[2], order[3]);
-    if (!next.emplace(order[2], order[3]).second) return {};
-  }
-  std::vector<int> link = {next.begin()->first};
-  while (int(link.size()) < int(ring.size())) {
-    const auto it = next.find(link.back());
-    if (it == next.end()) return {};
-    link.push_back(it->second);
-  }
-  const auto closing = next.find(link.back());
-  if (closing == next.end() || closing->second != link.front()) return {};
-  return link;
-}
 
 // The two tets made from link triangle (i, j, k): their worst objective (-1
 // unless both are positively oriented, exact) and their sum of η.
@@ -124,7 +88,7 @@ Triangulation best_triangulation(const ShapeTable& table, double floor) {
 bool remove_edge(TetComplex& m, int a, int b, double mean_eta) {
   const std::vector<int> ring = m.tets_around_edge(a, b);
   if (ring.size() < 3 || int(ring.size()) > kMaxEdgeRing) return false;
-  const std::vector<int> link = edge_link(m, a, b, ring);
+  const std::vector<int> link = closed_edge_link(m, a, b, ring);
   if (link.empty()) return false;
   double old_worst = 2.0, old_eta_sum = 0;
   for (int t : ring) old_worst = std::min(old_worst, m.objective(t)), old_eta_sum += m.eta(t);

@@ -31,19 +31,8 @@ std::array<int, 3> opposite_face(const Tet& t, int v) {
   return f;
 }
 
-// The apex of a regular tet on face f, on the side where `side` lies.
 Point ideal_apex(const TetComplex& m, const std::array<int, 3>& f, const Point& side) {
-  const Point& p = m.point(f[0]);
-  const Point& q = m.point(f[1]);
-  const Point& r = m.point(f[2]);
-  Vector normal = CGAL::cross_product(q - p, r - p);
-  const double length = std::sqrt(normal.squared_length());
-  if (CGAL::scalar_product(normal, side - p) < 0) normal = -normal;
-  const double mean_edge = (std::sqrt((q - p).squared_length()) +
-                            std::sqrt((r - q).squared_length()) +
-                            std::sqrt((p - r).squared_length())) / 3.0;
-  const Point centroid = CGAL::centroid(p, q, r);
-  return centroid + normal * (std::sqrt(2.0 / 3.0) * mean_edge / length);
+  return optimize::ideal_apex(m.point(f[0]), m.point(f[1]), m.point(f[2]), side);
 }
 
 // The star of v scored with v at position x; invalid unless every tet is
@@ -155,6 +144,8 @@ bool gradient_step(TetComplex& m, int v) {
   return true;
 }
 
+}  // namespace
+
 bool smooth_vertex(TetComplex& m, int v) {
   if (m.tets_around(v).empty()) return false;
   bool moved = move_towards_targets(m, v);
@@ -162,7 +153,15 @@ bool smooth_vertex(TetComplex& m, int v) {
   return moved;
 }
 
-}  // namespace
+Point ideal_apex(const Point& p, const Point& q, const Point& r, const Point& side) {
+  Vector normal = CGAL::cross_product(q - p, r - p);
+  const double length = std::sqrt(normal.squared_length());
+  if (CGAL::scalar_product(normal, side - p) < 0) normal = -normal;
+  const double mean_edge = (std::sqrt((q - p).squared_length()) +
+                            std::sqrt((r - q).squared_length()) +
+                            std::sqrt((p - r).squared_length())) / 3.0;
+  return CGAL::centroid(p, q, r) + normal * (std::sqrt(2.0 / 3.0) * mean_edge / length);
+}
 
 int smooth_vertices(TetComplex& mesh) {
   int moved = 0;

@@ -15,6 +15,13 @@ namespace tetfront::optimize {
 // vertices moved.
 int smooth_vertices(TetComplex& mesh);
 
+// Moves free vertex v once as a sweep does; true when it moved.
+bool smooth_vertex(TetComplex& mesh, int v);
+
+// The apex of the regular tet on triangle (p, q, r) (of its mean edge), on
+// the side of the triangle's plane where `side` lies.
+Point ideal_apex(const Point& p, const Point& q, const Point& r, const Point& side);
+
 // Above this objective the sweep trades the star's minimum for its sum.
 constexpr double kComfortableObjective = 0.51;
 

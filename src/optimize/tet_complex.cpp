@@ -1,9 +1,46 @@
 #include "optimize/tet_complex.h"
 
 #include <algorithm>
-
+#include <map>
 
 namespace tetfront::optimize {
+namespace {
+
+// True when (w, x, y, z), a reordering of tet t, is an even permutation of it.
+bool even_permutation(const Tet& t, const Tet& order) {
+  int position[4];
+  for (int i = 0; i < 4; ++i)
+    position[i] = int(std::find(t.begin(), t.end(), order[i]) - t.begin());
+  int inversions = 0;
+  for (int i = 0; i < 4; ++i)
+    for (int j = i + 1; j < 4; ++j) inversions += position[i] > position[j];
+  return inversions % 2 == 0;
+}
+
+}  // namespace
+
+std::vector<int> closed_edge_link(const TetComplex& m, int a, int b, const std::vector<int>& ring) {
+  if (ring.size() < 3) return {};
+  std::map<int, int> next;
+  for (int t : ring) {
+    const Tet& v = m.tet(t);
+    Tet order = {a, b, -1, -1};
+    int k = 2;
+    for (int u : v)
+      if (u != a && u != b) order[k++] = u;
+    if (!even_permutation(v, order)) std::swap(order[2], order[3]);
+    if (!next.emplace(order[2], order[3]).second) return {};
+  }
+  std::vector<int> link = {next.begin()->first};
+  while (int(link.size()) < int(ring.size())) {
+    const auto it = next.find(link.back());
+    if (it == next.end()) return {};
+    link.push_back(it->second);
+  }
+  const auto closing = next.find(link.back());
+  if (closing == next.end() || closing->second != link.front()) return {};
+  return link;
+}
 
 TetComplex::TetComplex(const TetMesh& mesh, int fixed_vertices)
     : tets_of_vertex_(mesh.points.size()),
@@ -35,6 +72,13 @@ std::vector<int> TetComplex::tets_around_edge(int a, int b) const {
     if (v[0] == other || v[1] == other || v[2] == other || v[3] == other) result.push_back(t);
   }
   return result;
+}
+
+int TetComplex::add_vertex(const Point& p) {
+  points_.push_back(p);
+  tets_of_vertex_.emplace_back();
+  touched_.push_back(sweep_);
+  return int(points_.size()) - 1;
 }
 
 void TetComplex::move_vertex(int v, const Point& p) {

@@ -30,6 +30,9 @@ class TetComplex {
   // The alive tets containing both a and b.
   std::vector<int> tets_around_edge(int a, int b) const;
 
+  // Adds a free vertex (with no tets yet); returns its index.
+  int add_vertex(const Point& p);
+
   // Moves vertex v (not fixed); refreshes the objective of its tets.
   void move_vertex(int v, const Point& p);
 
@@ -65,6 +68,12 @@ class TetComplex {
   int sweep_ = 1;
   int fixed_vertices_;
 };
+
+// The link of edge (a, b) whose tets are `ring`, ordered so that each
+// (a, b, r_i, r_{i+1}) is a tet of the ring (positively oriented); empty when
+// the tets do not close around the edge (an edge on the boundary).
+std::vector<int> closed_edge_link(const TetComplex& mesh, int a, int b,
+                                  const std::vector<int>& ring);
 
 // TetMesh::tet_stage value of a tet made by the optimiser's flips.
 constexpr std::uint8_t kOptimizedStage = 3;

@@ -112,6 +112,7 @@ void run_optimization(const Options& o, const SurfaceMesh& surface, stages::Prog
   report.edges_removed = counts.edges_removed;
   report.faces_flipped = counts.faces_flipped;
   report.edges_collapsed = counts.edges_collapsed;
+  report.edges_split = counts.edges_split;
   report.after = summarize(result.mesh);
   result.seconds.optimize = seconds_since(t);
 }
