@@ -45,7 +45,7 @@ COLUMNS = [  # (CSV key, markdown header)
     ("converged", "converged"),
 ]
 CSV_EXTRA = ["k", "vertices", "stage1_tets", "stage2_tets", "stage1_s", "stage2_s",
-             "certify_s", "wall_s", "runs", "exit_code"]
+             "optimize_s", "certify_s", "wall_s", "runs", "exit_code"]
 
 
 def parse_args(argv):
@@ -179,11 +179,15 @@ def make_row(k, triangles, run, runs):
         return row
     seconds = report["seconds"]
     tets = report["tets"]
+    # The stages' share is of the generated tets: the optimisation's flips
+    # and collapses then change the count.
+    generated = report["stage1_tets"] + report["stage2_tets"]
     row.update(vertices=report["vertices"], tets=tets,
                stage1_tets=report["stage1_tets"], stage2_tets=report["stage2_tets"],
-               stage1_pct=100.0 * report["stage1_tets"] / tets if tets else float("nan"),
+               stage1_pct=100.0 * report["stage1_tets"] / generated if generated else float("nan"),
                seconds=seconds["total"], stage1_s=seconds["stage1"],
-               stage2_s=seconds["stage2"], certify_s=seconds["certify"],
+               stage2_s=seconds["stage2"], optimize_s=seconds.get("optimize", 0.0),
+               certify_s=seconds["certify"],
                tets_per_s=tets / seconds["total"] if seconds["total"] > 0 else float("nan"),
                dihedral_min=report["dihedral"]["min"],
                converged=("yes" if report["converged"] else "NO")
@@ -267,7 +271,8 @@ def main(argv):
             failures.append(failure)
     lines = (["# tetfront unit-cube series (paper §3.1, Fig. 7)", ""]
              + machine_lines(args.tetfront) + ["", "seconds = report seconds.total"
-             " (stage 1 + stage 2 + certificate); median of up to %d runs." % args.repeat, ""]
+             " (stage 1 + stage 2 + optimisation + certificate; tets are those written, % Stage 1"
+             " is of the generated tets); median of up to %d runs." % args.repeat, ""]
              + markdown_table(rows) + [""] + fit_lines(rows))
     if failures:
         lines += ["", "FAILED: %d run(s) did not converge or exited non-zero:" % len(failures)]
