@@ -271,7 +271,7 @@ def main(argv):
             failures.append(failure)
     lines = (["# tetfront unit-cube series (paper §3.1, Fig. 7)", ""]
              + machine_lines(args.tetfront) + ["", "seconds = report seconds.total"
-             " (stage 1 + stage 2 + optimisation + certificate; tets are those written, % Stage 1"
+             " (stage 1 + stage 2 + optimisation + certificate; tets are those written, %% Stage 1"
              " is of the generated tets); median of up to %d runs." % args.repeat, ""]
              + markdown_table(rows) + [""] + fit_lines(rows))
     if failures:
