@@ -4,6 +4,7 @@
 #include <CGAL/Intersections_3/Tetrahedron_3_Tetrahedron_3.h>
 
 #include <algorithm>
+#include <tuple>
 
 #include "predicates/triangle_pair.h"
 
@@ -47,9 +48,15 @@ bool improper_contact(const IndexedTet& a, unsigned a_shared, const IndexedTet& 
   return vertex_in_other(a, a_shared, b) || vertex_in_other(b, b_shared, a);
 }
 
-// A candidate separating plane through three of the tets' points.
+// A candidate separating plane through three of the tets' points, with
+// their vertex indices: a vertex with one of these indices is on the plane
+// without a predicate (exact, and it spares the exact fallback that an
+// orientation of exactly zero always takes).
 struct Plane {
   const Point *p, *q, *r;
+  std::array<int, 3> id;
+
+  bool through(int vertex) const { return vertex == id[0] || vertex == id[1] || vertex == id[2]; }
 };
 
 enum class Separation { none, proper, needs_contact_test };
@@ -64,7 +71,7 @@ Separation separation_by(const Plane& plane, const IndexedTet& a, unsigned a_sha
   unsigned a_on = 0, b_on = 0;
   auto classify = [&](const IndexedTet& t, int& side, unsigned& on) {
     for (int i = 0; i < 4; ++i) {
-      const int s = CGAL::orientation(*plane.p, *plane.q, *plane.r, t.p[i]);
+      const int s = plane.through(t.id[i]) ? 0 : CGAL::orientation(*plane.p, *plane.q, *plane.r, t.p[i]);
       if (s == 0) on |= 1u << i;
       else if (side == 0) side = s;
       else if (side != s) return false;
@@ -77,29 +84,53 @@ Separation separation_by(const Plane& plane, const IndexedTet& a, unsigned a_sha
   return a_subset || b_subset ? Separation::proper : Separation::needs_contact_test;
 }
 
-// The candidate planes that decide separability of tets sharing the vertices
-// in a_shared (1 or 2 of them, or none): the faces through every shared vertex
-// and, for one shared vertex v, the planes through v, a vertex of a and a
-// vertex of b (the facets of the dual cone of the two cones at v).
-int candidate_planes(const IndexedTet& a, unsigned a_shared, const IndexedTet& b,
+// Whether the plane of face f of positively oriented t (t lies on its
+// negative side) weakly separates t from o: every vertex of o not shared
+// with t on its closed positive side. The face must hold every shared vertex
+// (bit f of t_shared clear), so o's shared vertices lie on it. The contact is
+// then proper when o's other vertices are strictly positive (o meets the
+// plane in shared vertices only); t's own side needs no predicate.
+Separation separation_by_face(const IndexedTet& t, int f, const IndexedTet& o, unsigned o_shared) {
+  const int* v = kFaces[f];
+  bool touching = false;
+  for (int i = 0; i < 4; ++i) {
+    if (o_shared >> i & 1u) continue;
+    const CGAL::Orientation side = CGAL::orientation(t.p[v[0]], t.p[v[1]], t.p[v[2]], o.p[i]);
+    if (side == CGAL::NEGATIVE) return Separation::none;
+    touching = touching || side == CGAL::COPLANAR;
+  }
+  return touching ? Separation::needs_contact_test : Separation::proper;
+}
+
+// The face planes through every shared vertex (1 or 2 of them, or none), of
+// a and then of b: the best found, proper before needs_contact_test.
+Separation separation_by_faces(const IndexedTet& a, unsigned a_shared, const IndexedTet& b,
+                               unsigned b_shared) {
+  Separation best = Separation::none;
+  for (const auto& [t, t_shared, o, o_shared] :
+       {std::tie(a, a_shared, b, b_shared), std::tie(b, b_shared, a, a_shared)})
+    for (int f = 0; f < 4; ++f) {
+      if (t_shared >> f & 1u) continue;  // face f omits vertex f
+      const Separation s = separation_by_face(t, f, o, o_shared);
+      if (s == Separation::proper) return s;
+      if (s == Separation::needs_contact_test) best = s;
+    }
+  return best;
+}
+
+// For one shared vertex v, the planes through v, a vertex of a and a vertex
+// of b: with the face planes through v, the facets of the dual cone of the
+// two cones at v, so together they decide separability.
+int dual_cone_planes(const IndexedTet& a, unsigned a_shared, const IndexedTet& b,
                      unsigned b_shared, Plane* planes) {
   int n = 0;
-  auto add_faces = [&](const IndexedTet& t, unsigned shared) {
-    for (int f = 0; f < 4; ++f)
-      if (!(shared >> f & 1u))  // face f omits vertex f: it holds every shared one
-        planes[n++] = {&t.p[kFaces[f][0]], &t.p[kFaces[f][1]], &t.p[kFaces[f][2]]};
-  };
-  add_faces(a, a_shared);
-  add_faces(b, b_shared);
-  if (bit_count(a_shared) == 1) {
-    const int va = __builtin_ctz(a_shared);
-    for (int i = 0; i < 4; ++i)
-      for (int j = 0; j < 4; ++j) {
-        if (i == va || (b_shared >> j & 1u)) continue;
-        if (CGAL::collinear(a.p[va], a.p[i], b.p[j])) continue;
-        planes[n++] = {&a.p[va], &a.p[i], &b.p[j]};
-      }
-  }
+  const int va = __builtin_ctz(a_shared);
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) {
+      if (i == va || (b_shared >> j & 1u)) continue;
+      if (CGAL::collinear(a.p[va], a.p[i], b.p[j])) continue;
+      planes[n++] = {&a.p[va], &a.p[i], &b.p[j], {a.id[va], a.id[i], b.id[j]}};
+    }
   return n;
 }
 
@@ -163,16 +194,20 @@ TetContact classify_tet_pair(const IndexedTet& a, const IndexedTet& b) {
     const auto side_b = CGAL::orientation(a.p[f[0]], a.p[f[1]], a.p[f[2]], b.p[apex_b]);
     return side_a == side_b || side_b == CGAL::COPLANAR ? TetContact::overlap : TetContact::proper;
   }
-  Plane planes[17];
-  const int count = candidate_planes(a, a_shared, b, b_shared, planes);
   // Any separating plane gives the same contact set, so a later one may
   // still show it proper without the costlier contact test.
-  bool separated = false;
-  for (int i = 0; i < count; ++i) {
-    const Separation s = separation_by(planes[i], a, a_shared, b, b_shared);
-    if (s == Separation::proper) return TetContact::proper;
-    separated = separated || s == Separation::needs_contact_test;
+  Separation found = separation_by_faces(a, a_shared, b, b_shared);
+  if (found == Separation::proper) return TetContact::proper;
+  if (shared == 1) {
+    Plane planes[9];
+    const int count = dual_cone_planes(a, a_shared, b, b_shared, planes);
+    for (int i = 0; i < count; ++i) {
+      const Separation s = separation_by(planes[i], a, a_shared, b, b_shared);
+      if (s == Separation::proper) return TetContact::proper;
+      if (s == Separation::needs_contact_test) found = s;
+    }
   }
+  const bool separated = found == Separation::needs_contact_test;
   if (separated)
     return improper_contact(a, a_shared, b, b_shared) ? TetContact::nonconforming
                                                       : TetContact::proper;
