@@ -53,6 +53,9 @@ struct CheckReport {
 // Which tet-mesh checks to run (all by default).
 struct TetCheckOptions {
   bool overlap = true;  // the box-pair contact and overlap tests, the costliest part
+  // Test every box pair, also where the orientation and face checks prove
+  // that the pairs with a boundary tet suffice (for tests of that proof).
+  bool all_box_pairs = false;
 };
 
 // Checks a tet mesh as read from a file, taken as it is (nothing reoriented,

@@ -20,7 +20,7 @@ CheckReport check_tet_mesh(const TetMesh& mesh, const SurfaceMesh* surface,
   check::check_orientation(state, log);
   const std::vector<check::BoundaryFace> boundary = check::check_faces(state, log);
   log.figure("boundary_faces", std::to_string(boundary.size()), static_cast<double>(boundary.size()));
-  if (options.overlap) check::check_contacts(state, log);
+  if (options.overlap) check::check_contacts(state, boundary, options.all_box_pairs, log);
   if (surface) check::check_against_surface(state, boundary, *surface, log);
   return log.finish();
 }

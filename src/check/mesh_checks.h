@@ -51,8 +51,11 @@ void check_orientation(MeshState& state, DefectLog& log);
 std::vector<BoundaryFace> check_faces(const MeshState& state, DefectLog& log);
 
 // mesh_overlap.cpp: box pairs of live tets, then the exact contact test:
-// non-conforming contacts and overlapping interiors.
-void check_contacts(const MeshState& state, DefectLog& log);
+// non-conforming contacts and overlapping interiors. When the orientation
+// and face checks found nothing, only pairs with a tet that has a boundary
+// face are tested (the same defects, see mesh_overlap.cpp), unless all_pairs.
+void check_contacts(const MeshState& state, const std::vector<BoundaryFace>& boundary,
+                    bool all_pairs, DefectLog& log);
 
 // surface_vs_mesh.cpp: the mesh against the surface it should fill.
 void check_against_surface(const MeshState& state, const std::vector<BoundaryFace>& boundary,
