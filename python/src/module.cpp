@@ -1,16 +1,18 @@
 // The Python module tetfront._tetfront (re-exported by the package tetfront):
-// mesh, mesh_file, quality, plot_quality and plot_slice on numpy arrays.
+// mesh, mesh_file, quality, check, plot_quality and plot_slice on numpy arrays.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
 #include <string>
 
 #include "arrays.h"
+#include "check/report_json.h"
 #include "cli/report.h"
 #include "options_kwargs.h"
 #include "plot/histogram_svg.h"
 #include "plot/slice_svg.h"
 #include "quality/quality_report.h"
+#include "tetfront/check.h"
 #include "tetfront/tetfront.h"
 
 namespace tetfront::python {
@@ -72,6 +74,28 @@ TetMesh tet_mesh_from_arrays(const py::handle& points, const py::handle& tets) {
   mesh.tets = tets_from_array(tets, "tets", mesh.points.size());
   return mesh;
 }
+
+// `surface` as the (points, triangles) pair that check() takes.
+SurfaceMesh surface_from_pair(const py::handle& surface) {
+  if (!py::isinstance<py::sequence>(surface) || py::isinstance<py::str>(surface) ||
+      py::len(surface) != 2)
+    throw py::value_error("surface: error: expected a (points, triangles) pair of arrays");
+  const py::sequence pair = py::reinterpret_borrow<py::sequence>(surface);
+  SurfaceMesh mesh;
+  mesh.points = points_from_array(pair[0], "surface points");
+  mesh.triangles = triangles_from_array(pair[1], "surface triangles", mesh.points.size());
+  return mesh;
+}
+
+const char* const kCheckDoc = R"(Checks a tet mesh exactly, as `tetfront check --json`.
+
+points: float array (N, 3); tets: integer array (T, 4), taken as they are.
+surface: None, or a (points, triangles) pair the mesh should fill (its
+vertices, triangles as the boundary faces, volume), as `--surface`.
+Returns the dict of `tetfront check --json` ("file" is "arrays"): "valid",
+a key per defect class with count, title and first offenders, "figures".
+Raises ValueError for malformed arrays (shape, dtype, non-finite
+coordinates, indices out of range). The GIL is released while checking.)";
 
 const char* const kMeshDoc = R"(Fills a closed triangle surface with tetrahedra.
 
@@ -139,6 +163,22 @@ PYBIND11_MODULE(_tetfront, m) {
       },
       py::arg("points"), py::arg("tets"),
       "The quality report of any tet mesh as a dict, the JSON of `tetfront quality --json`.");
+
+  m.def(
+      "check",
+      [](const py::object& points, const py::object& tets, const py::object& surface) {
+        const TetMesh mesh = tet_mesh_from_arrays(points, tets);
+        const bool with_surface = !surface.is_none();
+        const SurfaceMesh boundary = with_surface ? surface_from_pair(surface) : SurfaceMesh();
+        std::string json;
+        {
+          py::gil_scoped_release release;
+          const CheckReport report = check_tet_mesh(mesh, with_surface ? &boundary : nullptr);
+          json = check::report_json("arrays", report);
+        }
+        return json_dict(json);
+      },
+      py::arg("points"), py::arg("tets"), py::arg("surface") = py::none(), kCheckDoc);
 
   m.def(
       "plot_quality",

@@ -4,6 +4,8 @@
     points, tets, report = tetfront.mesh(surface_points, surface_triangles, size=0.1)
     points, tets, report = tetfront.mesh_file("data/cube_h12.off")
     tetfront.quality(points, tets)          # dict, as `tetfront quality --json`
+    tetfront.check(points, tets, surface=(surface_points, surface_triangles))
+                                            # dict, as `tetfront check --json`
     svg = tetfront.plot_quality(points, tets)
     svg = tetfront.plot_slice(points, tets, "z=0.5", measure="eta")
 
@@ -15,6 +17,7 @@ from ._tetfront import (
     CertificateError,
     ConvergenceError,
     InputError,
+    check,
     mesh,
     mesh_file,
     plot_quality,
@@ -26,6 +29,7 @@ __all__ = [
     "CertificateError",
     "ConvergenceError",
     "InputError",
+    "check",
     "mesh",
     "mesh_file",
     "plot_quality",

@@ -5,9 +5,9 @@
 #include <stdexcept>
 
 #include "check/mark_vtu.h"
+#include "check/report_json.h"
 #include "cli/arguments.h"
 #include "cli/commands.h"
-#include "io/json_writer.h"
 #include "io/read_surface.h"
 #include "io/read_tet_formats.h"
 #include "tetfront/check.h"
@@ -73,24 +73,6 @@ std::string human(const std::string& input, const CheckReport& report) {
   return out;
 }
 
-std::string json(const std::string& input, const CheckReport& report) {
-  io::JsonObject root;
-  root.add("file", input).add("valid", report.valid());
-  for (const DefectClass& c : report.defects) {
-    io::JsonArray first;
-    for (const Offender& o : c.first) {
-      io::JsonArray indices;
-      for (const long long i : o.indices) indices.push(i);
-      first.push(io::JsonObject().add("indices", indices).add("text", o.text));
-    }
-    root.add(c.key, io::JsonObject().add("count", c.count).add("title", c.title).add("first", first));
-  }
-  io::JsonObject figures;
-  for (const Figure& f : report.figures) figures.add(f.key, f.text);
-  root.add("figures", figures);
-  return root.str() + "\n";
-}
-
 SurfaceSoup soup_for_check(const io::Soup& soup) {
   SurfaceSoup out;
   out.points = soup.points;
@@ -131,7 +113,7 @@ int run_check(const std::vector<std::string>& raw) {
   } else {
     report = check_surface(soup_for_check(io::read_soup(args.input)));
   }
-  std::fputs((args.json ? json(args.input, report) : human(args.input, report)).c_str(), stdout);
+  std::fputs((args.json ? check::report_json(args.input, report) : human(args.input, report)).c_str(), stdout);
   return report.valid() ? 0 : kDefectsFound;
 }
 
