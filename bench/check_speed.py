@@ -7,7 +7,8 @@ Makes a 40 x 40 cube surface (data/make_surfaces.py), meshes it with
 `tetgen -pYq1.4a0.0000015` (about 1.18M tets), then runs
 `tetfront check MESH --surface SURFACE --timing` without and with the
 overlap tests and prints a table of tets, read seconds, check seconds and
-tets per second of the check (reading excluded), with the targets.
+tets per second of the check (reading excluded), with the targets, then the
+seconds of each check phase (`timing phases:` on stderr).
 """
 import argparse
 import re
@@ -25,8 +26,13 @@ def run_check(cli, mesh, surface, extra):
     timing = re.search(r"timing: tets (\d+) read_seconds ([\d.]+) check_seconds ([\d.]+)", done.stderr)
     if not timing:
         sys.exit("no timing line: " + done.stderr)
+    phases = re.search(r"timing phases:(.*)", done.stderr)
+    if not phases:
+        sys.exit("no timing phases line: " + done.stderr)
+    words = phases[1].split()
+    phase_seconds = dict(zip(words[::2], map(float, words[1::2])))
     verdict = "valid" if done.returncode == 0 else "exit %d" % done.returncode
-    return int(timing[1]), float(timing[2]), float(timing[3]), verdict
+    return int(timing[1]), float(timing[2]), float(timing[3]), verdict, phase_seconds
 
 
 def main():
@@ -44,11 +50,20 @@ def main():
         subprocess.run(["tetgen", "-pYq1.4a0.0000015", str(surface)], check=True, cwd=work,
                        stdout=subprocess.DEVNULL)
     cli = Path(args.build) / "tetfront"
-    print("| run | tets | read s | check s | tets/s | target tets/s | verdict |")
-    print("|---|---|---|---|---|---|---|")
+    print("| run | tets | read s | check s | tets/s | target tets/s | met | verdict |")
+    print("|---|---|---|---|---|---|---|---|")
+    phases = {}
     for (name, target), extra in zip(TARGETS.items(), (["--no-overlap"], [])):
-        tets, read, check, verdict = run_check(cli, mesh, surface, extra)
-        print("| %s | %d | %.2f | %.2f | %.0f | %d | %s |" % (name, tets, read, check, tets / check, target, verdict))
+        tets, read, check, verdict, phases[name] = run_check(cli, mesh, surface, extra)
+        held = "yes" if tets / check >= target else "NO"
+        print("| %s | %d | %.2f | %.2f | %.0f | %d | %s | %s |" % (name, tets, read, check, tets / check, target,
+                                                                  held, verdict))
+    names = list(dict.fromkeys(p for run in phases.values() for p in run))
+    print()
+    print("| run | " + " | ".join(p + " s" for p in names) + " |")
+    print("|---|" + "---|" * len(names))
+    for name, run in phases.items():
+        print("| %s | " % name + " | ".join("%.3f" % run[p] if p in run else "-" for p in names) + " |")
 
 
 if __name__ == "__main__":

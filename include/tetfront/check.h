@@ -4,6 +4,7 @@
 #pragma once
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tetfront/mesh.h"
@@ -43,6 +44,9 @@ struct CheckReport {
   // named by any defect, each sorted and without repeats.
   std::vector<int> marked_tets;
   std::vector<Triangle> marked_faces;
+  // Wall-clock seconds per check family, in the order run (for --timing;
+  // not part of the printed report).
+  std::vector<std::pair<std::string, double>> phase_seconds;
 
   // True when no class has a non-zero count.
   bool valid() const;

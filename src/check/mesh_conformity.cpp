@@ -2,6 +2,7 @@
 // tets on opposite sides of it.
 #include <algorithm>
 
+#include "check/bucket_sort.h"
 #include "check/mesh_checks.h"
 
 namespace tetfront::check {
@@ -13,7 +14,15 @@ constexpr int kOutwardFaces[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}}
 struct FaceRecord {
   std::array<int, 3> key;  // sorted canonical vertices
   int slot;                // 4 * live position + local face
-  bool operator<(const FaceRecord& o) const { return key != o.key ? key < o.key : slot < o.slot; }
+  bool same_face(const FaceRecord& o) const {
+    return key[0] == o.key[0] && key[1] == o.key[1] && key[2] == o.key[2];
+  }
+  bool operator<(const FaceRecord& o) const {
+    if (key[0] != o.key[0]) return key[0] < o.key[0];
+    if (key[1] != o.key[1]) return key[1] < o.key[1];
+    if (key[2] != o.key[2]) return key[2] < o.key[2];
+    return slot < o.slot;
+  }
 };
 
 // Face `f` of live tet `t`, oriented out of it, and its opposite vertex.
@@ -42,8 +51,7 @@ std::vector<FaceRecord> sorted_faces(const MeshState& s) {
       faces.push_back({key, static_cast<int>(4 * i + f)});
     }
   }
-  std::sort(faces.begin(), faces.end());
-  return faces;
+  return bucket_sorted(std::move(faces), s.mesh.points.size(), [](const FaceRecord& f) { return f.key[0]; });
 }
 
 std::string face_text(const MeshState& s, const Triangle& v) {
@@ -59,22 +67,38 @@ class FaceChecker {
         overshared_(log.open("overshared_faces", "faces shared by more than two tets")),
         same_side_(log.open("same_side_faces", "interior faces whose two tets lie on the same side")) {}
 
-  // The face group [b, e) of `faces`, all with one key.
+  // The face group [b, e) of `faces`, all with one key: a boundary face and
+  // an interior pair are recorded for check_in_tet_order, an overshared face
+  // is reported.
   void visit(const std::vector<FaceRecord>& faces, std::size_t b, std::size_t e) {
-    const int t = tet_of(faces[b]);
-    const OrientedFace first = oriented_face(s_, t, faces[b].slot % 4);
-    if (e - b == 1) {
-      boundary_.push_back({first.v, t});
-    } else if (e - b == 2) {
-      check_pair(first, t, faces[b + 1]);
-    } else {
+    if (partner_.empty()) partner_.assign(4 * s_.live.size(), kBoundary);
+    if (e - b == 2) {
+      partner_[faces[b].slot] = faces[b + 1].slot;
+      partner_[faces[b + 1].slot] = faces[b].slot;
+    } else if (e - b > 2) {
+      const OrientedFace first = oriented_face(s_, tet_of(faces[b].slot), faces[b].slot % 4);
       std::vector<long long> tets;
-      for (std::size_t i = b; i < e; ++i) tets.push_back(tet_of(faces[i]));
+      for (std::size_t i = b; i < e; ++i) {
+        tets.push_back(tet_of(faces[i].slot));
+        partner_[faces[i].slot] = kOvershared;
+      }
       log_.note(overshared_, tets, [&] {
         return face_text(s_, first.v) + " shared by tets " + index_list(tets);
       });
       for (const long long u : tets) log_.mark_tet(static_cast<int>(u));
       log_.mark_face(first.v);
+    }
+  }
+
+  // The boundary faces and the sides of the interior pairs, tet by tet: the
+  // neighbours of a tet are mostly near it in memory.
+  void check_in_tet_order() {
+    for (int slot = 0; slot < static_cast<int>(partner_.size()); ++slot) {
+      if (partner_[slot] == kBoundary) {
+        boundary_.push_back({oriented_face(s_, tet_of(slot), slot % 4).v, tet_of(slot)});
+      } else if (partner_[slot] > slot) {
+        check_pair(slot, partner_[slot]);
+      }
     }
   }
 
@@ -87,16 +111,18 @@ class FaceChecker {
   }
 
  private:
-  int tet_of(const FaceRecord& f) const { return s_.live[f.slot / 4]; }
+  static constexpr int kBoundary = -1, kOvershared = -2;
+
+  int tet_of(int slot) const { return s_.live[slot / 4]; }
 
   // The first tet lies on the negative side of its outward face; the second
   // must lie on the positive side.
-  void check_pair(const OrientedFace& first, int t, const FaceRecord& other) {
-    const int u = tet_of(other);
-    const OrientedFace second = oriented_face(s_, u, other.slot % 4);
+  void check_pair(int first_slot, int second_slot) {
+    const int t = tet_of(first_slot), u = tet_of(second_slot);
+    const OrientedFace first = oriented_face(s_, t, first_slot % 4);
+    const int opposite = s_.canonical_tet(u)[second_slot % 4];
     const auto& p = s_.points;
-    if (CGAL::orientation(p[first.v[0]], p[first.v[1]], p[first.v[2]], p[second.opposite]) ==
-        CGAL::POSITIVE)
+    if (CGAL::orientation(p[first.v[0]], p[first.v[1]], p[first.v[2]], p[opposite]) == CGAL::POSITIVE)
       return;
     log_.note(same_side_, {std::min(t, u), std::max(t, u)}, [&] {
       return "tets " + std::to_string(std::min(t, u)) + " and " + std::to_string(std::max(t, u)) +
@@ -110,6 +136,7 @@ class FaceChecker {
   const MeshState& s_;
   DefectLog& log_;
   const int overshared_, same_side_;
+  std::vector<int> partner_;  // per slot: the other slot of its face, or kBoundary, kOvershared
   std::vector<BoundaryFace> boundary_;
 };
 
@@ -119,10 +146,11 @@ std::vector<BoundaryFace> check_faces(const MeshState& state, DefectLog& log) {
   const std::vector<FaceRecord> faces = sorted_faces(state);
   FaceChecker checker(state, log);
   for (std::size_t b = 0, e = 0; b < faces.size(); b = e) {
-    for (e = b + 1; e < faces.size() && faces[e].key == faces[b].key; ++e) {
+    for (e = b + 1; e < faces.size() && faces[e].same_face(faces[b]); ++e) {
     }
     checker.visit(faces, b, e);
   }
+  checker.check_in_tet_order();
   return checker.boundary();
 }
 

@@ -1,6 +1,7 @@
 // Orientation checks of a tet mesh: zero volume, the convention, duplicates.
 #include <algorithm>
 
+#include "check/bucket_sort.h"
 #include "check/mesh_checks.h"
 
 namespace tetfront::check {
@@ -69,7 +70,7 @@ void check_duplicates(MeshState& s, DefectLog& log) {
     std::sort(v.begin(), v.end());
     keys.push_back({v, t});
   }
-  std::sort(keys.begin(), keys.end());
+  keys = bucket_sorted(std::move(keys), s.mesh.points.size(), [](const Key& k) { return k.v[0]; });
   std::vector<std::pair<int, int>> duplicates;  // (tet, the earlier one)
   for (std::size_t b = 0, e = 0; b < keys.size(); b = e) {
     s.live.push_back(keys[b].tet);

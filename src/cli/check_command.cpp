@@ -99,9 +99,13 @@ int run_check(const std::vector<std::string>& raw) {
     TetCheckOptions options;
     options.overlap = args.overlap;
     report = check_tet_mesh(mesh, args.surface.empty() ? nullptr : &surface, options);
-    if (args.timing)
+    if (args.timing) {
       std::fprintf(stderr, "timing: tets %zu read_seconds %.3f check_seconds %.3f\n", mesh.tets.size(),
                    read_seconds, seconds_since(check_start));
+      std::string phases = "timing phases:";
+      for (const auto& [name, seconds] : report.phase_seconds) phases += " " + name + " " + std::to_string(seconds);
+      std::fprintf(stderr, "%s\n", phases.c_str());
+    }
     if (!args.mark.empty()) {
       try {
         check::write_mark_vtu(mesh, report, args.mark);

@@ -47,7 +47,7 @@ class ByteCursor {
       fail(std::string(pos_ == bytes_.size() ? "unexpected end of file" : "unexpected end of line") +
            ", expected " + expected);
     const std::size_t begin = pos_;
-    while (pos_ < bytes_.size() && !std::isspace(static_cast<unsigned char>(bytes_[pos_])) &&
+    while (pos_ < bytes_.size() && !is_blank(bytes_[pos_]) &&
            !(comments_ && bytes_[pos_] == '#'))
       ++pos_;
     return bytes_.substr(begin, pos_ - begin);
@@ -117,6 +117,10 @@ class ByteCursor {
   }
 
  private:
+  // The C locale's isspace, without a library call per byte.
+  static bool is_blank(char c) {
+    return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v';
+  }
   void skip_blanks(bool across_lines) {
     while (pos_ < bytes_.size()) {
       const char c = bytes_[pos_];
@@ -124,7 +128,7 @@ class ByteCursor {
         if (!across_lines) return;
         ++line_;
         ++pos_;
-      } else if (std::isspace(static_cast<unsigned char>(c))) {
+      } else if (is_blank(c)) {
         ++pos_;
       } else if (comments_ && c == '#') {
         skip_rest_of_line();
