@@ -282,6 +282,25 @@ std::vector<long long> read_vtk_types(ByteCursor& in, const VtkHeader& h, std::s
   return types;
 }
 
+// TetGen .face: "count markers", then "number a b c [marker]" per face.
+std::vector<Triangle> read_tetgen_faces(std::string_view text, const std::string& name, long long base,
+                                        std::size_t points) {
+  ByteCursor faces(text, name, true);
+  const auto count = static_cast<std::size_t>(faces.integer("a face count", 0, INT_MAX));
+  const long long markers = faces.integer("a boundary marker flag", 0, 1, true);
+  const long long last = base + static_cast<long long>(points) - 1;
+  std::vector<Triangle> triangles;
+  triangles.reserve(faces.capped(count, 8));
+  for (std::size_t i = 0; i < count; ++i) {
+    faces.integer("a face number", LLONG_MIN, LLONG_MAX);
+    Triangle t;
+    for (int k = 0; k < 3; ++k) t[k] = static_cast<int>(faces.integer("a node number", base, last, true) - base);
+    if (markers) faces.integer("a boundary marker", LLONG_MIN, LLONG_MAX, true);
+    triangles.push_back(t);
+  }
+  return triangles;
+}
+
 }  // namespace
 
 TetMesh parse_vtk_legacy(std::string_view bytes, const std::string& name) {
@@ -327,7 +346,7 @@ TetMesh parse_vtk_legacy(std::string_view bytes, const std::string& name) {
 }
 
 TetMesh parse_tetgen(std::string_view node, const std::string& node_name, std::string_view ele,
-                     const std::string& ele_name) {
+                     const std::string& ele_name, std::string_view face, const std::string& face_name) {
   TetMesh mesh;
   ByteCursor nodes(node, node_name, true);
   const auto count = static_cast<std::size_t>(nodes.integer("a node count", 0, INT_MAX));
@@ -360,7 +379,11 @@ TetMesh parse_tetgen(std::string_view node, const std::string& node_name, std::s
     for (long long k = 0; k < tet_attributes; ++k) tets.real("an attribute", true);
     mesh.tets.push_back(t);
   }
-  complete_boundary(mesh);
+  if (face_name.empty()) {
+    complete_boundary(mesh);
+  } else {
+    mesh.boundary = read_tetgen_faces(face, face_name, base, mesh.points.size());
+  }
   return mesh;
 }
 
@@ -406,7 +429,9 @@ TetMesh read_checkable_mesh(const std::string& path) {
   if (ext == ".vtk") return parse_vtk_legacy(read_bytes(path), path);
   if (ext == ".node" || ext == ".ele") {
     const std::string node = sibling(path, ".node", ".NODE"), ele = sibling(path, ".ele", ".ELE");
-    return parse_tetgen(read_bytes(node), node, read_bytes(ele), ele);
+    const std::string face = sibling(path, ".face", ".FACE");
+    if (!std::filesystem::exists(face)) return parse_tetgen(read_bytes(node), node, read_bytes(ele), ele);
+    return parse_tetgen(read_bytes(node), node, read_bytes(ele), ele, read_bytes(face), face);
   }
   return read_tet_mesh(path);
 }

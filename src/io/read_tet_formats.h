@@ -1,6 +1,6 @@
 // The tet-mesh formats that `tetfront check` reads beyond tet_mesh_io.h:
 // VTK legacy .vtk (UNSTRUCTURED_GRID, ASCII and BINARY) and TetGen
-// .node + .ele. Malformed input throws InputError "FILE:LINE: error: ..."
+// .node + .ele (+ .face). Malformed input throws InputError "FILE:LINE: error: ..."
 // (one line; binary parts name the line where their data began). Like the
 // readers of tet_mesh_io.h, they take tets as they are and rebuild the
 // boundary as the faces used once when the file has no triangles.
@@ -21,16 +21,19 @@ TetMesh parse_vtk_legacy(std::string_view bytes, const std::string& name);
 
 // TetGen: `node` is the .node text and `ele` the .ele text. Indices start at
 // the first node's number (0 or 1); attributes and markers are skipped;
-// 10-node tets keep their 4 corners.
+// 10-node tets keep their 4 corners. With a `face_name`, `face` is the .face
+// text and its triangles are the boundary (validated like the tets; the
+// checks rebuild the boundary from the tets and do not use it).
 TetMesh parse_tetgen(std::string_view node, const std::string& node_name, std::string_view ele,
-                     const std::string& ele_name);
+                     const std::string& ele_name, std::string_view face = {},
+                     const std::string& face_name = "");
 
 // True for the extensions `tetfront check` reads as a tet mesh: .mesh .msh
 // .vtu (tet_mesh_io.h), .vtk, .node and .ele (any letter case).
 bool is_checkable_mesh(const std::string& path);
 
 // Reads a tet mesh by extension; for .node or .ele, both files of the pair
-// (same stem) are read.
+// (same stem) are read, and the .face beside them when there is one.
 TetMesh read_checkable_mesh(const std::string& path);
 
 }  // namespace tetfront::io

@@ -17,6 +17,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -585,7 +586,9 @@ void skip_medit_section(Cursor& in, int entry_size) {
 // (as almost always), else a sorted table.
 class NodeTags {
  public:
-  NodeTags(const std::vector<std::int64_t>& tags, const Cursor& in, int section_line) {
+  // `fail` reports a duplicate tag (it must not return).
+  template <class Fail>
+  NodeTags(const std::vector<std::int64_t>& tags, Fail fail) {
     for (std::size_t i = 0; i < tags.size() && identity_; ++i)
       identity_ = tags[i] == static_cast<std::int64_t>(i) + 1;
     count_ = tags.size();
@@ -595,7 +598,7 @@ class NodeTags {
     std::sort(sorted_.begin(), sorted_.end());
     for (std::size_t i = 1; i < sorted_.size(); ++i)
       if (sorted_[i].first == sorted_[i - 1].first)
-        in.fail_at(section_line, "duplicate node tag " + std::to_string(sorted_[i].first));
+        fail("duplicate node tag " + std::to_string(sorted_[i].first));
   }
   // -1 for an unknown tag.
   int index_of(std::int64_t tag) const {
@@ -726,20 +729,41 @@ void read_gmsh_elements(Cursor& in, GmshVersion version, const NodeTags& tags, T
             std::to_string(seen));
 }
 
-GmshVersion read_gmsh_format(Cursor& in) {
+struct GmshFormat {
+  GmshVersion version;
+  bool binary = false;
+  int data_size = 8;           // bytes of a size_t field (4.1 binary)
+  bool swap_bytes = false;     // binary written with the other byte order
+};
+
+GmshFormat read_gmsh_format(Cursor& in) {
   in.expect("$MeshFormat");
   const std::string_view version = in.token("a format version");
-  const int version_line = in.token_line();
-  GmshVersion result;
+  GmshFormat result;
   if (version == "4.1") {
-    result = GmshVersion::v41;
+    result.version = GmshVersion::v41;
   } else if (version == "2" || version == "2.0" || version == "2.1" || version == "2.2") {
-    result = GmshVersion::v2;
+    result.version = GmshVersion::v2;
   } else {
     in.fail("unsupported .msh version '" + printable(version) + "' (4.1 and 2.2 are read)");
   }
-  if (in.integer("a file type", 0, 1) != 0) in.fail_at(version_line, "binary .msh is not supported");
-  in.integer("a data size");
+  result.binary = in.integer("a file type", 0, 1) == 1;
+  result.data_size = static_cast<int>(in.integer("a data size"));
+  if (result.binary) {
+    if (result.data_size != 4 && result.data_size != 8)
+      in.fail("binary data size " + std::to_string(result.data_size) + " is not supported (4 or 8)");
+    // After the line, the integer 1 in the writer's byte order.
+    std::size_t at = in.pos();
+    if (at < in.text().size() && in.text()[at] == '\r') ++at;
+    if (at >= in.text().size() || in.text()[at] != '\n' || in.text().size() - at - 1 < 4)
+      in.fail("binary .msh header truncated");
+    unsigned char one[4];
+    std::memcpy(one, in.text().data() + at + 1, 4);
+    if (one[0] == 1 && one[1] == 0 && one[2] == 0 && one[3] == 0) result.swap_bytes = false;
+    else if (one[0] == 0 && one[1] == 0 && one[2] == 0 && one[3] == 1) result.swap_bytes = true;
+    else in.fail("binary .msh header has no integer 1 after the format line");
+    in.advance_to(at + 5);
+  }
   in.expect("$EndMeshFormat");
   return result;
 }
@@ -750,6 +774,261 @@ void skip_gmsh_section(Cursor& in, std::string_view section) {
   while (!in.at_end())
     if (in.token("a section end") == end) return;
   in.fail_at(start, "section " + printable(section) + " has no " + printable(end));
+}
+
+// ----- Gmsh binary
+
+// Binary .msh data after the header: raw values in the writer's byte order,
+// between ASCII section names (and, in 2.2, ASCII counts). Messages name the
+// byte offset.
+class BinaryCursor {
+ public:
+  BinaryCursor(std::string_view bytes, std::size_t pos, const std::string& name, bool swap)
+      : bytes_(bytes), name_(name), pos_(pos), swap_(swap) {}
+
+  [[noreturn]] void fail(const std::string& message) const {
+    throw InputError(name_ + ":byte " + std::to_string(pos_) + ": error: " + message);
+  }
+
+  template <class T>
+  T get(const char* what) {
+    if (remaining() < sizeof(T)) fail(std::string("unexpected end of file in ") + what);
+    char raw[sizeof(T)];
+    std::memcpy(raw, bytes_.data() + pos_, sizeof(T));
+    if (swap_) std::reverse(raw, raw + sizeof(T));
+    T value;
+    std::memcpy(&value, raw, sizeof(T));
+    pos_ += sizeof(T);
+    return value;
+  }
+
+  // A size_t field of 4.1, of `size` bytes, as at most INT_MAX.
+  std::size_t size_field(int size, const char* what) {
+    const std::uint64_t v = size == 8 ? get<std::uint64_t>(what) : get<std::uint32_t>(what);
+    if (v > static_cast<std::uint64_t>(INT_MAX)) fail(std::string(what) + " " + std::to_string(v) + " is too large");
+    return static_cast<std::size_t>(v);
+  }
+
+  // The next blank-separated ASCII word (a section name or a 2.2 count).
+  std::string_view word(const char* what) {
+    skip_blanks();
+    if (pos_ == bytes_.size()) fail(std::string("unexpected end of file, expected ") + what);
+    const std::size_t begin = pos_;
+    while (pos_ < bytes_.size() && !is_blank(bytes_[pos_])) ++pos_;
+    return bytes_.substr(begin, pos_ - begin);
+  }
+
+  std::size_t ascii_count(const char* what) {
+    const std::string_view w = word(what);
+    std::size_t n = 0;
+    const auto [end, error] = std::from_chars(w.data(), w.data() + w.size(), n);
+    if (error != std::errc() || end != w.data() + w.size() || n > std::size_t(INT_MAX))
+      fail(std::string("expected ") + what + ", found '" + printable(w) + "'");
+    end_line();
+    return n;
+  }
+
+  // The one newline that ends a section name's or a count's line: binary
+  // data follows, and may begin with bytes that look blank.
+  void end_line() {
+    if (pos_ < bytes_.size() && bytes_[pos_] == '\r') ++pos_;
+    if (pos_ < bytes_.size() && bytes_[pos_] == '\n') ++pos_;
+  }
+
+  void expect(std::string_view keyword) {
+    const std::string expected(keyword);
+    if (word(expected.c_str()) != keyword) fail("expected " + expected);
+  }
+
+  // Moves past the next `marker`, for sections that are not read.
+  void skip_past(std::string_view marker) {
+    const std::size_t at = bytes_.find(marker, pos_);
+    if (at == std::string_view::npos) fail("no " + std::string(marker));
+    pos_ = at + marker.size();
+  }
+
+  bool at_end() {
+    skip_blanks();
+    return pos_ == bytes_.size();
+  }
+  std::size_t remaining() const { return bytes_.size() - pos_; }
+  // Fails unless `count` items of `bytes_each` bytes can still follow.
+  void require(std::size_t count, std::size_t bytes_each, const char* what) const {
+    if (bytes_each > 0 && count > remaining() / bytes_each)
+      fail(std::string(what) + " truncated (" + std::to_string(count) + " declared)");
+  }
+
+ private:
+  static bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
+  void skip_blanks() {
+    while (pos_ < bytes_.size() && is_blank(bytes_[pos_])) ++pos_;
+  }
+
+  std::string_view bytes_;
+  const std::string& name_;
+  std::size_t pos_;
+  bool swap_;
+};
+
+// Nodes of the linear and curved points and lines (skipped), triangles and
+// tets; -1 for any other element type.
+int gmsh_nodes_per_element(std::int64_t type) {
+  switch (type) {
+    case 15: return 1;
+    case 1: return 2;
+    case 8: return 3;
+    case 26: return 4;
+    case 27: return 5;
+    case 28: return 6;
+    case 2: return 3;
+    case 4: return 4;
+    default: return -1;
+  }
+}
+
+int checked_nodes_per_element(BinaryCursor& in, std::int64_t type) {
+  const int nodes = gmsh_nodes_per_element(type);
+  if (nodes < 0)
+    in.fail("element type " + std::to_string(type) +
+            " is not supported (linear tets, triangles, points and lines are)");
+  return nodes;
+}
+
+// One element's node tags, kept when it is a tet or a triangle.
+void add_gmsh_element(BinaryCursor& in, std::int64_t type, const std::int64_t* node_tags,
+                      const NodeTags& tags, TetMesh& mesh) {
+  if (type != 4 && type != 2) return;
+  int v[4];
+  for (int k = 0; k < (type == 4 ? 4 : 3); ++k) {
+    v[k] = tags.index_of(node_tags[k]);
+    if (v[k] < 0) in.fail("unknown node tag " + std::to_string(node_tags[k]));
+  }
+  if (type == 4) mesh.tets.push_back({v[0], v[1], v[2], v[3]});
+  else mesh.boundary.push_back({v[0], v[1], v[2]});
+}
+
+GmshNodes read_gmsh_binary_nodes(BinaryCursor& in, const GmshFormat& f) {
+  GmshNodes nodes;
+  if (f.version == GmshVersion::v2) {
+    const std::size_t count = in.ascii_count("a node count");
+    in.require(count, 4 + 24, "$Nodes");
+    nodes.tags.reserve(count);
+    nodes.points.reserve(count);
+    for (std::size_t i = 0; i < count; ++i) {
+      nodes.tags.push_back(in.get<std::int32_t>("a node tag"));
+      const double x = in.get<double>("a coordinate"), y = in.get<double>("a coordinate");
+      nodes.points.push_back({x, y, in.get<double>("a coordinate")});
+    }
+    return nodes;
+  }
+  const std::size_t blocks = in.size_field(f.data_size, "an entity block count");
+  const std::size_t total = in.size_field(f.data_size, "a node count");
+  in.size_field(f.data_size, "a minimum node tag");
+  in.size_field(f.data_size, "a maximum node tag");
+  in.require(total, f.data_size + 24, "$Nodes");
+  nodes.tags.reserve(total);
+  nodes.points.reserve(total);
+  for (std::size_t b = 0; b < blocks; ++b) {
+    const std::int32_t dim = in.get<std::int32_t>("an entity dimension");
+    in.get<std::int32_t>("an entity tag");
+    const std::int32_t parametric = in.get<std::int32_t>("a parametric flag");
+    if (dim < 0 || dim > 3 || parametric < 0 || parametric > 1) in.fail("bad node block header");
+    const std::size_t count = in.size_field(f.data_size, "a node count");
+    if (count > total - nodes.tags.size()) in.fail("node blocks hold more than the declared " + std::to_string(total));
+    const std::size_t values = 3 + (parametric ? dim : 0);
+    in.require(count, f.data_size + 8 * values, "a node block");
+    for (std::size_t i = 0; i < count; ++i) nodes.tags.push_back(static_cast<std::int64_t>(in.size_field(f.data_size, "a node tag")));
+    for (std::size_t i = 0; i < count; ++i) {
+      const double x = in.get<double>("a coordinate"), y = in.get<double>("a coordinate");
+      nodes.points.push_back({x, y, in.get<double>("a coordinate")});
+      for (std::size_t k = 3; k < values; ++k) in.get<double>("a parametric coordinate");
+    }
+  }
+  if (nodes.tags.size() != total)
+    in.fail("$Nodes declares " + std::to_string(total) + " nodes but has " + std::to_string(nodes.tags.size()));
+  return nodes;
+}
+
+// 2.2: blocks of elements of one type, each with its tags and nodes as int32.
+void read_gmsh_binary_elements_v2(BinaryCursor& in, const NodeTags& tags, TetMesh& mesh) {
+  const std::size_t count = in.ascii_count("an element count");
+  for (std::size_t seen = 0; seen < count;) {
+    const std::int32_t type = in.get<std::int32_t>("an element type");
+    const std::int32_t follow = in.get<std::int32_t>("an element count");
+    const std::int32_t tag_count = in.get<std::int32_t>("a tag count");
+    const int nodes = checked_nodes_per_element(in, type);
+    if (follow < 0 || static_cast<std::size_t>(follow) > count - seen || tag_count < 0)
+      in.fail("bad element block header");
+    const std::size_t ints = 1 + static_cast<std::size_t>(tag_count) + nodes;
+    in.require(follow, 4 * ints, "an element block");
+    for (std::int32_t i = 0; i < follow; ++i) {
+      std::int64_t node_tags[6];
+      for (std::size_t k = 0; k < ints; ++k) {
+        const std::int32_t v = in.get<std::int32_t>("an element");
+        if (k + nodes >= ints) node_tags[k + nodes - ints] = v;
+      }
+      add_gmsh_element(in, type, node_tags, tags, mesh);
+    }
+    seen += static_cast<std::size_t>(follow);
+  }
+}
+
+void read_gmsh_binary_elements_v41(BinaryCursor& in, const GmshFormat& f, const NodeTags& tags, TetMesh& mesh) {
+  const std::size_t blocks = in.size_field(f.data_size, "an entity block count");
+  const std::size_t total = in.size_field(f.data_size, "an element count");
+  in.size_field(f.data_size, "a minimum element tag");
+  in.size_field(f.data_size, "a maximum element tag");
+  std::size_t seen = 0;
+  for (std::size_t b = 0; b < blocks; ++b) {
+    in.get<std::int32_t>("an entity dimension");
+    in.get<std::int32_t>("an entity tag");
+    const std::int32_t type = in.get<std::int32_t>("an element type");
+    const int nodes = checked_nodes_per_element(in, type);
+    const std::size_t count = in.size_field(f.data_size, "an element count");
+    if (count > total - seen) in.fail("element blocks hold more than the declared " + std::to_string(total));
+    in.require(count, f.data_size * (1 + nodes), "an element block");
+    for (std::size_t i = 0; i < count; ++i) {
+      in.size_field(f.data_size, "an element tag");
+      std::int64_t node_tags[6];
+      for (int k = 0; k < nodes; ++k) node_tags[k] = static_cast<std::int64_t>(in.size_field(f.data_size, "a node tag"));
+      add_gmsh_element(in, type, node_tags, tags, mesh);
+    }
+    seen += count;
+  }
+  if (seen != total)
+    in.fail("$Elements declares " + std::to_string(total) + " elements but has " + std::to_string(seen));
+}
+
+// The sections after $EndMeshFormat, which ends at `pos`.
+TetMesh parse_gmsh_binary(std::string_view bytes, std::size_t pos, const GmshFormat& f,
+                          const std::string& name) {
+  BinaryCursor in(bytes, pos, name, f.swap_bytes);
+  TetMesh mesh;
+  std::optional<NodeTags> tags;
+  bool have_elements = false;
+  while (!in.at_end()) {
+    const std::string_view section = in.word("a section");
+    if (section.empty() || section[0] != '$') in.fail("expected a $Section, found '" + printable(section) + "'");
+    in.end_line();
+    if (section == "$Nodes") {
+      if (tags) in.fail("a second $Nodes section");
+      GmshNodes nodes = read_gmsh_binary_nodes(in, f);
+      tags.emplace(nodes.tags, [&](const std::string& what) { in.fail(what); });
+      mesh.points = std::move(nodes.points);
+      in.expect("$EndNodes");
+    } else if (section == "$Elements") {
+      if (!tags) in.fail("$Elements before $Nodes");
+      if (have_elements) in.fail("a second $Elements section");
+      if (f.version == GmshVersion::v2) read_gmsh_binary_elements_v2(in, *tags, mesh);
+      else read_gmsh_binary_elements_v41(in, f, *tags, mesh);
+      in.expect("$EndElements");
+      have_elements = true;
+    } else {
+      in.skip_past("$End" + std::string(section.substr(1)));
+    }
+  }
+  complete_boundary(mesh);
+  return mesh;
 }
 
 // ----- VTU
@@ -864,44 +1143,203 @@ std::size_t attribute_count(const Cursor& in, const XmlTag& tag, const char* key
   return n;
 }
 
-// The DataArray's text, as a cursor positioned (in lines) where it starts.
-struct ArrayText {
+// Where a DataArray's values are: its text (ASCII numbers or base64), or an
+// offset into the AppendedData.
+struct ArraySource {
+  enum class Kind { none, ascii, base64, appended };
+  Kind kind = Kind::none;
   std::string_view text;
-  int line;
+  std::size_t offset = 0;
+  std::string type;  // the DataArray's type, e.g. Float64
+  int line = 0;
 };
 
-ArrayText array_text(Cursor& in, const XmlTag& tag) {
+// The binary layout that <VTKFile> and <AppendedData> declare.
+struct VtuBinary {
+  bool swap = false;  // BigEndian data
+  int header_size = 4;
+  bool compressed = false;
+  bool have_appended = false, appended_raw = false;
+  std::size_t appended_begin = 0;  // the byte after AppendedData's '_'
+};
+
+ArraySource array_source(Cursor& in, const XmlTag& tag) {
   const std::string* format = tag.attribute("format");
-  if (!format || *format != "ascii")
-    in.fail_at(tag.line, "only format=\"ascii\" DataArrays are supported");
+  const std::string* type = tag.attribute("type");
+  ArraySource source;
+  source.type = type ? *type : "";
+  source.line = tag.line;
+  if (format && *format == "appended") {
+    source.kind = ArraySource::Kind::appended;
+    source.offset = attribute_count(in, tag, "offset");
+  } else if (format && (*format == "ascii" || *format == "binary")) {
+    source.kind = *format == "ascii" ? ArraySource::Kind::ascii : ArraySource::Kind::base64;
+  } else {
+    in.fail_at(tag.line, "DataArray format must be ascii, binary or appended");
+  }
+  if (tag.self_closing) return source;
   const std::size_t begin = in.pos();
   const std::size_t end = in.text().find('<', begin);
   if (end == std::string_view::npos) in.fail_at(tag.line, "unterminated DataArray");
-  const ArrayText result{in.text().substr(begin, end - begin), in.line()};
+  source.text = in.text().substr(begin, end - begin);
   in.advance_to(end);
-  return result;
+  return source;
 }
 
 struct VtuArrays {
   std::size_t point_count = 0, cell_count = 0;
   bool have_piece = false;
+  ArraySource coordinates_source, connectivity_source, offsets_source, types_source, stage_source;
   std::vector<double> coordinates;
   std::vector<std::int64_t> connectivity, offsets, types, stage;
   int points_line = 0, cells_line = 0, stage_line = 0;
 };
 
-std::vector<double> read_reals(const ArrayText& a, const std::string& name, std::size_t expected) {
-  Cursor in(a.text, name, '\0', a.line);
+// Base64 in groups of four characters, blanks skipped; a group may end in
+// '=' padding anywhere, as when a writer encodes the header and the data
+// apart. Decodes until `out` holds `want` bytes or the text ends.
+void decode_base64(const Cursor& in, int line, std::string_view text, std::size_t& pos,
+                   std::size_t want, std::string& out) {
+  auto value = [](char c) -> int {
+    if (c >= 'A' && c <= 'Z') return c - 'A';
+    if (c >= 'a' && c <= 'z') return c - 'a' + 26;
+    if (c >= '0' && c <= '9') return c - '0' + 52;
+    if (c == '+') return 62;
+    if (c == '/') return 63;
+    return -1;
+  };
+  while (out.size() < want) {
+    int group[4], count = 0, padding = 0;
+    while (count < 4 && pos < text.size()) {
+      const char c = text[pos++];
+      if (c == ' ' || c == '\t' || c == '\n' || c == '\r') continue;
+      if (c == '=' && count >= 2) {
+        group[count++] = 0;
+        ++padding;
+      } else if (padding == 0 && value(c) >= 0) {
+        group[count++] = value(c);
+      } else {
+        in.fail_at(line, "bad base64 character '" + printable(std::string_view(&c, 1)) + "'");
+      }
+    }
+    if (count == 0) return;
+    if (count < 4) in.fail_at(line, "base64 data ends inside a group");
+    const std::uint32_t bits = group[0] << 18 | group[1] << 12 | group[2] << 6 | group[3];
+    const char bytes[3] = {char(bits >> 16), char(bits >> 8 & 0xff), char(bits & 0xff)};
+    out.append(bytes, 3 - padding);
+  }
+}
+
+// The byte count in a binary array's header.
+std::uint64_t header_count(std::string_view header, const VtuBinary& b) {
+  std::uint64_t count = 0;
+  for (std::size_t k = 0; k < header.size(); ++k) {
+    const std::size_t at = b.swap ? k : header.size() - 1 - k;  // most significant first
+    count = count << 8 | static_cast<unsigned char>(header[at]);
+  }
+  return count;
+}
+
+// A binary array's data: after a header that holds its byte count, raw
+// (appended raw) or base64 (inline, or appended base64).
+std::string binary_block(const Cursor& in, const ArraySource& s, const VtuBinary& b) {
+  if (b.compressed) in.fail_at(s.line, "compressed binary data is not supported");
+  const std::size_t header = static_cast<std::size_t>(b.header_size);
+  std::string_view text = s.text;
+  if (s.kind == ArraySource::Kind::appended) {
+    if (!b.have_appended) in.fail_at(s.line, "format=\"appended\" but no <AppendedData>");
+    if (s.offset > in.text().size() - b.appended_begin) in.fail_at(s.line, "appended offset beyond the file");
+    text = in.text().substr(b.appended_begin + s.offset);
+    if (b.appended_raw) {
+      if (text.size() < header) in.fail_at(s.line, "appended data truncated");
+      const std::uint64_t count = header_count(text.substr(0, header), b);
+      if (count > text.size() - header) in.fail_at(s.line, "appended data truncated");
+      return std::string(text.substr(header, static_cast<std::size_t>(count)));
+    }
+  }
+  std::string bytes;
+  std::size_t pos = 0;
+  decode_base64(in, s.line, text, pos, header, bytes);
+  if (bytes.size() < header) in.fail_at(s.line, "binary data truncated");
+  const std::uint64_t count = header_count(std::string_view(bytes).substr(0, header), b);
+  if (count > text.size()) in.fail_at(s.line, "binary header claims more bytes than the file holds");
+  decode_base64(in, s.line, text, pos, header + static_cast<std::size_t>(count), bytes);
+  if (bytes.size() < header + count) in.fail_at(s.line, "binary data truncated");
+  return bytes.substr(header, static_cast<std::size_t>(count));
+}
+
+// The values of a binary array of VTK type `type`, as doubles or integers.
+template <class Out>
+std::vector<Out> binary_values(const Cursor& in, const ArraySource& s, const VtuBinary& b) {
+  const std::string data = binary_block(in, s, b);
+  const std::string& t = s.type;
+  const int size = t == "Int8" || t == "UInt8" ? 1 : t == "Int16" || t == "UInt16" ? 2
+                 : t == "Int32" || t == "UInt32" || t == "Float32" ? 4
+                 : t == "Int64" || t == "UInt64" || t == "Float64" ? 8 : 0;
+  if (size == 0) in.fail_at(s.line, "DataArray type '" + printable(t) + "' is not supported");
+  const bool real = t[0] == 'F';
+  if (real && std::is_integral<Out>::value) in.fail_at(s.line, "expected an integer DataArray, found " + t);
+  if (data.size() % size != 0) in.fail_at(s.line, "binary data is not a whole number of " + t);
+  std::vector<Out> values;
+  values.reserve(data.size() / size);
+  for (std::size_t i = 0; i < data.size(); i += size) {
+    unsigned char raw[8];
+    std::memcpy(raw, data.data() + i, size);
+    if (b.swap) std::reverse(raw, raw + size);
+    std::uint64_t bits = 0;
+    for (int k = size - 1; k >= 0; --k) bits = bits << 8 | raw[k];
+    if (real) {
+      double x;
+      if (size == 8) {
+        std::memcpy(&x, &bits, 8);
+      } else {
+        const auto b32 = static_cast<std::uint32_t>(bits);
+        float f;
+        std::memcpy(&f, &b32, 4);
+        x = f;
+      }
+      values.push_back(static_cast<Out>(x));
+    } else if (t[0] == 'U') {
+      if (bits > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()))
+        in.fail_at(s.line, "value " + std::to_string(bits) + " is out of range");
+      values.push_back(static_cast<Out>(bits));
+    } else {
+      const int unused = 64 - 8 * size;  // sign-extend
+      values.push_back(static_cast<Out>(static_cast<std::int64_t>(bits << unused) >> unused));
+    }
+  }
+  return values;
+}
+
+std::vector<double> read_reals(const Cursor& file, const ArraySource& a, const VtuBinary& b,
+                               std::size_t expected) {
+  if (a.kind == ArraySource::Kind::none) return {};
+  if (a.kind != ArraySource::Kind::ascii) {
+    std::vector<double> values = binary_values<double>(file, a, b);
+    for (const double x : values)
+      if (!std::isfinite(x)) file.fail_at(a.line, "a non-finite coordinate");
+    return values;
+  }
+  Cursor in(a.text, file.name(), '\0', a.line);
   std::vector<double> values;
   reserve_capped(values, expected, in);
   while (!in.at_end()) values.push_back(in.real("a coordinate"));
   return values;
 }
 
-std::vector<std::int64_t> read_integers(const ArrayText& a, const std::string& name,
+std::vector<std::int64_t> read_integers(const Cursor& file, const ArraySource& a, const VtuBinary& b,
                                         std::size_t expected, const char* what, std::int64_t lo,
                                         std::int64_t hi) {
-  Cursor in(a.text, name, '\0', a.line);
+  if (a.kind == ArraySource::Kind::none) return {};
+  if (a.kind != ArraySource::Kind::ascii) {
+    std::vector<std::int64_t> values = binary_values<std::int64_t>(file, a, b);
+    for (const std::int64_t v : values)
+      if (v < lo || v > hi)
+        file.fail_at(a.line, std::string(what) + " " + std::to_string(v) + " is out of range [" +
+                                 std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    return values;
+  }
+  Cursor in(a.text, file.name(), '\0', a.line);
   std::vector<std::int64_t> values;
   reserve_capped(values, expected, in);
   while (!in.at_end()) values.push_back(in.integer(what, lo, hi));
@@ -912,35 +1350,72 @@ void read_vtu_array(Cursor& in, const XmlTag& tag, const std::string& parent, Vt
   if (!a.have_piece) in.fail_at(tag.line, "DataArray outside a <Piece>");
   const std::string* name_attr = tag.attribute("Name");
   const std::string name = name_attr ? *name_attr : "";
-  const std::int64_t max_index = static_cast<std::int64_t>(a.point_count) - 1;
   if (parent == "Points") {
     const std::string* components = tag.attribute("NumberOfComponents");
     if (!components || *components != "3")
       in.fail_at(tag.line, "Points need NumberOfComponents=\"3\"");
     a.points_line = tag.line;
-    a.coordinates = read_reals(array_text(in, tag), in.name(), 3 * a.point_count);
+    a.coordinates_source = array_source(in, tag);
   } else if (parent == "Cells" && name == "connectivity") {
-    a.connectivity = read_integers(array_text(in, tag), in.name(), 4 * a.cell_count,
-                                   "a vertex index", 0, max_index);
+    a.connectivity_source = array_source(in, tag);
   } else if (parent == "Cells" && name == "offsets") {
     a.cells_line = tag.line;
-    a.offsets = read_integers(array_text(in, tag), in.name(), a.cell_count, "an offset", 0,
-                              std::numeric_limits<std::int64_t>::max());
+    a.offsets_source = array_source(in, tag);
   } else if (parent == "Cells" && name == "types") {
-    a.types = read_integers(array_text(in, tag), in.name(), a.cell_count, "a cell type", 0, 255);
+    a.types_source = array_source(in, tag);
   } else if (parent == "CellData" && name == "stage") {
     a.stage_line = tag.line;
-    a.stage = read_integers(array_text(in, tag), in.name(), a.cell_count, "a stage", 0, 255);
+    a.stage_source = array_source(in, tag);
   }
+}
+
+void decode_vtu_arrays(const Cursor& in, const VtuBinary& b, VtuArrays& a) {
+  const std::int64_t max_index = static_cast<std::int64_t>(a.point_count) - 1;
+  a.coordinates = read_reals(in, a.coordinates_source, b, 3 * a.point_count);
+  a.connectivity = read_integers(in, a.connectivity_source, b, 4 * a.cell_count, "a vertex index", 0, max_index);
+  a.offsets = read_integers(in, a.offsets_source, b, a.cell_count, "an offset", 0,
+                            std::numeric_limits<std::int64_t>::max());
+  a.types = read_integers(in, a.types_source, b, a.cell_count, "a cell type", 0, 255);
+  a.stage = read_integers(in, a.stage_source, b, a.cell_count, "a stage", 0, 255);
+}
+
+// VTKFile's byte_order, header_type and compressor.
+void read_vtu_binary_layout(const Cursor& in, const XmlTag& tag, VtuBinary& b) {
+  if (const std::string* order = tag.attribute("byte_order")) {
+    if (*order != "LittleEndian" && *order != "BigEndian")
+      in.fail_at(tag.line, "bad byte_order '" + printable(*order) + "'");
+    b.swap = *order == "BigEndian";
+  }
+  if (const std::string* header = tag.attribute("header_type")) {
+    if (*header != "UInt32" && *header != "UInt64")
+      in.fail_at(tag.line, "bad header_type '" + printable(*header) + "'");
+    b.header_size = *header == "UInt64" ? 8 : 4;
+  }
+  const std::string* compressor = tag.attribute("compressor");
+  b.compressed = compressor && !compressor->empty();
+}
+
+// <AppendedData encoding="raw|base64">_DATA: the data runs to the end of
+// the file (raw bytes may look like markup), so scanning stops there.
+void read_vtu_appended(Cursor& in, const XmlTag& tag, VtuBinary& b) {
+  const std::string* encoding = tag.attribute("encoding");
+  if (!encoding || (*encoding != "raw" && *encoding != "base64"))
+    in.fail_at(tag.line, "AppendedData encoding must be raw or base64");
+  const std::size_t underscore = in.text().find('_', in.pos());
+  if (underscore == std::string_view::npos) in.fail_at(tag.line, "AppendedData has no '_'");
+  b.have_appended = true;
+  b.appended_raw = *encoding == "raw";
+  b.appended_begin = underscore + 1;
 }
 
 VtuArrays scan_vtu(Cursor& in) {
   XmlScanner scanner(in);
   VtuArrays arrays;
+  VtuBinary binary;
   std::vector<std::string> open;  // enclosing elements
   bool seen_vtkfile = false;
   XmlTag tag;
-  while (scanner.next(tag)) {
+  while (!binary.have_appended && scanner.next(tag)) {
     if (tag.closing) {
       if (open.empty() || open.back() != tag.name)
         in.fail_at(tag.line, "unexpected </" + printable(tag.name) + ">");
@@ -951,6 +1426,7 @@ VtuArrays scan_vtu(Cursor& in) {
       const std::string* type = tag.attribute("type");
       if (!type || *type != "UnstructuredGrid")
         in.fail_at(tag.line, "not a VTK UnstructuredGrid file");
+      read_vtu_binary_layout(in, tag, binary);
       seen_vtkfile = true;
     } else if (tag.name == "Piece") {
       if (arrays.have_piece) in.fail_at(tag.line, "more than one <Piece> is not supported");
@@ -960,15 +1436,17 @@ VtuArrays scan_vtu(Cursor& in) {
       // Where a missing array is reported.
       arrays.points_line = arrays.cells_line = arrays.stage_line = tag.line;
     } else if (tag.name == "AppendedData") {
-      in.fail_at(tag.line, "appended (binary) data is not supported");
-    } else if (tag.name == "DataArray" && !tag.self_closing) {
+      read_vtu_appended(in, tag, binary);
+    } else if (tag.name == "DataArray") {
       read_vtu_array(in, tag, open.empty() ? "" : open.back(), arrays);
     }
-    if (!tag.self_closing) open.push_back(tag.name);
+    if (!tag.self_closing && !binary.have_appended) open.push_back(tag.name);
   }
   if (!seen_vtkfile) in.fail_at(in.line(), "no <VTKFile> element");
-  if (!open.empty()) in.fail_at(in.line(), "unclosed <" + printable(open.back()) + ">");
+  // With appended data, VTKFile and AppendedData close after the data.
+  if (!binary.have_appended && !open.empty()) in.fail_at(in.line(), "unclosed <" + printable(open.back()) + ">");
   if (!arrays.have_piece) in.fail_at(in.line(), "no <Piece> element");
+  decode_vtu_arrays(in, binary, arrays);
   return arrays;
 }
 
@@ -1081,7 +1559,9 @@ TetMesh parse_medit(std::string_view text, const std::string& name) {
 
 TetMesh parse_gmsh(std::string_view text, const std::string& name) {
   Cursor in(text, name);
-  const GmshVersion version = read_gmsh_format(in);
+  const GmshFormat format = read_gmsh_format(in);
+  if (format.binary) return parse_gmsh_binary(text, in.pos(), format, name);
+  const GmshVersion version = format.version;
   TetMesh mesh;
   std::optional<NodeTags> tags;  // set by $Nodes
   bool have_elements = false;
@@ -1093,7 +1573,7 @@ TetMesh parse_gmsh(std::string_view text, const std::string& name) {
       if (tags) in.fail("a second $Nodes section");
       GmshNodes nodes = read_gmsh_nodes(in, version);
       in.expect("$EndNodes");
-      tags.emplace(nodes.tags, in, section_line);
+      tags.emplace(nodes.tags, [&](const std::string& what) { in.fail_at(section_line, what); });
       mesh.points = std::move(nodes.points);
     } else if (section == "$Elements") {
       if (!tags) in.fail("$Elements before $Nodes");

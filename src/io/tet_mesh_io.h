@@ -36,10 +36,13 @@ void write_vtu(const TetMesh& mesh, const std::string& path);
 // every stage is 0.
 // - .mesh: Vertices, Tetrahedra, Triangles (optional); keywords in any case;
 //   '#' comments; other common sections are skipped.
-// - .msh: 4.1 or 2.x ASCII; points and lines are skipped, triangles are the
-//   boundary, other elements are an error.
-// - .vtu: ASCII UnstructuredGrid with one Piece; VTK_TETRA cells, VTK_TRIANGLE
-//   cells as the boundary, vertices and lines skipped.
+// - .msh: 4.1 or 2.x, ASCII or binary (either byte order; messages in binary
+//   data name the byte offset, "FILE:byte N: error: ..."); points and lines
+//   are skipped, triangles are the boundary, other elements are an error.
+// - .vtu: UnstructuredGrid with one Piece; DataArrays ascii, binary (base64,
+//   uncompressed, UInt32 or UInt64 headers) or appended (raw or base64);
+//   VTK_TETRA cells, VTK_TRIANGLE cells as the boundary, vertices and lines
+//   skipped.
 TetMesh read_tet_mesh(const std::string& path);  // by extension
 TetMesh read_medit(const std::string& path);
 TetMesh read_gmsh(const std::string& path);

@@ -22,10 +22,15 @@ tetfront::TetMesh parse(std::string_view bytes) {
   if (format == "gmsh") return parse_gmsh(bytes, name);
   if (format == "vtu") return parse_vtu(bytes, name);
   if (format == "vtk") return parse_vtk_legacy(bytes, name);
-  // tetgen: the .node text, a NUL byte, then the .ele text.
+  // tetgen: the .node text, a NUL byte, the .ele text, and optionally a
+  // second NUL byte and the .face text.
   const std::size_t split = std::min(bytes.find('\0'), bytes.size());
-  return parse_tetgen(bytes.substr(0, split), name + ".node",
-                      bytes.substr(std::min(split + 1, bytes.size())), name + ".ele");
+  const std::string_view rest = bytes.substr(std::min(split + 1, bytes.size()));
+  const std::size_t face_split = rest.find('\0');
+  if (face_split == std::string_view::npos)
+    return parse_tetgen(bytes.substr(0, split), name + ".node", rest, name + ".ele");
+  return parse_tetgen(bytes.substr(0, split), name + ".node", rest.substr(0, face_split), name + ".ele",
+                      rest.substr(face_split + 1), name + ".face");
 }
 
 }  // namespace

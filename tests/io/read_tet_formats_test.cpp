@@ -1,8 +1,11 @@
-// VTK legacy and TetGen readers: valid files, and truncated or garbage
-// variants of each checked format rejected with FILE:LINE, never a crash.
+// VTK legacy, TetGen, binary Gmsh and binary VTU readers: valid files, and
+// truncated or garbage variants of each checked format rejected with
+// FILE:LINE (FILE:byte N in binary Gmsh data), never a crash. The binary
+// seeds are made by tests/fuzz/make_seeds.py (Gmsh, meshio).
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cmath>
 
 #include "io/read_tet_formats.h"
 #include "io/tet_mesh_io.h"
@@ -45,26 +48,116 @@ TEST_CASE("VTK binary (Gmsh's) reads the same mesh as its ASCII twin") {
   CHECK(!ascii.tets.empty());
 }
 
+namespace {
+
+const std::pair<const char*, const char*> kSeeds[] = {
+    {"vtk", "vtk/tiny_ascii.vtk"},          {"vtk", "vtk/tiny_binary.vtk"},
+    {"mesh", "medit/tiny.mesh"},            {"msh", "gmsh/tiny41.msh"},
+    {"msh", "gmsh/tiny22.msh"},             {"msh", "gmsh/tiny41_binary.msh"},
+    {"msh", "gmsh/tiny22_binary.msh"},      {"vtu", "vtu/tiny.vtu"},
+    {"vtu", "vtu/tiny_base64.vtu"},         {"vtu", "vtu/tiny_appended_raw.vtu"},
+    {"vtu", "vtu/tiny_appended_base64.vtu"}};
+
+// Parses `bytes` as `format`; an InputError must name the file and say error.
+void parse_or_reject(const std::string& format, const std::string& bytes) {
+  try {
+    if (format == "vtk") io::parse_vtk_legacy(bytes, "x.vtk");
+    else if (format == "mesh") io::parse_medit(bytes, "x.mesh");
+    else if (format == "vtu") io::parse_vtu(bytes, "x.vtu");
+    else io::parse_gmsh(bytes, "x.msh");
+  } catch (const InputError& e) {
+    CHECK(std::string(e.what()).rfind("x.", 0) == 0);
+    CHECK(std::string(e.what()).find("error:") != std::string::npos);
+    CHECK(std::string(e.what()).find('\n') == std::string::npos);
+  }
+}
+
+}  // namespace
+
 TEST_CASE("every truncation of each format is rejected with FILE:LINE or read") {
-  const std::pair<const char*, std::string> files[] = {
-      {"vtk", seed("vtk/tiny_ascii.vtk")}, {"vtkb", seed("vtk/tiny_binary.vtk")},
-      {"mesh", seed("medit/tiny.mesh")},   {"msh", seed("gmsh/tiny41.msh")},
-      {"msh2", seed("gmsh/tiny22.msh")},   {"vtu", seed("vtu/tiny.vtu")}};
-  for (const auto& [format, text] : files)
+  for (const auto& [format, file] : kSeeds) {
+    const std::string text = seed(file);
     for (std::size_t cut = 0; cut < text.size(); cut += 7) {
-      const std::string part = text.substr(0, cut);
-      INFO(format << " cut at " << cut);
-      try {
-        const std::string f = format;
-        if (f == "vtk" || f == "vtkb") io::parse_vtk_legacy(part, "x.vtk");
-        else if (f == "mesh") io::parse_medit(part, "x.mesh");
-        else if (f == "vtu") io::parse_vtu(part, "x.vtu");
-        else io::parse_gmsh(part, "x.msh");
-      } catch (const InputError& e) {
-        CHECK(std::string(e.what()).rfind("x.", 0) == 0);
-        CHECK(std::string(e.what()).find("error:") != std::string::npos);
-      }
+      INFO(file << " cut at " << cut);
+      parse_or_reject(format, text.substr(0, cut));
     }
+  }
+}
+
+TEST_CASE("every overwritten byte of each format is rejected or read") {
+  for (const auto& [format, file] : kSeeds) {
+    const std::string text = seed(file);
+    for (std::size_t at = 0; at < text.size(); at += 5)
+      for (const char garbage : {'\xff', '\0', '9', '<'}) {
+        std::string changed = text;
+        changed[at] = garbage;
+        INFO(file << " byte " << at << " set to " << int(garbage));
+        parse_or_reject(format, changed);
+      }
+  }
+}
+
+namespace {
+
+bool near(const Point3& a, const Point3& b) {
+  for (int k = 0; k < 3; ++k)
+    if (std::abs(a[k] - b[k]) > 1e-15 * std::max(1.0, std::abs(a[k]))) return false;
+  return true;
+}
+
+}  // namespace
+
+TEST_CASE("binary .msh 2.2 and 4.1 read the mesh of their ASCII twins") {
+  for (const char* version : {"22", "41"}) {
+    INFO("version " << version);
+    const std::string stem = std::string("gmsh/tiny") + version + "_binary";
+    const TetMesh binary = io::parse_gmsh(seed(stem + ".msh"), "b.msh");
+    const TetMesh ascii = io::parse_gmsh(seed(stem + "_twin.msh"), "a.msh");
+    CHECK(binary.tets.size() == 83);
+    CHECK(binary.tets == ascii.tets);
+    CHECK(binary.boundary == ascii.boundary);
+    REQUIRE(binary.points.size() == ascii.points.size());
+    // Gmsh's ASCII prints 16 digits: equal to an ulp or so.
+    CHECK(std::equal(binary.points.begin(), binary.points.end(), ascii.points.begin(), near));
+  }
+  // The two binary versions hold the same doubles.
+  CHECK(io::parse_gmsh(seed("gmsh/tiny22_binary.msh"), "b.msh").points ==
+        io::parse_gmsh(seed("gmsh/tiny41_binary.msh"), "b.msh").points);
+}
+
+TEST_CASE("base64 and appended .vtu read the doubles of the binary .msh they were made from") {
+  const TetMesh source = io::parse_gmsh(seed("gmsh/tiny41_binary.msh"), "b.msh");
+  for (const char* file : {"vtu/tiny_base64.vtu", "vtu/tiny_appended_raw.vtu", "vtu/tiny_appended_base64.vtu"}) {
+    INFO(file);
+    const TetMesh vtu = io::parse_vtu(seed(file), "v.vtu");
+    CHECK(vtu.points == source.points);
+    CHECK(vtu.tets == source.tets);
+  }
+  const TetMesh ascii = io::parse_vtu(seed("vtu/tiny_base64_twin.vtu"), "a.vtu");
+  CHECK(ascii.tets == source.tets);
+}
+
+TEST_CASE("malformed binary .msh and .vtu name the byte or line") {
+  const std::string msh = seed("gmsh/tiny41_binary.msh");
+  CHECK_THROWS_WITH(io::parse_gmsh(msh.substr(0, msh.find("$Nodes") + 40), "t.msh"),
+                    Catch::Matches("t\\.msh:byte [0-9]+: error: .*truncated.*"));
+  const std::string vtu = seed("vtu/tiny_base64.vtu");
+  std::string compressed = vtu;
+  compressed.replace(compressed.find("byte_order"), 0, "compressor=\"vtkZLibDataCompressor\" ");
+  CHECK_THROWS_WITH(io::parse_vtu(compressed, "c.vtu"),
+                    Catch::Matches("c\\.vtu:[0-9]+: error: compressed binary data is not supported"));
+  std::string bad_char = vtu;
+  bad_char[bad_char.find("format=\"binary\">") + 20] = '*';
+  CHECK_THROWS_WITH(io::parse_vtu(bad_char, "b.vtu"), Catch::Contains("b.vtu:7: error: bad base64 character '*'"));
+}
+
+TEST_CASE("a TetGen .face gives the boundary, and a bad one names its line") {
+  const TetMesh mesh = io::parse_tetgen(kNode, "t.node", kEle, "t.ele", "1 1\n1 1 3 2 -1\n", "t.face");
+  CHECK(mesh.boundary == std::vector<Triangle>{{0, 2, 1}});
+  CHECK_THROWS_WITH(io::parse_tetgen(kNode, "t.node", kEle, "t.ele", "2 0\n1 1 3 2\n2 1 3 7\n", "t.face"),
+                    Catch::Contains("t.face:3: error: a node number 7 is out of range"));
+  CHECK_THROWS_WITH(io::parse_tetgen(kNode, "t.node", kEle, "t.ele", "2 0\n1 1 3 2\n", "t.face"),
+                    Catch::Contains("t.face:3: error: unexpected end of file, expected a face number"));
 }
 
 TEST_CASE("malformed TetGen and VTK name the file and line") {

@@ -1,0 +1,74 @@
+#!/usr/bin/python3
+"""Makes the binary seeds of tests/fuzz/seeds (also read by
+tests/io/read_tet_formats_test.cpp): a Gmsh mesh of the unit cube (83 tets)
+as .msh 2.2 and 4.1, binary and ASCII (the twins), and the same mesh as
+.vtu with base64 inline data (meshio, uncompressed), appended raw data and
+appended base64 data (written here, UInt64 headers, as VTK does).
+
+  /usr/bin/python3 tests/fuzz/make_seeds.py
+"""
+import base64
+from pathlib import Path
+
+import gmsh
+import meshio
+import numpy as np
+
+SEEDS = Path(__file__).resolve().parent / "seeds"
+
+
+def gmsh_seeds():
+    gmsh.initialize()
+    gmsh.option.setNumber("General.Terminal", 0)
+    gmsh.model.occ.addBox(0, 0, 0, 1, 1, 1)
+    gmsh.model.occ.synchronize()
+    for option in ("MeshSizeFromPoints", "MeshSizeFromCurvature", "MeshSizeExtendFromBoundary"):
+        gmsh.option.setNumber("Mesh." + option, 0)
+    gmsh.option.setNumber("Mesh.MeshSizeMin", 0.7)
+    gmsh.option.setNumber("Mesh.MeshSizeMax", 0.7)
+    gmsh.model.mesh.generate(3)
+    for version, tag in ((2.2, "tiny22"), (4.1, "tiny41")):
+        gmsh.option.setNumber("Mesh.MshFileVersion", version)
+        for binary, name in ((1, tag + "_binary.msh"), (0, tag + "_binary_twin.msh")):
+            gmsh.option.setNumber("Mesh.Binary", binary)
+            gmsh.write(str(SEEDS / "gmsh" / name))
+    gmsh.finalize()
+
+
+def appended_vtu(points, tets, encoding):
+    """A .vtu with every array in <AppendedData>, each a UInt64 byte count
+    then the data (each base64-encoded apart for encoding="base64")."""
+    arrays = [("Points", "Float64", points.astype("<f8"), 3),
+              ("connectivity", "Int64", tets.astype("<i8").ravel(), 1),
+              ("offsets", "Int64", np.arange(4, 4 * len(tets) + 1, 4, dtype="<i8"), 1),
+              ("types", "UInt8", np.full(len(tets), 10, dtype="u1"), 1)]
+    blocks, tags, offset = [], [], 0
+    for name, vtk_type, data, components in arrays:
+        raw = data.tobytes()
+        header = np.array([len(raw)], dtype="<u8").tobytes()
+        block = header + raw if encoding == "raw" else base64.b64encode(header) + base64.b64encode(raw)
+        tags.append('<DataArray type="%s" Name="%s" NumberOfComponents="%d" format="appended" offset="%d"/>'
+                    % (vtk_type, name, components, offset))
+        blocks.append(block)
+        offset += len(block)
+    text = ('<?xml version="1.0"?>\n<VTKFile type="UnstructuredGrid" version="1.0" '
+            'byte_order="LittleEndian" header_type="UInt64">\n<UnstructuredGrid>\n'
+            '<Piece NumberOfPoints="%d" NumberOfCells="%d">\n<Points>\n%s\n</Points>\n<Cells>\n%s\n</Cells>\n'
+            '</Piece>\n</UnstructuredGrid>\n<AppendedData encoding="%s">\n_'
+            % (len(points), len(tets), tags[0], "\n".join(tags[1:]), encoding))
+    return text.encode() + b"".join(blocks) + b"\n</AppendedData>\n</VTKFile>\n"
+
+
+def vtu_seeds():
+    mesh = meshio.read(SEEDS / "gmsh" / "tiny41_binary.msh")
+    points, tets = mesh.points, mesh.cells_dict["tetra"]
+    tet_mesh = meshio.Mesh(points, [("tetra", tets)])
+    meshio.write(SEEDS / "vtu" / "tiny_base64.vtu", tet_mesh, binary=True, compression=None)
+    meshio.write(SEEDS / "vtu" / "tiny_base64_twin.vtu", tet_mesh, binary=False)
+    for encoding in ("raw", "base64"):
+        (SEEDS / "vtu" / ("tiny_appended_%s.vtu" % encoding)).write_bytes(appended_vtu(points, tets, encoding))
+
+
+if __name__ == "__main__":
+    gmsh_seeds()
+    vtu_seeds()
