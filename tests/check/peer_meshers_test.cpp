@@ -1,9 +1,11 @@
-// Acceptance 1: check --surface on meshes that TetGen and Gmsh make from the
+// Acceptance 1: check --surface on meshes that TetGen, Gmsh and Netgen make from the
 // cube, sphere and torus of data/. Skips (and says so) where a mesher is
 // not installed.
 #include <catch2/catch.hpp>
 
 #include <cstdlib>
+#include <fstream>
+#include <string>
 
 #include "test_support.h"
 
@@ -67,4 +69,38 @@ TEST_CASE("Gmsh meshes (Delaunay and HXT, one thread) keep the surface") {
       CHECK(run.exit_code == 0);
       CHECK(run.out.find("verdict: valid") != std::string::npos);
     }
+}
+
+TEST_CASE("Netgen meshes (surface kept fixed) keep the surface, and a lost tet shows") {
+  if (!installed("/usr/bin/python3 -c 'import netgen.meshing'")) {
+    WARN("SKIPPED: python3-netgen is not installed");
+    return;
+  }
+  TempDir dir("peer_netgen");
+  const std::string script = std::string(TETFRONT_DATA_DIR) + "/../tests/check/netgen_volume.py";
+  for (const char* name : kSurfaces) {
+    INFO(name);
+    const std::string off = data_path(std::string(name) + ".off");
+    const std::string vtk = dir.file(std::string(name) + ".vtk");
+    REQUIRE(run_shell("/usr/bin/python3 " + shell_quoted(script) + " " + shell_quoted(off) + " " + shell_quoted(vtk) +
+                      " 0.3 > /dev/null") == 0);
+    const Run run = run_cli({"check", vtk, "--surface", off}, dir);
+    CHECK(run.exit_code == 0);
+    CHECK(run.out.find("verdict: valid") != std::string::npos);
+  }
+  // The last tet dropped from the cube's mesh (CELLS and CELL_TYPES one
+  // shorter): its faces that were interior become boundary faces that are
+  // not surface triangles.
+  const std::string cube = read_text(dir.file("cube_h5.vtk"));
+  const std::size_t cells = cube.find("CELLS "), types = cube.find("CELL_TYPES ");
+  const long tets = std::stol(cube.substr(cells + 6));
+  const std::size_t last_cell = cube.rfind("\n4 ", types - 2) + 1;
+  std::string dropped = cube.substr(0, cells) + "CELLS " + std::to_string(tets - 1) + " " + std::to_string(5 * (tets - 1)) +
+                        cube.substr(cube.find('\n', cells), last_cell - cube.find('\n', cells)) + "CELL_TYPES " +
+                        std::to_string(tets - 1) + "\n";
+  for (long i = 0; i < tets - 1; ++i) dropped += "10\n";
+  std::ofstream(dir.file("dropped.vtk"), std::ios::binary) << dropped;
+  const Run lost = run_cli({"check", dir.file("dropped.vtk"), "--surface", data_path("cube_h5.off")}, dir);
+  CHECK(lost.exit_code == 1);
+  CHECK(lost.out.find("verdict: valid") == std::string::npos);
 }
