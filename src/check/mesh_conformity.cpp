@@ -14,6 +14,7 @@ constexpr int kOutwardFaces[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}}
 struct FaceRecord {
   std::array<int, 3> key;  // sorted canonical vertices
   int slot;                // 4 * live position + local face
+  int opposite;            // the tet's canonical vertex opposite the face
   bool same_face(const FaceRecord& o) const {
     return key[0] == o.key[0] && key[1] == o.key[1] && key[2] == o.key[2];
   }
@@ -48,7 +49,7 @@ std::vector<FaceRecord> sorted_faces(const MeshState& s) {
       std::array<int, 3> key = {c[kOutwardFaces[f][0]], c[kOutwardFaces[f][1]],
                                 c[kOutwardFaces[f][2]]};
       std::sort(key.begin(), key.end());
-      faces.push_back({key, static_cast<int>(4 * i + f)});
+      faces.push_back({key, static_cast<int>(4 * i + f), c[f]});
     }
   }
   return bucket_sorted(std::move(faces), s.mesh.points.size(), [](const FaceRecord& f) { return f.key[0]; });
@@ -71,16 +72,16 @@ class FaceChecker {
   // an interior pair are recorded for check_in_tet_order, an overshared face
   // is reported.
   void visit(const std::vector<FaceRecord>& faces, std::size_t b, std::size_t e) {
-    if (partner_.empty()) partner_.assign(4 * s_.live.size(), kBoundary);
+    if (partner_.empty()) partner_.assign(4 * s_.live.size(), {kBoundary, -1});
     if (e - b == 2) {
-      partner_[faces[b].slot] = faces[b + 1].slot;
-      partner_[faces[b + 1].slot] = faces[b].slot;
+      partner_[faces[b].slot] = {faces[b + 1].slot, faces[b + 1].opposite};
+      partner_[faces[b + 1].slot] = {faces[b].slot, faces[b].opposite};
     } else if (e - b > 2) {
       const OrientedFace first = oriented_face(s_, tet_of(faces[b].slot), faces[b].slot % 4);
       std::vector<long long> tets;
       for (std::size_t i = b; i < e; ++i) {
         tets.push_back(tet_of(faces[i].slot));
-        partner_[faces[i].slot] = kOvershared;
+        partner_[faces[i].slot] = {kOvershared, -1};
       }
       log_.note(overshared_, tets, [&] {
         return face_text(s_, first.v) + " shared by tets " + index_list(tets);
@@ -94,10 +95,11 @@ class FaceChecker {
   // neighbours of a tet are mostly near it in memory.
   void check_in_tet_order() {
     for (int slot = 0; slot < static_cast<int>(partner_.size()); ++slot) {
-      if (partner_[slot] == kBoundary) {
+      const Partner& other = partner_[slot];
+      if (other.slot == kBoundary) {
         boundary_.push_back({oriented_face(s_, tet_of(slot), slot % 4).v, tet_of(slot)});
-      } else if (partner_[slot] > slot) {
-        check_pair(slot, partner_[slot]);
+      } else if (other.slot > slot) {
+        check_pair(slot, other);
       }
     }
   }
@@ -112,18 +114,24 @@ class FaceChecker {
 
  private:
   static constexpr int kBoundary = -1, kOvershared = -2;
+  // Per slot: the other slot of its face (or kBoundary, kOvershared) and that
+  // tet's vertex opposite the face, kept here so that the side test reads no
+  // other tet.
+  struct Partner {
+    int slot, opposite;
+  };
 
   int tet_of(int slot) const { return s_.live[slot / 4]; }
 
   // The first tet lies on the negative side of its outward face; the second
   // must lie on the positive side.
-  void check_pair(int first_slot, int second_slot) {
-    const int t = tet_of(first_slot), u = tet_of(second_slot);
+  void check_pair(int first_slot, const Partner& second) {
+    const int t = tet_of(first_slot);
     const OrientedFace first = oriented_face(s_, t, first_slot % 4);
-    const int opposite = s_.canonical_tet(u)[second_slot % 4];
     const auto& p = s_.points;
-    if (CGAL::orientation(p[first.v[0]], p[first.v[1]], p[first.v[2]], p[opposite]) == CGAL::POSITIVE)
+    if (CGAL::orientation(p[first.v[0]], p[first.v[1]], p[first.v[2]], p[second.opposite]) == CGAL::POSITIVE)
       return;
+    const int u = tet_of(second.slot);
     log_.note(same_side_, {std::min(t, u), std::max(t, u)}, [&] {
       return "tets " + std::to_string(std::min(t, u)) + " and " + std::to_string(std::max(t, u)) +
              " on one side of " + face_text(s_, first.v);
@@ -136,7 +144,7 @@ class FaceChecker {
   const MeshState& s_;
   DefectLog& log_;
   const int overshared_, same_side_;
-  std::vector<int> partner_;  // per slot: the other slot of its face, or kBoundary, kOvershared
+  std::vector<Partner> partner_;
   std::vector<BoundaryFace> boundary_;
 };
 
