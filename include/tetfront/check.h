@@ -4,6 +4,7 @@
 #pragma once
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tetfront/mesh.h"
@@ -43,6 +44,9 @@ struct CheckReport {
   // named by any defect, each sorted and without repeats.
   std::vector<int> marked_tets;
   std::vector<Triangle> marked_faces;
+  // Wall-clock seconds per check family, in the order run (for --timing;
+  // not part of the printed report).
+  std::vector<std::pair<std::string, double>> phase_seconds;
 
   // True when no class has a non-zero count.
   bool valid() const;
@@ -53,6 +57,9 @@ struct CheckReport {
 // Which tet-mesh checks to run (all by default).
 struct TetCheckOptions {
   bool overlap = true;  // the box-pair contact and overlap tests, the costliest part
+  // Test every box pair, also where the orientation and face checks prove
+  // that the pairs with a boundary tet suffice (for tests of that proof).
+  bool all_box_pairs = false;
 };
 
 // Checks a tet mesh as read from a file, taken as it is (nothing reoriented,
