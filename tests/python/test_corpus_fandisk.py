@@ -1,5 +1,5 @@
-"""The shared corpus' fandisk, from numpy arrays, checked and round-tripped
-through meshio. Skips when ../shared is absent."""
+"""The shared corpus' fandisk, from numpy arrays, checked (by numpy and by
+tetfront.check) and round-tripped through meshio. Skips when ../shared is absent."""
 import meshio
 import numpy as np
 import pytest
@@ -15,6 +15,8 @@ def test_fandisk_from_numpy_arrays(shared_data_dir, tmp_path):
     points, tets, report = tetfront.mesh(*surface)
     assert report["converged"] and report["certified"]
     check_mesh_of(*surface, points, tets)
+    checked = tetfront.check(points, tets, surface=surface)
+    assert checked["valid"], checked
     path = tmp_path / "fandisk.vtu"
     meshio.write(path, meshio.Mesh(points, [("tetra", tets)]))
     back = meshio.read(path)
