@@ -21,6 +21,7 @@ import datetime
 import json
 import math
 import os
+import resource
 import shutil
 import statistics
 import subprocess
@@ -34,6 +35,7 @@ PEERS = REPO / "bench" / "peers"
 sys.path.insert(0, str(PEERS))
 import tetgen_fixed_surface as tetgen  # noqa: E402  (bench/peers, no package)
 
+TIME = "/usr/bin/time"  # Debian package time: peak RSS of the meshing process
 PYTHON = "/usr/bin/python3"  # Debian's: it sees python3-netgen and python3-gmsh
 MAKE_SURFACES = REPO / "data" / "make_surfaces.py"
 DEFAULT_SHARED = REPO.parent / "shared" / "data" / "surfaces"
@@ -159,27 +161,27 @@ def resolve_inputs(args, directory):
 
 def run_process(argv, directory, timeout):
     """Runs argv in `directory` with stdout/stderr to files. Returns dict(
-    exit_code (None on timeout), stdout, stderr, peak_rss_mb) where the RSS is
-    this process's own (wait4), with no Python of ours in it."""
+    exit_code (None on timeout), stdout, stderr, peak_rss_mb). The RSS comes
+    from /usr/bin/time (a small C parent): wait4's ru_maxrss of a child of
+    this script would count this Python process's RSS at fork time."""
+    rss_file = directory / "rss.txt"
+    timed = [TIME, "-f", "%M", "-o", str(rss_file)] + argv if os.access(TIME, os.X_OK) else argv
     with open(directory / "stdout.txt", "wb") as out, open(directory / "stderr.txt", "wb") as err:
-        process = subprocess.Popen(argv, cwd=directory, stdout=out, stderr=err,
+        process = subprocess.Popen(timed, cwd=directory, stdout=out, stderr=err,
                                    start_new_session=True)
-        deadline = time.monotonic() + timeout
-        while True:
-            pid, status, usage = os.wait4(process.pid, os.WNOHANG)
-            if pid:
-                break
-            if time.monotonic() > deadline:
-                os.killpg(process.pid, 9)  # its own session: only its processes
-                _, status, usage = os.wait4(process.pid, 0)
-                status = None
-                break
-            time.sleep(0.02)
-    process.returncode = 0  # reaped by wait4 above; stops Popen from waiting again
-    return dict(exit_code=None if status is None else os.waitstatus_to_exitcode(status),
+        try:
+            exit_code = process.wait(timeout=timeout)
+        except subprocess.TimeoutExpired:
+            os.killpg(process.pid, 9)  # its own session: only its processes
+            process.wait()
+            exit_code = None
+    if rss_file.exists() and rss_file.read_text().split():
+        peak_rss_kib = float(rss_file.read_text().split()[-1])
+    else:
+        peak_rss_kib = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss  # upper bound
+    return dict(exit_code=exit_code, peak_rss_mb=peak_rss_kib / 1024.0,
                 stdout=(directory / "stdout.txt").read_text(errors="replace"),
-                stderr=(directory / "stderr.txt").read_text(errors="replace"),
-                peak_rss_mb=usage.ru_maxrss / 1024.0)  # Linux: KiB
+                stderr=(directory / "stderr.txt").read_text(errors="replace"))
 
 
 def last_line(text):
