@@ -350,7 +350,9 @@ def peer_row(args, name, mesher, surface, reference, directory):
     run, size, ratio, attempts = calibrate(args, mesher, surface, reference, directory)
     row = dict(input=name, mesher=mesher, size=size, edge_ratio=ratio, calibration_runs=attempts)
     if "error" in run:
-        row["note"] = ("unavailable: " if run.get("unavailable") else "FAILED: ") + run["error"]
+        row["note"] = run["error"] if run.get("unavailable") else "FAILED: " + run["error"]
+        if run.get("unavailable"):
+            row["size"] = None
         return row
     runs, error = repeated(args, mesher, surface, size, directory, first=run)
     row.update(summary_row(args, name, mesher, surface, size, runs))
@@ -409,7 +411,7 @@ def ratio_lines(rows, cubes):
         quotient = (lambda a, b, key, fmt: fmt % (a[key] / b[key]) if a and b and b[key]
                     else "—")
         lines.append("| %s | %s | %s | %s | %s |" % (
-            name, quotient(tf, tg, "tets_per_s", "%.2f"), quotient(tf, ng, "tets_per_s", "%.2f"),
+            name, quotient(tf, tg, "tets_per_s", "%.3g"), quotient(tf, ng, "tets_per_s", "%.3g"),
             "%.3f / %.3f" % (tf["eta_mean"], tg["eta_mean"]) if tf and tg else "—",
             quotient(tf, tg, "peak_rss_mb", "%.2f")))
     return lines
