@@ -7,6 +7,7 @@
 #include "cli/arguments.h"
 #include "cli/commands.h"
 #include "cli/report.h"
+#include "io/read_tet_formats.h"
 #include "io/tet_mesh_io.h"
 #include "plot/histogram_svg.h"
 #include "plot/slice_svg.h"
@@ -81,7 +82,7 @@ int run_mesh(const std::vector<std::string>& raw) {
 
 int run_quality(const std::vector<std::string>& raw) {
   const QualityArguments args = parse_quality_arguments(raw);
-  const TetMesh mesh = io::read_tet_mesh(args.mesh);
+  const TetMesh mesh = io::read_checkable_mesh(args.mesh);  // every format check reads
   const quality::QualityReport report = quality::measure_quality(mesh);
   std::fputs((args.json ? quality::to_json(report) + "\n" : quality::format_table(report)).c_str(),
              stdout);
