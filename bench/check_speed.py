@@ -8,7 +8,9 @@ Makes a 40 x 40 cube surface (data/make_surfaces.py), meshes it with
 `tetfront check MESH --surface SURFACE --timing` without and with the
 overlap tests and prints a table of tets, read seconds, check seconds and
 tets per second of the check (reading excluded), with the targets, then the
-seconds of each check phase (`timing phases:` on stderr).
+seconds of each check phase (`timing phases:` on stderr). Each check runs
+--repeat times (default 3) and the run of median check seconds is shown, as
+the project's other benchmarks do; every run's seconds are listed too.
 """
 import argparse
 import re
@@ -39,6 +41,7 @@ def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--build", default=str(ROOT / "build"))
     parser.add_argument("--work", default="/tmp/tetfront_check_bench")
+    parser.add_argument("--repeat", type=int, default=3, help="runs per check; the median is shown")
     args = parser.parse_args()
     work = Path(args.work)
     work.mkdir(parents=True, exist_ok=True)
@@ -50,14 +53,19 @@ def main():
         subprocess.run(["tetgen", "-pYq1.4a0.0000015", str(surface)], check=True, cwd=work,
                        stdout=subprocess.DEVNULL)
     cli = Path(args.build) / "tetfront"
-    print("| run | tets | read s | check s | tets/s | target tets/s | met | verdict |")
-    print("|---|---|---|---|---|---|---|---|")
+    print("| run | tets | read s | check s (median) | tets/s | target tets/s | met | verdict | check s of each run |")
+    print("|---|---|---|---|---|---|---|---|---|")
     phases = {}
     for (name, target), extra in zip(TARGETS.items(), (["--no-overlap"], [])):
-        tets, read, check, verdict, phases[name] = run_check(cli, mesh, surface, extra)
+        runs = sorted((run_check(cli, mesh, surface, extra) for _ in range(max(1, args.repeat))),
+                      key=lambda r: r[2])
+        tets, read, check, verdict, phases[name] = runs[(len(runs) - 1) // 2]
+        if any(r[3] != verdict for r in runs):
+            verdict += " (verdicts differ between runs)"
         held = "yes" if tets / check >= target else "NO"
-        print("| %s | %d | %.2f | %.2f | %.0f | %d | %s | %s |" % (name, tets, read, check, tets / check, target,
-                                                                  held, verdict))
+        each = ", ".join("%.2f" % r[2] for r in runs)
+        print("| %s | %d | %.2f | %.2f | %.0f | %d | %s | %s | %s |" % (name, tets, read, check, tets / check,
+                                                                       target, held, verdict, each))
     names = list(dict.fromkeys(p for run in phases.values() for p in run))
     print()
     print("| run | " + " | ".join(p + " s" for p in names) + " |")

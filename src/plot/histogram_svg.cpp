@@ -91,7 +91,10 @@ void draw_panel(SvgDocument& svg, const Panel& p, const Histogram& h, double mea
   if (std::isfinite(mean) && mean >= h.lo && mean <= h.hi) {
     const double x = x0 + (mean - h.lo) / (h.hi - h.lo) * bar * h.counts.size();
     svg.line(x, y0, x, p.y + kTop, "#d62728", 1.2);
-    svg.text(x + 3, p.y + kTop + 9, "μ = " + format("%.3f", mean), 10);
+    // In the right half the label goes left of the line, so it stays in the panel.
+    const bool right_half = mean > 0.5 * (h.lo + h.hi);
+    svg.text(right_half ? x - 3 : x + 3, p.y + kTop + 9, "μ = " + format("%.3f", mean), 10,
+             right_half ? "end" : "start");
   }
   for (std::size_t b = 0; b < h.counts.size(); ++b) {
     if (h.counts[b] == 0) continue;
