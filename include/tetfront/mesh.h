@@ -23,7 +23,7 @@ struct SurfaceMesh {
 // - tets: positively oriented, i.e. orientation(p0, p1, p2, p3) > 0.
 // - boundary: the boundary triangles, oriented outward.
 // - tet_stage: the step that made each tet (may be empty): 1 or 2 for the
-//   advancing front's stages, 3 for a flip of the optimisation.
+//   advancing front's stages, 3 for a tet made by the optimisation's moves.
 struct TetMesh {
   std::vector<Point3> points;
   std::vector<Tet> tets;

@@ -56,8 +56,9 @@ struct Options {
   int fallback_rounds = 8;
 
   // Optimisation after generation (beyond the paper): sweeps of
-  // quality-driven smoothing of interior vertices and flips (edge removal,
-  // 2-3) of the worst tets. The surface never changes.
+  // quality-driven smoothing of interior vertices and topological moves on
+  // the worst tets (edge removal, 2-3 flips, short-edge collapse, edge
+  // split). The surface never changes.
   bool optimize = true;
   int optimize_passes = 10;  // at most this many sweeps; stops when one changes nothing
 

@@ -45,7 +45,7 @@ class TetComplex {
   void next_sweep() { ++sweep_; }
   bool recent(int v) const { return touched_[v] >= sweep_ - 1; }
 
-  // Stage tag of tet t (1, 2, or kOptimizedStage for tets made by a flip).
+  // Stage tag of tet t (1, 2, or kOptimizedStage for tets made by a move).
   std::uint8_t stage(int t) const { return stage_[t]; }
 
   // The alive tets in slot order; the points (input ones bit-exact) but
@@ -75,7 +75,7 @@ class TetComplex {
 std::vector<int> closed_edge_link(const TetComplex& mesh, int a, int b,
                                   const std::vector<int>& ring);
 
-// TetMesh::tet_stage value of a tet made by the optimiser's flips.
+// TetMesh::tet_stage value of a tet made by the optimiser's moves.
 constexpr std::uint8_t kOptimizedStage = 3;
 
 }  // namespace tetfront::optimize
