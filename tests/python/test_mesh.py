@@ -126,7 +126,7 @@ def test_plots_are_svg_text(cube_mesh):
 def test_ctrl_c_during_meshing_raises_keyboard_interrupt(data_dir):
     """SIGINT while the mesher runs stops it at once with KeyboardInterrupt,
     not a crash or a result: the mesher polls Python's signal handlers
-    (Options::should_stop). The cube at size 0.01 is about 2M tets, minutes
+    (Options::should_stop). The cube at size 0.01 is millions of tets, minutes
     of work, so only a prompt stop ends the child within the timeout. The
     child interpreter keeps a stray signal off this test process, and shows
     that meshing works again after the interrupt."""
