@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "optimize/objective.h"
-#include "optimize/smooth_vertices.h"
+#include "optimize/move_score.h"
 
 namespace tetfront::optimize {
 namespace {
@@ -84,28 +84,6 @@ double mean_edge_around(const TetComplex& m, int u) {
   return count > 0 ? sum / count : 0.0;
 }
 
-struct MergedScore {
-  bool valid = false;  // every tet positively oriented (exact)
-  double worst = 2.0, eta_sum = 0;
-};
-
-// The merged vertex v's tets scored with v at x.
-MergedScore score_merged(const TetComplex& m, int v, const Point& x, const std::vector<Tet>& fresh,
-                         const std::vector<Tet>& kept_of_v) {
-  MergedScore s;
-  for (const std::vector<Tet>* group : {&fresh, &kept_of_v})
-    for (const Tet& t : *group) {
-      Point p[4];
-      for (int i = 0; i < 4; ++i) p[i] = t[i] == v ? x : m.point(t[i]);
-      if (!positive(p[0], p[1], p[2], p[3])) return MergedScore{};
-      const TetShape shape = tet_shape(p[0], p[1], p[2], p[3]);
-      s.worst = std::min(s.worst, shape.objective);
-      s.eta_sum += shape.eta;
-    }
-  s.valid = true;
-  return s;
-}
-
 }  // namespace
 
 bool collapse_edge(TetComplex& m, int u, int v, double mean_eta, bool any_length) {
@@ -117,7 +95,7 @@ bool collapse_edge(TetComplex& m, int u, int v, double mean_eta, bool any_length
   if (ring.empty() || !link_condition(m, u, v, ring)) return false;
   // The merged vertex's tets: u's outside the ring with v for u, and v's
   // outside the ring; they replace the union of both stars.
-  std::vector<Tet> fresh, kept_of_v;
+  std::vector<Tet> fresh;
   double old_worst = 2.0, old_eta_sum = 0;
   for (int t : star) {
     old_worst = std::min(old_worst, m.objective(t));
@@ -127,23 +105,20 @@ bool collapse_edge(TetComplex& m, int u, int v, double mean_eta, bool any_length
     std::replace(n.begin(), n.end(), u, v);
     fresh.push_back(n);
   }
+  std::vector<Tet> merged = fresh;
   for (int t : m.tets_around(v)) {
     if (std::find(ring.begin(), ring.end(), t) != ring.end()) continue;
     old_worst = std::min(old_worst, m.objective(t));
     old_eta_sum += m.eta(t);
-    kept_of_v.push_back(m.tet(t));
+    merged.push_back(m.tet(t));
   }
   const double added = -double(ring.size());
   // v stays, or (when free) moves to the edge's midpoint.
   std::vector<Point> positions = {m.point(v)};
   if (!m.is_fixed(v)) positions.push_back(CGAL::midpoint(m.point(u), m.point(v)));
   for (const Point& x : positions) {
-    const MergedScore s = score_merged(m, v, x, fresh, kept_of_v);
-    if (!s.valid) continue;
-    const bool worst_gains = old_worst < kComfortableObjective && s.worst > old_worst + 1e-9;
-    const bool eta_gains = s.worst >= std::min(old_worst, kComfortableObjective) &&
-                           s.eta_sum - old_eta_sum > added * mean_eta + 1e-6;
-    if (!worst_gains && !eta_gains) continue;
+    if (!move_pays(old_worst, old_eta_sum, score_with_vertex_at(m, merged, v, x), added, mean_eta))
+      continue;
     m.replace(star, fresh, kOptimizedStage);
     if (!(x == m.point(v))) m.move_vertex(v, x);
     return true;

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "optimize/objective.h"
-#include "optimize/smooth_vertices.h"
+#include "optimize/move_score.h"
 
 namespace tetfront::optimize {
 namespace {
@@ -36,21 +36,10 @@ bool flip_face_2_3(TetComplex& m, int t, int corner, double mean_eta) {
   for (int u : m.tet(other))
     if (u != face[0] && u != face[1] && u != face[2]) e = u;
   std::vector<Tet> fresh;
-  double new_worst = 2.0, new_eta_sum = 0;
-  for (int i = 0; i < 3; ++i) {
-    const Tet n = {face[i], face[(i + 1) % 3], e, d};
-    const Point &p0 = m.point(n[0]), &p1 = m.point(n[1]), &p2 = m.point(n[2]), &p3 = m.point(n[3]);
-    if (!positive(p0, p1, p2, p3)) return false;
-    const TetShape shape = tet_shape(p0, p1, p2, p3);
-    new_worst = std::min(new_worst, shape.objective);
-    new_eta_sum += shape.eta;
-    fresh.push_back(n);
-  }
+  for (int i = 0; i < 3; ++i) fresh.push_back({face[i], face[(i + 1) % 3], e, d});
   const double old_worst = std::min(m.objective(t), m.objective(other));
-  const bool worst_gains = old_worst < kComfortableObjective && new_worst > old_worst + 1e-9;
-  const bool eta_gains = new_worst >= std::min(old_worst, kComfortableObjective) &&
-                         new_eta_sum - m.eta(t) - m.eta(other) > mean_eta + 1e-6;  // one more tet
-  if (!worst_gains && !eta_gains) return false;
+  const TetsScore score = score_with_vertex_at(m, fresh, -1, Point());
+  if (!move_pays(old_worst, m.eta(t) + m.eta(other), score, 1.0, mean_eta)) return false;
   m.replace({t, other}, fresh, kOptimizedStage);
   return true;
 }

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "optimize/objective.h"
-#include "optimize/smooth_vertices.h"
+#include "optimize/move_score.h"
 
 namespace tetfront::optimize {
 namespace {
@@ -94,13 +94,13 @@ bool remove_edge(TetComplex& m, int a, int b, double mean_eta) {
   for (int t : ring) old_worst = std::min(old_worst, m.objective(t)), old_eta_sum += m.eta(t);
   const ShapeTable table = shape_table(m, a, b, link);
   Triangulation tri = best_triangulation(table, -1.0);
-  if (!(old_worst < kComfortableObjective && tri.worst > old_worst + 1e-9)) {
+  if (!worst_gains(old_worst, tri.worst)) {
     // No gain for the worst tet: take a gain in the mesh's mean η that
     // keeps it. The flip changes the tet count by n - 4, so the mean rises
     // when the η sum gains more than mean_eta per added tet.
     tri = best_triangulation(table, std::min(old_worst, kComfortableObjective));
     const double added = double(2 * (int(ring.size()) - 2)) - double(ring.size());
-    if (!(tri.eta_sum - old_eta_sum > added * mean_eta + 1e-6)) return false;
+    if (!mean_gains(old_worst, old_eta_sum, tri.worst, tri.eta_sum, added, mean_eta)) return false;
   }
   std::vector<Tet> fresh;
   for (const auto& [i, j, k] : tri.triangles) {

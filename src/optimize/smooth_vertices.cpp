@@ -16,12 +16,6 @@ constexpr double kMinEtaGain = 1e-4;
 constexpr int kGradientSteps = 6;  // line searches per visit, at most
 constexpr double kMinObjectiveGain = 1e-12;
 
-struct StarScore {
-  double min = -1;  // worst objective
-  double sum = 0;   // sum of η, for the mean
-  bool valid = false;
-};
-
 // The face of tet t opposite v.
 std::array<int, 3> opposite_face(const Tet& t, int v) {
   std::array<int, 3> f{};
@@ -35,32 +29,22 @@ Point ideal_apex(const TetComplex& m, const std::array<int, 3>& f, const Point& 
   return optimize::ideal_apex(m.point(f[0]), m.point(f[1]), m.point(f[2]), side);
 }
 
-// The star of v scored with v at position x; invalid unless every tet is
-// positively oriented (exact).
-StarScore score_star(const TetComplex& m, int v, const Point& x) {
-  StarScore s;
-  s.min = 2.0;
-  for (int t : m.tets_around(v)) {
-    Point p[4];
-    for (int i = 0; i < 4; ++i) p[i] = m.tet(t)[i] == v ? x : m.point(m.tet(t)[i]);
-    if (!positive(p[0], p[1], p[2], p[3])) return StarScore{};
-    const TetShape shape = tet_shape(p[0], p[1], p[2], p[3]);
-    s.min = std::min(s.min, shape.objective);
-    s.sum += shape.eta;
-  }
-  s.valid = true;
-  return s;
+// The star of v as tets, for scoring v at other positions.
+std::vector<Tet> star_tets(const TetComplex& m, int v) {
+  std::vector<Tet> tets;
+  for (int t : m.tets_around(v)) tets.push_back(m.tet(t));
+  return tets;
 }
 
 // Below kComfortableObjective the worst tet comes first; above it, the η
 // sum, as long as the worst stays comfortable. Raising the worst tet of a
 // comfortable star is no gain: it would undo the η moves, and cycle.
-bool better(const StarScore& candidate, const StarScore& current) {
+bool better(const TetsScore& candidate, const TetsScore& current) {
   if (!candidate.valid) return false;
-  const double floor = std::min(current.min, kComfortableObjective);
-  if (current.min < kComfortableObjective && candidate.min > current.min + kMinObjectiveGain)
+  const double floor = std::min(current.worst, kComfortableObjective);
+  if (current.worst < kComfortableObjective && candidate.worst > current.worst + kMinObjectiveGain)
     return true;
-  return candidate.min >= floor && candidate.sum > current.sum + kMinEtaGain;
+  return candidate.worst >= floor && candidate.eta_sum > current.eta_sum + kMinEtaGain;
 }
 
 // Target positions for v: mean ideal apex, neighbour centroid, worst tet's apex.
@@ -112,12 +96,13 @@ std::pair<Vector, double> eta_gradient(const TetComplex& m, int v, bool worst_on
 // The best of the positions x + step (target - x), if better than x.
 bool move_towards_targets(TetComplex& m, int v) {
   const Point x = m.point(v);
-  StarScore best = score_star(m, v, x);
+  const std::vector<Tet> star = star_tets(m, v);
+  TetsScore best = score_with_vertex_at(m, star, v, x);
   Point best_position = x;
   for (const Point& target : targets(m, v))
     for (double step : {1.0, 0.5, 0.25}) {
       const Point y = x + step * (target - x);
-      const StarScore s = score_star(m, v, y);
+      const TetsScore s = score_with_vertex_at(m, star, v, y);
       if (better(s, best)) best = s, best_position = y;
     }
   if (best_position == x) return false;
@@ -129,14 +114,15 @@ bool move_towards_targets(TetComplex& m, int v) {
 // Below kComfortableObjective the search follows the worst tet's gradient.
 bool gradient_step(TetComplex& m, int v) {
   const Point x = m.point(v);
-  StarScore best = score_star(m, v, x);
-  const auto [gradient, edge] = eta_gradient(m, v, best.min < kComfortableObjective);
+  const std::vector<Tet> star = star_tets(m, v);
+  TetsScore best = score_with_vertex_at(m, star, v, x);
+  const auto [gradient, edge] = eta_gradient(m, v, best.worst < kComfortableObjective);
   const double norm = std::sqrt(gradient.squared_length());
   if (!(norm > 0)) return false;
   Point best_position = x;
   for (double step : {0.3, 0.1, 0.03, 0.01}) {
     const Point y = x + gradient * (step * edge / norm);
-    const StarScore s = score_star(m, v, y);
+    const TetsScore s = score_with_vertex_at(m, star, v, y);
     if (better(s, best)) best = s, best_position = y;
   }
   if (best_position == x) return false;

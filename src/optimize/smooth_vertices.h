@@ -3,6 +3,7 @@
 // (the mean of its incident tets' ideal apexes, its neighbours' centroid, the
 // ideal apex of its worst tet), judged by the worst objective of its star.
 #pragma once
+#include "optimize/move_score.h"
 #include "optimize/tet_complex.h"
 
 namespace tetfront::optimize {
@@ -21,8 +22,5 @@ bool smooth_vertex(TetComplex& mesh, int v);
 // The apex of the regular tet on triangle (p, q, r) (of its mean edge), on
 // the side of the triangle's plane where `side` lies.
 Point ideal_apex(const Point& p, const Point& q, const Point& r, const Point& side);
-
-// Above this objective the sweep trades the star's minimum for its sum.
-constexpr double kComfortableObjective = 0.51;
 
 }  // namespace tetfront::optimize

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <vector>
 
-#include "optimize/objective.h"
+#include "optimize/move_score.h"
 #include "optimize/smooth_vertices.h"
 
 namespace tetfront::optimize {
@@ -22,19 +22,6 @@ std::vector<Tet> split_tets(const TetComplex& mesh, const std::vector<int>& ring
       fresh.push_back(n);
     }
   return fresh;
-}
-
-// The worst objective of `tets` with vertex m at x; -1 unless all are
-// positively oriented (exact).
-double worst_with(const TetComplex& mesh, const std::vector<Tet>& tets, int m, const Point& x) {
-  double worst = 2.0;
-  for (const Tet& t : tets) {
-    Point p[4];
-    for (int i = 0; i < 4; ++i) p[i] = t[i] == m ? x : mesh.point(t[i]);
-    if (!positive(p[0], p[1], p[2], p[3])) return -1.0;
-    worst = std::min(worst, tet_objective(p[0], p[1], p[2], p[3]));
-  }
-  return worst;
 }
 
 // Where the new vertex may start: the edge's midpoint, the mean of the ideal
@@ -71,7 +58,8 @@ bool split_edge(TetComplex& mesh, int a, int b) {
   double best = -1.0;
   Point start;
   for (const Point& x : start_positions(mesh, link, a, b)) {
-    const double w = worst_with(mesh, fresh, m, x);
+    const TetsScore score = score_with_vertex_at(mesh, fresh, m, x);
+    const double w = score.valid ? score.worst : -1.0;
     if (w > best) best = w, start = x;
   }
   if (best <= 0) return false;

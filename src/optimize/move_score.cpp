@@ -1,0 +1,24 @@
+#include "optimize/move_score.h"
+
+#include <algorithm>
+
+#include "optimize/objective.h"
+
+namespace tetfront::optimize {
+
+TetsScore score_with_vertex_at(const TetComplex& mesh, const std::vector<Tet>& tets, int v,
+                               const Point& x) {
+  TetsScore s;
+  for (const Tet& t : tets) {
+    Point p[4];
+    for (int i = 0; i < 4; ++i) p[i] = t[i] == v ? x : mesh.point(t[i]);
+    if (!positive(p[0], p[1], p[2], p[3])) return TetsScore{};
+    const TetShape shape = tet_shape(p[0], p[1], p[2], p[3]);
+    s.worst = std::min(s.worst, shape.objective);
+    s.eta_sum += shape.eta;
+  }
+  s.valid = true;
+  return s;
+}
+
+}  // namespace tetfront::optimize
