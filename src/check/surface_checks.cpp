@@ -7,28 +7,17 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 #include <tuple>
 
 #include "check/defect_log.h"
+#include "io/union_find.h"
 #include "kernel.h"
 #include "predicates/triangle_pair.h"
 
 namespace tetfront::check {
 namespace {
 
-class UnionFind {
- public:
-  explicit UnionFind(std::size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), 0); }
-  std::size_t find(std::size_t i) {
-    while (parent_[i] != i) i = parent_[i] = parent_[parent_[i]];
-    return i;
-  }
-  void join(std::size_t a, std::size_t b) { parent_[find(a)] = find(b); }
-
- private:
-  std::vector<std::size_t> parent_;
-};
+using io::UnionFind;
 
 struct EdgeUse {
   int lo, hi, face;

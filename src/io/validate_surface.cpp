@@ -11,10 +11,10 @@
 #include <cmath>
 #include <cstdio>
 #include <iterator>
-#include <numeric>
 #include <tuple>
 #include <utility>
 
+#include "io/union_find.h"
 #include "kernel.h"
 
 namespace tetfront::io {
@@ -224,19 +224,6 @@ void check_consistent_orientation(const Context& c, const std::vector<EdgeUse>& 
 }
 
 // ------------------------------------------------------------ vertices --
-
-class UnionFind {
- public:
-  explicit UnionFind(std::size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), 0); }
-  std::size_t find(std::size_t i) {
-    while (parent_[i] != i) i = parent_[i] = parent_[parent_[i]];
-    return i;
-  }
-  void join(std::size_t a, std::size_t b) { parent_[find(a)] = find(b); }
-
- private:
-  std::vector<std::size_t> parent_;
-};
 
 // Corner k of face f is 3f + k.
 std::size_t corner(const std::vector<Triangle>& triangles, int f, int v) {
