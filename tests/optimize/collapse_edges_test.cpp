@@ -1,34 +1,17 @@
 // Edge collapse removes a Steiner vertex crowded against a neighbour, keeps
 // the volume exactly and every tet positive, and respects the link condition.
-#include <CGAL/Exact_rational.h>
-
 #include <catch2/catch.hpp>
 #include <utility>
 
+#include "exact_volume.h"
 #include "optimize/collapse_edges.h"
 #include "optimize/tet_complex.h"
 
 using namespace tetfront;
 using optimize::TetComplex;
+using tetfront_test::six_volume;
 
 namespace {
-
-using Exact = CGAL::Exact_rational;
-
-Exact six_volume(const TetMesh& m) {
-  Exact sum = 0;
-  for (const Tet& t : m.tets) {
-    Exact u[3], v[3], w[3];
-    for (int i = 0; i < 3; ++i) {
-      u[i] = Exact(m.points[t[1]][i]) - Exact(m.points[t[0]][i]);
-      v[i] = Exact(m.points[t[2]][i]) - Exact(m.points[t[0]][i]);
-      w[i] = Exact(m.points[t[3]][i]) - Exact(m.points[t[0]][i]);
-    }
-    sum += u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
-           u[2] * (v[0] * w[1] - v[1] * w[0]);
-  }
-  return sum;
-}
 
 // An octahedron (fixed vertices 0..5) around two free vertices 6 and 7 that
 // nearly coincide near the centre: each face of the octahedron is coned to

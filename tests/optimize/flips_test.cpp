@@ -1,55 +1,19 @@
 // The topological moves on small configurations: 2-3 and edge removal
 // (3-2, 4-4) keep the volume exactly, keep every tet positive, and are
 // refused where they would not improve the worst tet or would be invalid.
-#include <CGAL/Exact_rational.h>
-
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "optimize/complex_support.h"
 #include "optimize/flip_faces.h"
 #include "optimize/remove_edges.h"
 #include "optimize/tet_complex.h"
 
 using namespace tetfront;
 using optimize::TetComplex;
+using namespace tetfront_test;
 
 namespace {
-
-using Exact = CGAL::Exact_rational;
-
-Exact six_volume(const TetComplex& m) {
-  Exact sum = 0;
-  for (int t = 0; t < m.tet_slots(); ++t) {
-    if (!m.alive(t)) continue;
-    Exact u[3], v[3], w[3];
-    const Point& a = m.point(m.tet(t)[0]);
-    for (int i = 0; i < 3; ++i) {
-      u[i] = Exact(m.point(m.tet(t)[1])[i]) - Exact(a[i]);
-      v[i] = Exact(m.point(m.tet(t)[2])[i]) - Exact(a[i]);
-      w[i] = Exact(m.point(m.tet(t)[3])[i]) - Exact(a[i]);
-    }
-    sum += u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
-           u[2] * (v[0] * w[1] - v[1] * w[0]);
-  }
-  return sum;
-}
-
-int alive_tets(const TetComplex& m) {
-  int n = 0;
-  for (int t = 0; t < m.tet_slots(); ++t) n += m.alive(t);
-  return n;
-}
-
-bool all_positive(const TetComplex& m) {
-  for (int t = 0; t < m.tet_slots(); ++t) {
-    if (!m.alive(t)) continue;
-    const Tet& v = m.tet(t);
-    if (CGAL::orientation(m.point(v[0]), m.point(v[1]), m.point(v[2]), m.point(v[3])) !=
-        CGAL::POSITIVE)
-      return false;
-  }
-  return true;
-}
 
 // A flat bipyramid: triangle (0, 1, 2) in z = 0 with apexes 3 above and 4
 // below at height `h`. Two tets share the wide triangle.

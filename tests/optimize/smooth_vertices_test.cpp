@@ -5,11 +5,13 @@
 #include <cstring>
 #include <utility>
 
+#include "optimize/complex_support.h"
 #include "optimize/smooth_vertices.h"
 #include "optimize/tet_complex.h"
 
 using namespace tetfront;
 using optimize::TetComplex;
+using tetfront_test::worst_objective;
 
 namespace {
 
@@ -30,13 +32,6 @@ TetMesh octahedron_star(const Point3& centre) {
   return m;
 }
 
-double worst(const TetComplex& m) {
-  double w = 2;
-  for (int t = 0; t < m.tet_slots(); ++t)
-    if (m.alive(t)) w = std::min(w, m.objective(t));
-  return w;
-}
-
 }  // namespace
 
 TEST_CASE("a displaced centre moves back towards the middle", "[optimize]") {
@@ -44,15 +39,15 @@ TEST_CASE("a displaced centre moves back towards the middle", "[optimize]") {
   for (int t = 0; t < 8; ++t)
     REQUIRE(CGAL::orientation(m.point(m.tet(t)[0]), m.point(m.tet(t)[1]), m.point(m.tet(t)[2]),
                               m.point(m.tet(t)[3])) == CGAL::POSITIVE);
-  const double before = worst(m);
+  const double before = worst_objective(m);
   const Point fixed_before = m.point(0);
   for (int sweep = 0; sweep < 10; ++sweep) {
     m.next_sweep();
     optimize::smooth_vertices(m);
   }
-  CHECK(worst(m) > before);
-  const double centred = worst(TetComplex(octahedron_star({0, 0, 0}), 7));  // the optimum
-  CHECK(worst(m) > centred - 1e-3);
+  CHECK(worst_objective(m) > before);
+  const double centred = worst_objective(TetComplex(octahedron_star({0, 0, 0}), 7));  // the optimum
+  CHECK(worst_objective(m) > centred - 1e-3);
   CHECK(std::sqrt((m.point(6) - CGAL::ORIGIN).squared_length()) < 0.05);
   for (int t = 0; t < 8; ++t)
     CHECK(CGAL::orientation(m.point(m.tet(t)[0]), m.point(m.tet(t)[1]), m.point(m.tet(t)[2]),

@@ -1,44 +1,19 @@
 // Edge split: a new vertex on an interior edge, moved into the ring's cavity
 // and smoothed; the volume stays exact, every tet positive; refused (and the
 // mesh left as it was) on a boundary edge.
-#include <CGAL/Exact_rational.h>
-
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <utility>
 
+#include "optimize/complex_support.h"
 #include "optimize/split_edges.h"
 #include "optimize/tet_complex.h"
 
 using namespace tetfront;
 using optimize::TetComplex;
+using namespace tetfront_test;
 
 namespace {
-
-using Exact = CGAL::Exact_rational;
-
-Exact six_volume(const TetMesh& m) {
-  Exact sum = 0;
-  for (const Tet& t : m.tets) {
-    Exact u[3], v[3], w[3];
-    for (int i = 0; i < 3; ++i) {
-      u[i] = Exact(m.points[t[1]][i]) - Exact(m.points[t[0]][i]);
-      v[i] = Exact(m.points[t[2]][i]) - Exact(m.points[t[0]][i]);
-      w[i] = Exact(m.points[t[3]][i]) - Exact(m.points[t[0]][i]);
-    }
-    sum += u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
-           u[2] * (v[0] * w[1] - v[1] * w[0]);
-  }
-  return sum;
-}
-
-bool all_positive(const TetMesh& m) {
-  for (const Tet& t : m.tets) {
-    auto p = [&](int i) { return Point(m.points[i][0], m.points[i][1], m.points[i][2]); };
-    if (CGAL::orientation(p(t[0]), p(t[1]), p(t[2]), p(t[3])) != CGAL::POSITIVE) return false;
-  }
-  return true;
-}
 
 // Three long thin tets around the axis (3, 4) of a tall bipyramid, all
 // vertices fixed (as on a surface): no smoothing can help them.
@@ -54,27 +29,20 @@ TetMesh tall_ring() {
   return m;
 }
 
-double worst(const TetComplex& m) {
-  double w = 2;
-  for (int t = 0; t < m.tet_slots(); ++t)
-    if (m.alive(t)) w = std::min(w, m.objective(t));
-  return w;
-}
-
 }  // namespace
 
 TEST_CASE("splitting the long axis of a thin ring", "[optimize]") {
   const TetMesh mesh = tall_ring();
   REQUIRE(all_positive(mesh));
   TetComplex m(mesh, 5);
-  const double before = worst(m);
+  const double before = worst_objective(m);
   REQUIRE(optimize::split_edge(m, 3, 4));
   const TetMesh after = m.to_tet_mesh({});
   CHECK(after.points.size() == 6);
   CHECK(after.tets.size() == 6);
   CHECK(all_positive(after));
   CHECK(six_volume(after) == six_volume(mesh));
-  CHECK(worst(m) > before);
+  CHECK(worst_objective(m) > before);
   for (int i = 0; i < 5; ++i) CHECK(after.points[i] == mesh.points[i]);  // fixed stay
 }
 

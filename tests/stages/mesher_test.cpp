@@ -1,7 +1,5 @@
 // The mesher end to end through the public API: read_surface, mesh_surface
 // with the default Options, on the surfaces of data/.
-#include <CGAL/Exact_rational.h>
-
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <chrono>
@@ -12,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "exact_volume.h"
 #include "kernel.h"
 #include "quality/quality_report.h"
 #include "test_paths.h"
@@ -21,32 +20,10 @@ using tetfront::MeshResult;
 using tetfront::Point3;
 using tetfront::SurfaceMesh;
 using tetfront::TetMesh;
+using tetfront_test::Exact;
+using tetfront_test::six_volume;
 
 namespace {
-
-// The exact rational type of CGAL's exact kernels (Gmpq with GMP): every
-// double is a rational, so sums of determinants of doubles are exact.
-using Exact = CGAL::Exact_rational;
-
-// 6 x the signed volume of (a, b, c, d), exactly.
-Exact six_volume(const Point3& a, const Point3& b, const Point3& c, const Point3& d) {
-  Exact u[3], v[3], w[3];
-  for (int i = 0; i < 3; ++i) {
-    u[i] = Exact(b[i]) - Exact(a[i]);
-    v[i] = Exact(c[i]) - Exact(a[i]);
-    w[i] = Exact(d[i]) - Exact(a[i]);
-  }
-  return u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
-         u[2] * (v[0] * w[1] - v[1] * w[0]);
-}
-
-// 6 x the sum of the tets' signed volumes, exactly.
-Exact six_tet_volume(const TetMesh& m) {
-  Exact sum = 0;
-  for (const tetfront::Tet& t : m.tets)
-    sum += six_volume(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]]);
-  return sum;
-}
 
 // 6 x the volume enclosed by the surface, exactly (divergence theorem: the
 // sum over the outward triangles of det(p0, p1, p2)).
@@ -128,7 +105,7 @@ void check_mesh(const std::string& name, double nominal_volume, double nominal_t
   CHECK(not_positive == 0);
 
   // The tets fill exactly the enclosed volume.
-  const Exact tets = six_tet_volume(m), enclosed = six_enclosed_volume(surface);
+  const Exact tets = six_volume(m), enclosed = six_enclosed_volume(surface);
   REQUIRE(enclosed > 0);
   const double relative = CGAL::to_double(CGAL::abs(tets - enclosed) / enclosed);
   INFO("volume: tets " << CGAL::to_double(tets) / 6 << ", enclosed "
