@@ -6,31 +6,10 @@
 #include <regex>
 #include <string>
 
+#include "plot/picture_size.h"
 #include "test_support.h"
 
 using namespace tetfront_test;
-
-namespace {
-
-std::pair<int, int> declared_size(const std::string& svg) {
-  std::smatch m;
-  REQUIRE(std::regex_search(svg, m, std::regex("<svg [^>]*width=\"(\\d+)\" height=\"(\\d+)\"")));
-  return {std::stoi(m[1]), std::stoi(m[2])};
-}
-
-// Width and height from the PNG's IHDR chunk (big-endian at bytes 16 and 20).
-std::pair<int, int> png_size(const std::string& png) {
-  REQUIRE(png.size() > 24);
-  REQUIRE(png.compare(12, 4, "IHDR") == 0);
-  const auto be32 = [&](std::size_t at) {
-    std::uint32_t v = 0;
-    for (int k = 0; k < 4; ++k) v = (v << 8) | static_cast<unsigned char>(png[at + k]);
-    return int(v);
-  };
-  return {be32(16), be32(20)};
-}
-
-}  // namespace
 
 TEST_CASE("example pictures: every bundled surface gets both pictures, and they render",
           "[plot][cli]") {
@@ -52,7 +31,7 @@ TEST_CASE("example pictures: every bundled surface gets both pictures, and they 
       const std::string svg = out.file(stem + kind + ".svg"), png = out.file(stem + kind + ".png");
       const std::string command = "rsvg-convert -o " + shell_quoted(png) + " " + shell_quoted(svg);
       REQUIRE(std::system(command.c_str()) == 0);
-      CHECK(png_size(read_text(png)) == declared_size(read_text(svg)));
+      CHECK(png_size(read_text(png)) == svg_size(read_text(svg)));
     }
     CHECK_THAT(read_text(out.file(stem + "_slice.svg")), !Catch::Contains("cuts no tet"));
   }

@@ -11,11 +11,14 @@
 
 #include "plot/histogram_svg.h"
 #include "plot/slice_svg.h"
+#include "plot/picture_size.h"
 #include "test_support.h"
 #include "tetfront/tetfront.h"
 
 namespace plot = tetfront::plot;
 using tetfront::TetMesh;
+using tetfront_test::png_size;
+using tetfront_test::svg_size;
 using tetfront_test::TempDir;
 
 namespace {
@@ -59,26 +62,6 @@ double total_section_area(const TetMesh& mesh, const std::string& plane) {
     area += a;
   }
   return area;
-}
-
-// The width and height an SVG declares on its root element.
-std::pair<int, int> svg_size(const std::string& svg) {
-  std::smatch m;
-  REQUIRE(std::regex_search(svg, m, std::regex("<svg [^>]*width=\"(\\d+)\" height=\"(\\d+)\"")));
-  return {std::stoi(m[1]), std::stoi(m[2])};
-}
-
-// Width and height from a PNG's IHDR chunk (big-endian at bytes 16 and 20).
-std::pair<int, int> png_size(const std::string& png) {
-  REQUIRE(png.size() > 24);
-  REQUIRE(png.compare(1, 3, "PNG") == 0);
-  REQUIRE(png.compare(12, 4, "IHDR") == 0);
-  const auto be32 = [&](std::size_t at) {
-    std::uint32_t v = 0;
-    for (int k = 0; k < 4; ++k) v = (v << 8) | static_cast<unsigned char>(png[at + k]);
-    return int(v);
-  };
-  return {be32(16), be32(20)};
 }
 
 // Converts the SVG with rsvg-convert and returns the PNG's size.
