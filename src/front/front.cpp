@@ -47,6 +47,7 @@ int Front::add_or_close(int a, int b, int c) {
   count_edges(faces_[id].v, +1);
   index_.insert(id, faces_[id].box);
   ++alive_count_;
+  added_log_.push_back(id);
   return id;
 }
 
@@ -58,6 +59,7 @@ void Front::remove(int face) {
   count_edges(f.v, -1);
   index_.erase(face, f.box);
   --alive_count_;
+  removed_log_.push_back(face);
 }
 
 int Front::find(int a, int b, int c) const {

@@ -48,6 +48,15 @@ class Front {
   // Appends the alive faces whose boxes meet `box`.
   void faces_near(const CGAL::Bbox_3& box, std::vector<int>& out) const { index_.query(box, out); }
 
+  // The faces added and removed since the last clear_changes(), in order;
+  // the retry filter reads them to learn what a new tet changed.
+  const std::vector<int>& added_since_clear() const { return added_log_; }
+  const std::vector<int>& removed_since_clear() const { return removed_log_; }
+  void clear_changes() {
+    added_log_.clear();
+    removed_log_.clear();
+  }
+
  private:
   static std::uint64_t edge_key(int a, int b);
   struct TripleHash {
@@ -62,6 +71,7 @@ class Front {
   std::unordered_map<std::uint64_t, int> edge_counts_;
   search::BoxIndex index_;
   std::size_t alive_count_ = 0;
+  std::vector<int> added_log_, removed_log_;
 };
 
 }  // namespace tetfront::front

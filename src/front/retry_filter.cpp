@@ -3,30 +3,69 @@
 #include <algorithm>
 
 namespace tetfront::front {
+namespace {
 
-void RetryFilter::rejected(int face, const CGAL::Bbox_3& searched) {
-  if (face >= int(waiting_.size())) {
-    waiting_.resize(2 * face + 16, 0);
-    searched_.resize(waiting_.size());
-  }
-  if (waiting_[face]) return;
-  waiting_[face] = 1;
-  searched_[face] = searched;
-  index_.insert(face, searched);
+std::uint64_t edge_key(int a, int b) {
+  if (a > b) std::swap(a, b);
+  return (std::uint64_t(std::uint32_t(a)) << 32) | std::uint32_t(b);
 }
 
-void RetryFilter::front_changed(const CGAL::Bbox_3& changed) {
-  hits_.clear();
-  index_.query(changed, hits_);
-  for (int face : hits_) {
-    waiting_[face] = 0;
-    index_.erase(face, searched_[face]);
+}  // namespace
+
+void RetryFilter::rejected(int face, const std::array<int, 3>& base,
+                           const CGAL::Bbox_3& sphere_box, const std::vector<int>& tried,
+                           const std::vector<int>& blockers) {
+  if (face >= int(ticket_.size())) {
+    ticket_.resize(2 * face + 16, 0);
+    sphere_box_.resize(ticket_.size());
   }
+  if (ticket_[face] != 0) return;
+  const int ticket = next_ticket_++;
+  ticket_[face] = ticket;
+  sphere_box_[face] = sphere_box;
+  spheres_.insert(face, sphere_box);
+  for (int b : blockers) by_blocker_[b].push_back({face, ticket});
+  for (int q : tried)
+    for (int v : base) by_edge_[edge_key(v, q)].push_back({face, ticket});
+}
+
+void RetryFilter::wake(int face) {
+  ticket_[face] = 0;
+  spheres_.erase(face, sphere_box_[face]);
+}
+
+void RetryFilter::wake_all(std::vector<Waiter>& waiters) {
+  for (const Waiter& w : waiters)
+    if (ticket_[w.face] == w.ticket) wake(w.face);
+}
+
+void RetryFilter::face_removed(int face) {
+  const auto it = by_blocker_.find(face);
+  if (it == by_blocker_.end()) return;
+  wake_all(it->second);
+  by_blocker_.erase(it);  // face ids are never reused
+}
+
+void RetryFilter::face_added(const std::array<int, 3>& vertices) {
+  for (int i = 0; i < 3; ++i) {
+    const auto it = by_edge_.find(edge_key(vertices[i], vertices[(i + 1) % 3]));
+    if (it == by_edge_.end()) continue;
+    wake_all(it->second);
+    by_edge_.erase(it);
+  }
+}
+
+void RetryFilter::node_added(const CGAL::Bbox_3& node_box) {
+  hits_.clear();
+  spheres_.query(node_box, hits_);
+  for (int face : hits_) wake(face);
 }
 
 void RetryFilter::clear() {
-  index_.clear();
-  std::fill(waiting_.begin(), waiting_.end(), 0);
+  spheres_.clear();
+  std::fill(ticket_.begin(), ticket_.end(), 0);
+  by_blocker_.clear();
+  by_edge_.clear();
 }
 
 }  // namespace tetfront::front

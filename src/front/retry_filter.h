@@ -1,8 +1,15 @@
-// Skips base faces whose outcome cannot have changed. A face rejected at a
-// quality level is rejected again at that level until a tet is made inside
-// the box of front its decision read; so a pass re-tries only the faces
-// whose box some new tet touched. This saves work without changing the mesh.
+// Skips base faces whose rejection cannot have changed. A face rejected at a
+// quality level stays rejected at that level while
+//   - every front face that blocked one of its candidates stays on the front,
+//   - no new node appears inside its search sphere, and
+//   - no new front face has an edge from a base vertex to a tried node (it
+//     could close a side of that candidate or make its edge a front edge).
+// New faces elsewhere only add obstacles. So a pass re-tries only the faces
+// one of these events woke, and the mesh is the same as without the filter.
 #pragma once
+#include <array>
+#include <cstdint>
+#include <unordered_map>
 #include <vector>
 
 #include <CGAL/Bbox_3.h>
@@ -13,20 +20,37 @@ namespace tetfront::front {
 
 class RetryFilter {
  public:
-  // Face `face` was rejected after reading the front inside `searched`.
-  void rejected(int face, const CGAL::Bbox_3& searched);
-  // A tet was made inside `changed`: faces that read that region must retry.
-  void front_changed(const CGAL::Bbox_3& changed);
-  // True when the face was rejected and nothing it read has changed since.
-  bool unchanged(int face) const { return face < int(waiting_.size()) && waiting_[face]; }
+  // Face `face` with vertices `base` was rejected; `sphere_box` bounds its
+  // search sphere, `tried` the front nodes it tried as apex, and `blockers`
+  // the front faces that failed its candidates (the others failed by their
+  // own shape).
+  void rejected(int face, const std::array<int, 3>& base, const CGAL::Bbox_3& sphere_box,
+                const std::vector<int>& tried, const std::vector<int>& blockers);
+  // Events of the front: the faces a tet removed and added, a new node.
+  void face_removed(int face);
+  void face_added(const std::array<int, 3>& vertices);
+  void node_added(const CGAL::Bbox_3& node_box);
+
+  // True when the face was rejected and no event woke it since.
+  bool unchanged(int face) const { return face < int(ticket_.size()) && ticket_[face] != 0; }
   // A new quality level: every face must be tried again.
   void clear();
 
  private:
-  search::BoxIndex index_;
-  std::vector<char> waiting_;
-  std::vector<CGAL::Bbox_3> searched_;  // per waiting face, as indexed
+  struct Waiter {
+    int face;
+    int ticket;  // the rejection it waits on; a newer one makes it stale
+  };
+  void wake(int face);
+  void wake_all(std::vector<Waiter>& waiters);
+
+  std::vector<int> ticket_;  // per face: 0, or the ticket of its current rejection
+  std::vector<CGAL::Bbox_3> sphere_box_;  // per waiting face, as indexed
+  std::unordered_map<int, std::vector<Waiter>> by_blocker_;
+  std::unordered_map<std::uint64_t, std::vector<Waiter>> by_edge_;
+  search::BoxIndex spheres_;
   std::vector<int> hits_;
+  int next_ticket_ = 1;
 };
 
 }  // namespace tetfront::front

@@ -18,7 +18,7 @@ std::array<std::array<int, 3>, 3> side_faces(const Candidate& c) {
 }
 
 bool make_candidate(const front::Front& front, const std::array<int, 3>& base, int apex,
-                    const Point& apex_point, Candidate& out) {
+                    const Point& apex_point, Candidate& out, int& blocker) {
   out.base = base;
   out.apex = apex;
   out.apex_point = apex_point;
@@ -30,7 +30,10 @@ bool make_candidate(const front::Front& front, const std::array<int, 3>& base, i
     const int id = front.find(f[0], f[1], f[2]);
     if (id < 0) continue;
     // It closes only on the reverse face, whose unmeshed side faces E.
-    if (!same_cycle(front.face(id).v, f[0], f[2], f[1])) return false;
+    if (!same_cycle(front.face(id).v, f[0], f[2], f[1])) {
+      blocker = id;
+      return false;
+    }
     out.closes[i] = id;
   }
   return true;

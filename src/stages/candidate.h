@@ -19,11 +19,16 @@ struct Candidate {
   std::array<int, 3> closes{-1, -1, -1};
 };
 
+// The tests below report a rejection's cause in `blocker`: the front face
+// that failed it, or -1 when E's own shape did. While that face stays on the
+// front the same candidate fails again, unless a new front face uses a base
+// vertex (which changes which faces close). The retry filter relies on this.
+
 // Builds the candidate and finds which of its faces close on front faces.
 // Returns false if a face would meet a front face of the same orientation
 // (E would lie on the meshed side).
 bool make_candidate(const front::Front& front, const std::array<int, 3>& base, int apex,
-                    const Point& apex_point, Candidate& out);
+                    const Point& apex_point, Candidate& out, int& blocker);
 
 // The three other faces' vertex indices (apex as given, -1 if new).
 std::array<std::array<int, 3>, 3> side_faces(const Candidate& c);
@@ -31,11 +36,11 @@ std::array<std::array<int, 3>, 3> side_faces(const Candidate& c);
 // V1: positive volume; V2: E meets every front face only in a shared
 // sub-simplex and contains no other front vertex. Exact.
 bool is_valid(const std::vector<Point>& points, const front::Front& front,
-              const Neighbourhood& near, const Candidate& c);
+              const Neighbourhood& near, const Candidate& c, int& blocker);
 
 // Q2-Q7 with lengths x `length` (h_E); Q1 is checked by the caller.
 bool is_suitable(const std::vector<Point>& points, const front::Front& front,
                  const Neighbourhood& near, const Candidate& c, const LoopCriteria& criteria,
-                 double length);
+                 double length, int& blocker);
 
 }  // namespace tetfront::stages

@@ -14,6 +14,7 @@ struct Neighbourhood {
   std::vector<int> faces;                  // alive front faces, base face excluded
   std::vector<int> nodes;                  // their distinct vertices and the base face's
   std::vector<int> node_stamp;             // per vertex: the gather that last listed it
+  std::vector<int> node_face;              // per listed vertex: a gathered face that has it
   int stamp = 0;
 };
 

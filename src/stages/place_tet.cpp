@@ -33,16 +33,21 @@ void rank_nodes(const BuildState& s, const std::array<int, 3>& base, const Point
   std::sort(ws.ranked.begin(), ws.ranked.end());
 }
 
+// Q2-Q7 and V1-V2; a front face that fails the candidate joins `blockers`.
 bool passes(const BuildState& s, const PlacementWorkspace& ws, const Candidate& c,
-            const LoopCriteria& k, double length) {
-  return is_suitable(s.points, s.front, ws.near, c, k, length) &&
-         is_valid(s.points, s.front, ws.near, c);
+            const LoopCriteria& k, double length, std::vector<int>& blockers) {
+  int blocker = -1;
+  if (is_suitable(s.points, s.front, ws.near, c, k, length, blocker) &&
+      is_valid(s.points, s.front, ws.near, c, blocker))
+    return true;
+  if (blocker >= 0) blockers.push_back(blocker);
+  return false;
 }
 
 }  // namespace
 
 bool place_tet(BuildState& s, int base_face, const LoopCriteria& k, PlacementWorkspace& ws,
-               std::array<int, 3>& new_faces, CGAL::Bbox_3& searched) {
+               std::array<int, 3>& new_faces, Rejection& why) {
   const std::array<int, 3> base = s.front.face(base_face).v;
   const Point& a = s.points[base[0]];
   const Point& b = s.points[base[1]];
@@ -51,22 +56,31 @@ bool place_tet(BuildState& s, int base_face, const LoopCriteria& k, PlacementWor
   const double radius = ideal.search_radius * k.search_radius_factor;
   const CGAL::Bbox_3 sphere_box = grown(ideal.point.bbox(), radius);
   const double margin = criteria_reach(k) * s.params.size;
-  searched = grown(sphere_box + s.front.face(base_face).box, margin);
-  gather_neighbourhood(s.front, base_face, searched, ws.near);
+  gather_neighbourhood(s.front, base_face,
+                       grown(sphere_box + s.front.face(base_face).box, margin), ws.near);
+  why.sphere_box = sphere_box;
+  why.tried.clear();
+  why.blockers.clear();
 
   rank_nodes(s, base, ideal.point, radius, k.min_quality, ws);  // Q1 for nodes
   Candidate cand;
   for (const auto& [neg_quality, q] : ws.ranked) {
-    if (!make_candidate(s.front, base, q, s.points[q], cand)) continue;
-    if (!passes(s, ws, cand, k, s.params.size)) continue;
+    why.tried.push_back(q);
+    int blocker = -1;
+    if (!make_candidate(s.front, base, q, s.points[q], cand, blocker)) {
+      why.blockers.push_back(blocker);
+      continue;
+    }
+    if (!passes(s, ws, cand, k, s.params.size, why.blockers)) continue;
     new_faces = s.add_tet(base_face, q, k.stage);
     return true;
   }
   for (double fraction : k.ideal_heights) {
     const Point p = ideal_point_at(ideal, fraction);
     if (quality::sigma_min(a, b, c, p) < k.min_quality) continue;  // Q1
-    make_candidate(s.front, base, -1, p, cand);
-    if (!passes(s, ws, cand, k, s.params.size)) continue;
+    int unused = -1;
+    make_candidate(s.front, base, -1, p, cand, unused);  // a new node closes nothing
+    if (!passes(s, ws, cand, k, s.params.size, why.blockers)) continue;
     new_faces = s.add_tet(base_face, s.add_point(p), k.stage);
     return true;
   }

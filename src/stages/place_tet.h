@@ -8,6 +8,14 @@
 
 namespace tetfront::stages {
 
+// Why a base face was rejected: what its search sphere covered, the nodes
+// it tried and the front faces that blocked its candidates (see RetryFilter).
+struct Rejection {
+  CGAL::Bbox_3 sphere_box;
+  std::vector<int> tried;
+  std::vector<int> blockers;
+};
+
 // Scratch space reused from face to face.
 struct PlacementWorkspace {
   Neighbourhood near;
@@ -19,9 +27,8 @@ struct PlacementWorkspace {
 // V1-V2; failing that, with P_ideal, lowered through criteria.ideal_heights.
 // Returns false when the face is rejected; otherwise new_faces holds the
 // ids of the tet's new front faces (-1 where a face closed).
-// `searched` receives the box of the front the decision depended on: while
-// no tet is made inside it, trying the face again gives the same answer.
+// On rejection, `why` says what the verdict depended on.
 bool place_tet(BuildState& state, int base_face, const LoopCriteria& criteria,
-               PlacementWorkspace& ws, std::array<int, 3>& new_faces, CGAL::Bbox_3& searched);
+               PlacementWorkspace& ws, std::array<int, 3>& new_faces, Rejection& why);
 
 }  // namespace tetfront::stages

@@ -19,8 +19,10 @@ class CriteriaCheck {
  public:
   CriteriaCheck(const std::vector<Point>& points, const front::Front& front,
                 const Neighbourhood& near, const Candidate& c, const LoopCriteria& k,
-                double length)
-      : points_(points), front_(front), near_(near), c_(c), k_(k), length_(length) {
+                double length, int& blocker)
+      : points_(points), front_(front), near_(near), c_(c), k_(k), length_(length),
+        blocker_(blocker) {
+    blocker_ = -1;
     const auto faces = side_faces(c);
     for (int i = 0; i < 3; ++i) {
       if (c.closes[i] >= 0) continue;  // closes: leaves the front
@@ -37,6 +39,10 @@ class CriteriaCheck {
     reach_box_ = grown(points[c.base[0]].bbox() + points[c.base[1]].bbox() +
                            points[c.base[2]].bbox() + c.apex_point.bbox(),
                        reach);
+    for (int f : near.faces)
+      if (CGAL::do_overlap(front.face(f).box, reach_box_)) faces_.push_back(f);
+    for (int q : near.nodes)
+      if (!in_tet(q) && CGAL::do_overlap(points[q].bbox(), reach_box_)) nodes_.push_back(q);
   }
 
   bool all() const {
@@ -67,19 +73,21 @@ class CriteriaCheck {
     return v[0] == q || v[1] == q || v[2] == q;
   }
 
-  // The near front faces and nodes within reach of E.
-  bool in_reach(int f) const { return CGAL::do_overlap(front_.face(f).box, reach_box_); }
-  bool node_in_reach(int q) const { return CGAL::do_overlap(points_[q].bbox(), reach_box_); }
+  // Records the front face that failed the test (a node's: one that has it).
+  bool blocked_by(int face) const {
+    blocker_ = face;
+    return false;
+  }
+
 
   // Calls visit(u, w) for each edge of the near faces within reach (an edge
   // of two such faces twice); stops and returns false when visit does.
   template <class Visit>
   bool all_edges(Visit visit) const {
-    for (int f : near_.faces) {
-      if (!in_reach(f)) continue;
+    for (int f : faces_) {
       const auto& v = front_.face(f).v;
       for (int i = 0; i < 3; ++i)
-        if (!visit(v[i], v[(i + 1) % 3])) return false;
+        if (!visit(v[i], v[(i + 1) % 3])) return blocked_by(f);
     }
     return true;
   }
@@ -90,10 +98,9 @@ class CriteriaCheck {
   bool face_point_ok() const {
     const double bound = k_.min_face_point * length_;
     if (bound <= 0) return true;
-    for (int q : near_.nodes) {
-      if (in_tet(q) || !node_in_reach(q)) continue;
+    for (int q : nodes_) {
       for (const SideFace& s : open_sides_)
-        if (over_face_closer_than(s, points_[q], bound)) return false;
+        if (over_face_closer_than(s, points_[q], bound)) return blocked_by(near_.node_face[q]);
     }
     return true;
   }
@@ -126,10 +133,9 @@ class CriteriaCheck {
       const Point& px = point(x);
       const Point& py = point(y);
       if (point_bound > 0)
-        for (int q : near_.nodes)
-          if (!in_tet(q) && node_in_reach(q) &&
-              quality::point_segment_distance(points_[q], px, py) < point_bound)
-            return false;
+        for (int q : nodes_)
+          if (quality::point_segment_distance(points_[q], px, py) < point_bound)
+            return blocked_by(near_.node_face[q]);
       const bool edges_ok = edge_bound <= 0 || all_edges([&](int u, int w) {
         if (u == x || u == y || w == x || w == y || (in_tet(u) && in_tet(w))) return true;
         if (boxes_apart(px, py, points_[u], points_[w], edge_bound)) return true;
@@ -144,13 +150,12 @@ class CriteriaCheck {
   bool point_face_ok() const {
     const double bound = k_.min_point_face * length_;
     if (c_.apex >= 0 || bound <= 0) return true;
-    for (int f : near_.faces) {
-      if (!in_reach(f)) continue;
+    for (int f : faces_) {
       const auto& v = front_.face(f).v;
       if (has(v, c_.base[0]) || has(v, c_.base[1]) || has(v, c_.base[2])) continue;
       if (quality::point_triangle_distance(c_.apex_point, points_[v[0]], points_[v[1]],
                                            points_[v[2]]) < bound)
-        return false;
+        return blocked_by(f);
     }
     return true;
   }
@@ -189,14 +194,14 @@ class CriteriaCheck {
   bool face_face_angle_ok() const {
     if (k_.min_face_face_angle <= 0) return true;
     for (const SideFace& s : open_sides_)
-      for (int f : near_.faces) {
-        if (closes(f) || !in_reach(f)) continue;  // a closed face leaves with E
+      for (int f : faces_) {
+        if (closes(f)) continue;  // a closed face leaves with E
         const auto& v = front_.face(f).v;
         for (int i = 0; i < 3; ++i) {
           const int u = s.v[i], w = s.v[(i + 1) % 3];
           if (!has(v, u) || !has(v, w)) continue;
           const int apex = v[0] != u && v[0] != w ? v[0] : (v[1] != u && v[1] != w ? v[1] : v[2]);
-          if (wedge_angle(s, i, points_[apex]) < k_.min_face_face_angle) return false;
+          if (wedge_angle(s, i, points_[apex]) < k_.min_face_face_angle) return blocked_by(f);
         }
       }
     return true;
@@ -218,12 +223,15 @@ class CriteriaCheck {
   }
 
   CGAL::Bbox_3 reach_box_;  // E's box grown by the largest distance bound
+  std::vector<int> faces_;  // the near front faces within reach_box_
+  std::vector<int> nodes_;  // the near front nodes within reach_box_, E's own left out
   const std::vector<Point>& points_;
   const front::Front& front_;
   const Neighbourhood& near_;
   const Candidate& c_;
   const LoopCriteria& k_;
   const double length_;
+  int& blocker_;
   std::vector<SideFace> open_sides_;
 };
 
@@ -231,8 +239,8 @@ class CriteriaCheck {
 
 bool is_suitable(const std::vector<Point>& points, const front::Front& front,
                  const Neighbourhood& near, const Candidate& c, const LoopCriteria& criteria,
-                 double length) {
-  return CriteriaCheck(points, front, near, c, criteria, length).all();
+                 double length, int& blocker) {
+  return CriteriaCheck(points, front, near, c, criteria, length, blocker).all();
 }
 
 }  // namespace tetfront::stages

@@ -7,9 +7,12 @@
 namespace tetfront::stages {
 namespace {
 
-CGAL::Bbox_3 tet_box(const BuildState& s, const Tet& t) {
-  return s.points[t[0]].bbox() + s.points[t[1]].bbox() + s.points[t[2]].bbox() +
-         s.points[t[3]].bbox();
+// Tells the retry filter what the last tet changed on the front.
+void report_changes(BuildState& s, std::size_t points_before, front::RetryFilter& retry) {
+  for (int f : s.front.removed_since_clear()) retry.face_removed(f);
+  for (int f : s.front.added_since_clear()) retry.face_added(s.front.face(f).v);
+  if (s.points.size() > points_before) retry.node_added(s.points.back().bbox());
+  s.front.clear_changes();
 }
 
 // One advancing-front pass (Alg. 3 / 4) over the faces of `active`. New
@@ -20,7 +23,7 @@ int run_pass(BuildState& s, const LoopCriteria& k, front::FaceHeap& active,
              Progress& progress, int level, int loop) {
   int created = 0;
   std::array<int, 3> new_faces;
-  CGAL::Bbox_3 searched;
+  Rejection why;
   while (!active.empty() && !progress.stopped()) {
     const int face = active.pop();
     if (!s.front.alive(face)) continue;
@@ -28,13 +31,14 @@ int run_pass(BuildState& s, const LoopCriteria& k, front::FaceHeap& active,
       rejected.push(0.0, face);
       continue;
     }
-    if (!place_tet(s, face, k, ws, new_faces, searched)) {
-      retry.rejected(face, searched);
+    const std::size_t points_before = s.points.size();
+    if (!place_tet(s, face, k, ws, new_faces, why)) {
+      retry.rejected(face, s.front.face(face).v, why.sphere_box, why.tried, why.blockers);
       rejected.push(0.0, face);
       continue;
     }
     ++created;
-    retry.front_changed(tet_box(s, s.tets.back()));
+    report_changes(s, points_before, retry);
     for (int f : new_faces)
       if (f >= 0) rejected.push(s.front.face(f).area, f);
     progress.update(k.stage, level, loop, std::size_t(s.alive_tets()), s.front.size());
@@ -49,6 +53,7 @@ void run_stage(BuildState& s, const std::vector<LoopCriteria>& levels, Progress&
   front::FaceHeap active;
   for (int f : s.front.alive_faces()) active.push(s.front.face(f).area, f);
   front::RetryFilter retry;
+  s.front.clear_changes();  // what happened before this stage is in the faces read now
   for (int level = 0; level < int(levels.size()); ++level) {
     retry.clear();
     for (int loop = 0; loop < s.params.max_passes_per_level && s.front.size() > 0; ++loop) {

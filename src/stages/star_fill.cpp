@@ -65,10 +65,11 @@ bool fill_star(BuildState& s, const std::vector<int>& faces, const Point& centre
     if (!s.front.alive(f)) continue;
     const auto base = s.front.face(f).v;
     Candidate c;
-    if (!make_candidate(s.front, base, apex, centre, c)) return false;
+    int blocker = -1;  // no retry here: the first failure ends the fill
+    if (!make_candidate(s.front, base, apex, centre, c, blocker)) return false;
     const CGAL::Bbox_3 box = s.front.face(f).box + centre.bbox();
     gather_neighbourhood(s.front, f, box, near);
-    if (!is_valid(s.points, s.front, near, c)) return false;
+    if (!is_valid(s.points, s.front, near, c, blocker)) return false;
     s.add_tet(f, apex, 2);
   }
   return true;
