@@ -7,10 +7,26 @@
 
 namespace tetfront {
 
+// How the target edge length varies over the domain.
+enum class SizeMode {
+  automatic,  // graded when the surface triangle sizes vary (see below), else uniform
+  uniform,    // the paper's constant h_E
+  graded,     // h(x) from the surface triangles, graded into the interior
+};
+
 struct Options {
   // h_E: the target element size (absolute length). 0 means the mean
-  // boundary edge length of the input.
+  // boundary edge length of the input. A graded field is capped by it; with
+  // 0 it is capped by the largest h_v of the surface.
   double size = 0.0;
+
+  // Graded size field (beyond the paper): h(x) = min(cap, min over surface
+  // vertices v of h_v + (gradation - 1)|x - v|), h_v the mean surface edge
+  // length at v. `automatic` grades a surface whose h_v vary: 95th
+  // percentile > 2 x 5th. The paper's criteria (P_ideal height, r_S, Q2-Q7
+  // distances) then scale with the local h of each base face.
+  SizeMode size_mode = SizeMode::automatic;
+  double gradation = 1.3;  // h grows by at most (gradation - 1) per unit length
 
   // Reorient an inward (or mis-nested) closed surface instead of rejecting it
   // (PMP::orient_to_bound_a_volume). Nothing else is ever repaired.

@@ -51,6 +51,16 @@ struct OptimizationReport {
   QualitySummary before, after;
 };
 
+// The size field used and how well the mesh follows it.
+struct SizeFieldReport {
+  bool graded = false;
+  double gradation = 0;              // graded only
+  double h_min = 0, h_max = 0;       // h over the mesh vertices
+  // Achieved edge length over the target, ℓ / h, h the mean at the ends.
+  double ratio_mean = 0, ratio_std = 0;
+  double ratio_frac_within = 0;      // fraction of edges with ℓ/h in [0.7, 1.4]
+};
+
 struct MeshResult {
   Status status = Status::ok;
   bool converged = false;
@@ -59,7 +69,8 @@ struct MeshResult {
   int restarts = 0;                  // size perturbations used
   int star_fills = 0;                // fallback: cavities filled from a kernel point
   int retreats = 0;                  // fallback: tets removed behind stuck faces
-  double size_used = 0;              // h_E of the successful (or last) try
+  double size_used = 0;              // h_E (uniform) or the cap (graded) of the last try
+  SizeFieldReport size_field;
   int front_faces_left = 0;          // 0 when converged
   bool certified = false;            // true only if the certificate ran and passed
   std::vector<std::string> certificate_failures;

@@ -8,7 +8,8 @@ namespace tetfront::cli {
 
 const char* const kUsage =
     "usage:\n"
-    "  tetfront mesh SURFACE -o MESH [-s H] [--orient] [--no-certify]\n"
+    "  tetfront mesh SURFACE -o MESH [-s H] [--uniform | --graded] [--gradation G]\n"
+    "                [--orient] [--no-certify]\n"
     "                [--optimize-passes N] [--no-optimize]\n"
     "                [--report FILE.json] [--partial FILE] [--quiet] [PICTURES]\n"
     "  tetfront quality MESH [--json] [PICTURES]\n"
@@ -110,6 +111,12 @@ MeshArguments parse_mesh_arguments(const std::vector<std::string>& args) {
     else if (a == "--orient") m.options.orient = true;
     else if (a == "--no-certify") m.options.certify = false;
     else if (a == "--no-optimize") m.options.optimize = false;
+    else if (a == "--uniform") m.options.size_mode = SizeMode::uniform;
+    else if (a == "--graded") m.options.size_mode = SizeMode::graded;
+    else if (a == "--gradation") {
+      m.options.gradation = positive_number(a, r.value_of(a));
+      if (m.options.gradation < 1.0) throw UsageError("--gradation needs a number >= 1");
+    }
     else if (a == "--optimize-passes") m.options.optimize_passes = count(a, r.value_of(a));
     else if (a == "--report") m.report_json = r.value_of(a);
     else if (a == "--partial") m.partial = r.value_of(a);

@@ -77,7 +77,14 @@ std::string format_mesh_report(const std::string& input, const SurfaceMesh& surf
   const double tets = double(r.mesh.tets.size());
   std::string out = "input: " + input + " (" + std::to_string(surface.points.size()) +
                     " vertices, " + std::to_string(surface.triangles.size()) + " triangles)\n";
-  out += format("h_E: %.6g (restarts: %.0f)\n", r.size_used, r.restarts);
+  const SizeFieldReport& f = r.size_field;
+  if (f.graded)
+    out += format("size: graded (gradation %.3g), h %.4g..%.4g", f.gradation, f.h_min,
+                  f.h_max) + format(" (restarts: %.0f)\n", r.restarts);
+  else
+    out += format("h_E: %.6g (restarts: %.0f)\n", r.size_used, r.restarts);
+  out += format("edge length / target: mean %.3f std %.3f, %.1f%% in [0.7, 1.4]\n",
+                f.ratio_mean, f.ratio_std, 100.0 * f.ratio_frac_within);
   out += format("stage 1: %.0f tets (%.1f%%) in %.3f s\n", r.stage1_tets,
                 generated > 0 ? 100.0 * r.stage1_tets / generated : 0.0, r.seconds.stage1);
   out += format("stage 2: %.0f tets (%.1f%%) in %.3f s\n", r.stage2_tets,
@@ -105,6 +112,15 @@ std::string mesh_report_json(const MeshResult& r, const quality::QualityReport& 
       .add("optimize", r.seconds.optimize)
       .add("certify", r.seconds.certify)
       .add("total", r.seconds.total);
+  const SizeFieldReport& f = r.size_field;
+  io::JsonObject size_field;
+  size_field.add("mode", f.graded ? "graded" : "uniform")
+      .add("gradation", f.gradation)
+      .add("h_min", f.h_min)
+      .add("h_max", f.h_max)
+      .add("ratio_mean", f.ratio_mean)
+      .add("ratio_std", f.ratio_std)
+      .add("ratio_frac_within_0.7_1.4", f.ratio_frac_within);
   io::JsonArray failures;
   for (const std::string& f : r.certificate_failures) failures.push(f);
   io::JsonObject json;
@@ -117,6 +133,7 @@ std::string mesh_report_json(const MeshResult& r, const quality::QualityReport& 
       .add("generated_tets", r.stage1_tets + r.stage2_tets)
       .add("restarts", r.restarts)
       .add("size", r.size_used)
+      .add("size_field", size_field)
       .add("star_fills", r.star_fills)
       .add("retreats", r.retreats)
       .add("front_faces_left", r.front_faces_left)

@@ -30,6 +30,16 @@ void Front::count_edges(const std::array<int, 3>& v, int delta) {
   }
 }
 
+void Front::count_node_faces(const std::array<int, 3>& v, int delta) {
+  for (int x : v) {
+    if (x >= int(node_faces_.size())) node_faces_.resize(2 * x + 16, 0);
+    const int before = node_faces_[x];
+    node_faces_[x] += delta;
+    if (before == 0) node_index_.insert(x, points_[x].bbox());
+    if (node_faces_[x] == 0) node_index_.erase(x, points_[x].bbox());
+  }
+}
+
 int Front::add_or_close(int a, int b, int c) {
   const auto key = sorted(a, b, c);
   const auto it = face_of_vertices_.find(key);
@@ -45,6 +55,7 @@ int Front::add_or_close(int a, int b, int c) {
   faces_.push_back({{a, b, c}, area, pa.bbox() + pb.bbox() + pc.bbox(), true});
   face_of_vertices_.emplace(key, id);
   count_edges(faces_[id].v, +1);
+  count_node_faces(faces_[id].v, +1);
   index_.insert(id, faces_[id].box);
   ++alive_count_;
   added_log_.push_back(id);
@@ -57,6 +68,7 @@ void Front::remove(int face) {
   f.alive = false;
   face_of_vertices_.erase(sorted(f.v[0], f.v[1], f.v[2]));
   count_edges(f.v, -1);
+  count_node_faces(f.v, -1);
   index_.erase(face, f.box);
   --alive_count_;
   removed_log_.push_back(face);

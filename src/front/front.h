@@ -47,6 +47,10 @@ class Front {
 
   // Appends the alive faces whose boxes meet `box`.
   void faces_near(const CGAL::Bbox_3& box, std::vector<int>& out) const { index_.query(box, out); }
+  // Appends the front nodes (vertices of alive faces) inside `box`.
+  void nodes_near(const CGAL::Bbox_3& box, std::vector<int>& out) const {
+    node_index_.query(box, out);
+  }
 
   // The faces added and removed since the last clear_changes(), in order;
   // the retry filter reads them to learn what a new tet changed.
@@ -64,12 +68,15 @@ class Front {
   };
   static std::array<int, 3> sorted(int a, int b, int c);
   void count_edges(const std::array<int, 3>& v, int delta);
+  void count_node_faces(const std::array<int, 3>& v, int delta);
 
   const std::vector<Point>& points_;
   std::vector<FrontFace> faces_;
   std::unordered_map<std::array<int, 3>, int, TripleHash> face_of_vertices_;
   std::unordered_map<std::uint64_t, int> edge_counts_;
   search::BoxIndex index_;
+  std::vector<int> node_faces_;  // per vertex: its alive faces
+  search::BoxIndex node_index_;  // the vertices with alive faces
   std::size_t alive_count_ = 0;
   std::vector<int> added_log_, removed_log_;
 };

@@ -2,9 +2,12 @@
 
 namespace tetfront::stages {
 
-BuildState::BuildState(const SurfaceMesh& surface, Parameters p) : params(std::move(p)) {
+BuildState::BuildState(const SurfaceMesh& surface, Parameters p, size::SizeField f)
+    : params(std::move(p)), field(std::move(f)) {
   points.reserve(surface.points.size() * 4);
   for (const Point3& q : surface.points) points.emplace_back(q[0], q[1], q[2]);
+  if (!field.is_uniform())
+    for (int v = 0; v < int(surface.points.size()); ++v) point_size.push_back(field.at_vertex(v));
   // An outward boundary triangle (a, b, c) has the domain on its negative
   // side; the front face (a, c, b) has it on its positive side.
   for (const Triangle& t : surface.triangles) front.add_or_close(t[0], t[2], t[1]);

@@ -5,6 +5,7 @@
 
 #include "front/front.h"
 #include "kernel.h"
+#include "size/size_field.h"
 #include "stages/parameters.h"
 #include "tetfront/mesh.h"
 
@@ -12,13 +13,21 @@ namespace tetfront::stages {
 
 class BuildState {
  public:
-  BuildState(const SurfaceMesh& surface, Parameters params);
+  BuildState(const SurfaceMesh& surface, Parameters params, size::SizeField field);
   BuildState(const BuildState&) = delete;
   BuildState& operator=(const BuildState&) = delete;
 
   int add_point(const Point& p) {
     points.push_back(p);
+    if (!field.is_uniform()) point_size.push_back(field.at(p));
     return int(points.size()) - 1;
+  }
+  // The target edge length ℓ* at a front face: h_E, or the mean of h at
+  // its vertices for a graded field.
+  double face_size(int face) const {
+    if (field.is_uniform()) return params.size;
+    const auto& v = front.face(face).v;
+    return (point_size[v[0]] + point_size[v[1]] + point_size[v[2]]) / 3.0;
   }
   // Adds the positive tet (base face a, b, c; apex p), removes the base face
   // from the front and adds or closes the three other faces. Returns the ids
@@ -37,6 +46,8 @@ class BuildState {
   std::vector<bool> tet_alive;  // false for tets removed by a retreat
   front::Front front{points};
   const Parameters params;
+  const size::SizeField field;
+  std::vector<double> point_size;  // h at each point (graded fields only)
   int stage1_tets = 0, stage2_tets = 0;
 };
 

@@ -1,5 +1,6 @@
 // Alg. 1, the main scheme: Stage 1, Stage 2, and restarts by size
 // perturbation while the front is not empty; then the exact certificate.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -7,6 +8,7 @@
 #include "certify/certificate.h"
 #include "optimize/optimize_mesh.h"
 #include "quality/quality_report.h"
+#include "size/size_field.h"
 #include "stages/build_state.h"
 #include "stages/retreat.h"
 #include "stages/stages.h"
@@ -36,9 +38,54 @@ double mean_edge_length(const SurfaceMesh& s) {
   return sum / (3.0 * double(s.triangles.size()));
 }
 
-// h_E of try k: the base size, then h_E (1 + δ_k).
-double size_of_try(const Options& o, double base, int k) {
-  return k == 0 ? base : base * (1.0 + o.restart_deltas[(k - 1) % o.restart_deltas.size()]);
+// The scale of try k: 1, then 1 + δ_k.
+double scale_of_try(const Options& o, int k) {
+  return k == 0 ? 1.0 : 1.0 + o.restart_deltas[(k - 1) % o.restart_deltas.size()];
+}
+
+// The paper's constant h_E, or the graded field (see Options::size_mode).
+size::SizeField make_size_field(const SurfaceMesh& surface, const Options& o) {
+  const std::vector<double> h_v = size::vertex_edge_sizes(surface);
+  const bool graded = o.size_mode == SizeMode::graded ||
+                      (o.size_mode == SizeMode::automatic && size::sizes_vary(h_v));
+  if (!graded) return size::SizeField::uniform(o.size > 0 ? o.size : mean_edge_length(surface));
+  const double cap = o.size > 0 ? o.size : *std::max_element(h_v.begin(), h_v.end());
+  return size::SizeField::graded(surface, o.gradation, cap);
+}
+
+// h over the mesh vertices and ℓ/h over its edges, h the mean at the ends.
+SizeFieldReport measure_size_field(const TetMesh& mesh, const size::SizeField& field,
+                                   int inputs) {
+  SizeFieldReport r;
+  std::vector<double> h(mesh.points.size());
+  for (int v = 0; v < int(h.size()); ++v) {
+    const Point3& p = mesh.points[v];
+    h[v] = v < inputs ? field.at_vertex(v) : field.at(Point(p[0], p[1], p[2]));
+  }
+  if (h.empty()) return r;
+  r.h_min = *std::min_element(h.begin(), h.end());
+  r.h_max = *std::max_element(h.begin(), h.end());
+  std::vector<std::pair<int, int>> edges;
+  for (const Tet& t : mesh.tets)
+    for (int i = 0; i < 4; ++i)
+      for (int j = i + 1; j < 4; ++j) edges.emplace_back(std::minmax(t[i], t[j]));
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  double sum = 0, sum_sq = 0, within = 0;
+  for (const auto& [a, b] : edges) {
+    const Point3& p = mesh.points[a];
+    const Point3& q = mesh.points[b];
+    const double l = std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
+                               (p[2] - q[2]) * (p[2] - q[2]));
+    const double ratio = l / (0.5 * (h[a] + h[b]));
+    sum += ratio, sum_sq += ratio * ratio;
+    within += ratio >= 0.7 && ratio <= 1.4;
+  }
+  const double n = double(std::max<std::size_t>(edges.size(), 1));
+  r.ratio_mean = sum / n;
+  r.ratio_std = std::sqrt(std::max(sum_sq / n - r.ratio_mean * r.ratio_mean, 0.0));
+  r.ratio_frac_within = within / n;
+  return r;
 }
 
 // The alive tets, with the Steiner points they use renumbered after the
@@ -122,14 +169,15 @@ void run_optimization(const Options& o, const SurfaceMesh& surface, stages::Prog
 MeshResult mesh_surface(const SurfaceMesh& surface, const Options& options) {
   const Clock::time_point start = Clock::now();
   MeshResult result;
-  const double base_size = options.size > 0 ? options.size : mean_edge_length(surface);
+  const size::SizeField base_field = make_size_field(surface, options);
   stages::Progress progress(options.progress, options.should_stop);
   std::unique_ptr<stages::BuildState> state;
   for (int k = 0; k <= options.max_restarts; ++k) {
     result.restarts = k;
-    result.size_used = size_of_try(options, base_size, k);
+    const size::SizeField field = base_field.scaled(scale_of_try(options, k));
+    result.size_used = field.is_uniform() ? field.at(Point(0, 0, 0)) : field.cap();
     state = std::make_unique<stages::BuildState>(
-        surface, stages::derive_parameters(options, result.size_used));
+        surface, stages::derive_parameters(options, result.size_used), field);
     Clock::time_point t = Clock::now();
     stages::run_stage(*state, state->params.stage1, progress);
     result.seconds.stage1 += seconds_since(t);
@@ -149,6 +197,9 @@ MeshResult mesh_surface(const SurfaceMesh& surface, const Options& options) {
   if (result.converged && options.optimize && options.optimize_passes > 0 && !progress.stopped())
     run_optimization(options, surface, progress, result);
   if (progress.stopped()) result.status = Status::cancelled;
+  result.size_field = measure_size_field(result.mesh, state->field, int(surface.points.size()));
+  result.size_field.graded = !state->field.is_uniform();
+  if (result.size_field.graded) result.size_field.gradation = options.gradation;
   if (result.converged && options.certify && !progress.stopped()) {
     const Clock::time_point t = Clock::now();
     const certify::Certificate c = certify::certify_mesh(result.mesh, surface.triangles);

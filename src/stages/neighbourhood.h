@@ -11,16 +11,27 @@
 namespace tetfront::stages {
 
 struct Neighbourhood {
-  std::vector<int> faces;                  // alive front faces, base face excluded
-  std::vector<int> nodes;                  // their distinct vertices and the base face's
-  std::vector<int> node_stamp;             // per vertex: the gather that last listed it
-  std::vector<int> node_face;              // per listed vertex: a gathered face that has it
-  int stamp = 0;
+  int base = -1;           // the base face
+  std::vector<int> faces;  // alive front faces, base face excluded
+
+  // Scratch of the tests of one candidate, kept to spare allocations.
+  struct Scratch {
+    std::vector<int> faces;
+    std::vector<int> node_stamp;  // per vertex: the last `stamp` that listed it
+    int stamp = 0;
+  };
+  mutable Scratch scratch;
 };
 
 // Fills `out` with the front around `box` (base face `base` left out).
 void gather_neighbourhood(const front::Front& front, int base, const CGAL::Bbox_3& box,
                           Neighbourhood& out);
+
+// The gathered faces whose boxes meet `box` (which must lie inside the
+// gathered box), in no fixed order. A large neighbourhood is asked through
+// the front's R-tree instead of scanned.
+void faces_meeting(const front::Front& front, const Neighbourhood& near,
+                   const CGAL::Bbox_3& box, std::vector<int>& out);
 
 // The box grown by `margin` on every side.
 CGAL::Bbox_3 grown(const CGAL::Bbox_3& box, double margin);

@@ -14,15 +14,19 @@ double criteria_reach(const LoopCriteria& k) {
   return std::max({k.min_face_point, k.min_edge_point, k.min_edge_edge, k.min_point_face});
 }
 
-// Front nodes in the search sphere on the unmeshed side, best Q_E first.
+// Front nodes in the search sphere on the unmeshed side that pass Q1, best
+// Q_E first (ties by index, so the order is deterministic).
 void rank_nodes(const BuildState& s, const std::array<int, 3>& base, const Point& centre,
-                double radius, double min_quality, PlacementWorkspace& ws) {
+                double radius, const CGAL::Bbox_3& sphere_box, double min_quality,
+                PlacementWorkspace& ws) {
   const Point& a = s.points[base[0]];
   const Point& b = s.points[base[1]];
   const Point& c = s.points[base[2]];
+  ws.nodes.clear();
   ws.ranked.clear();
+  s.front.nodes_near(sphere_box, ws.nodes);
   const double radius_sq = radius * radius;
-  for (int q : ws.near.nodes) {
+  for (int q : ws.nodes) {
     if (q == base[0] || q == base[1] || q == base[2]) continue;
     const Point& p = s.points[q];
     if ((p - centre).squared_length() > radius_sq) continue;
@@ -31,6 +35,16 @@ void rank_nodes(const BuildState& s, const std::array<int, 3>& base, const Point
     if (quality >= min_quality) ws.ranked.emplace_back(-quality, q);
   }
   std::sort(ws.ranked.begin(), ws.ranked.end());
+}
+
+// The heights of P_ideal to try that pass Q1.
+void rank_ideal_points(const Point& a, const Point& b, const Point& c, const IdealNode& ideal,
+                       const LoopCriteria& k, PlacementWorkspace& ws) {
+  ws.ideal_points.clear();
+  for (double fraction : k.ideal_heights) {
+    const Point p = ideal_point_at(ideal, fraction);
+    if (quality::sigma_min(a, b, c, p) >= k.min_quality) ws.ideal_points.push_back(p);
+  }
 }
 
 // Q2-Q7 and V1-V2; a front face that fails the candidate joins `blockers`.
@@ -52,17 +66,21 @@ bool place_tet(BuildState& s, int base_face, const LoopCriteria& k, PlacementWor
   const Point& a = s.points[base[0]];
   const Point& b = s.points[base[1]];
   const Point& c = s.points[base[2]];
-  const IdealNode ideal = ideal_node(a, b, c, s.params.size);
+  const double size = s.face_size(base_face);  // ℓ*
+  const IdealNode ideal = ideal_node(a, b, c, size);
   const double radius = ideal.search_radius * k.search_radius_factor;
   const CGAL::Bbox_3 sphere_box = grown(ideal.point.bbox(), radius);
-  const double margin = criteria_reach(k) * s.params.size;
-  gather_neighbourhood(s.front, base_face,
-                       grown(sphere_box + s.front.face(base_face).box, margin), ws.near);
   why.sphere_box = sphere_box;
   why.tried.clear();
   why.blockers.clear();
+  rank_nodes(s, base, ideal.point, radius, sphere_box, k.min_quality, ws);  // Q1
+  rank_ideal_points(a, b, c, ideal, k, ws);
+  // Q1 depends on E alone: with no candidate left the front is not needed.
+  if (ws.ranked.empty() && ws.ideal_points.empty()) return false;
 
-  rank_nodes(s, base, ideal.point, radius, k.min_quality, ws);  // Q1 for nodes
+  const double margin = criteria_reach(k) * size;
+  gather_neighbourhood(s.front, base_face,
+                       grown(sphere_box + s.front.face(base_face).box, margin), ws.near);
   Candidate cand;
   for (const auto& [neg_quality, q] : ws.ranked) {
     why.tried.push_back(q);
@@ -71,16 +89,14 @@ bool place_tet(BuildState& s, int base_face, const LoopCriteria& k, PlacementWor
       why.blockers.push_back(blocker);
       continue;
     }
-    if (!passes(s, ws, cand, k, s.params.size, why.blockers)) continue;
+    if (!passes(s, ws, cand, k, size, why.blockers)) continue;
     new_faces = s.add_tet(base_face, q, k.stage);
     return true;
   }
-  for (double fraction : k.ideal_heights) {
-    const Point p = ideal_point_at(ideal, fraction);
-    if (quality::sigma_min(a, b, c, p) < k.min_quality) continue;  // Q1
+  for (const Point& p : ws.ideal_points) {
     int unused = -1;
     make_candidate(s.front, base, -1, p, cand, unused);  // a new node closes nothing
-    if (!passes(s, ws, cand, k, s.params.size, why.blockers)) continue;
+    if (!passes(s, ws, cand, k, size, why.blockers)) continue;
     new_faces = s.add_tet(base_face, s.add_point(p), k.stage);
     return true;
   }

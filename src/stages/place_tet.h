@@ -19,7 +19,9 @@ struct Rejection {
 // Scratch space reused from face to face.
 struct PlacementWorkspace {
   Neighbourhood near;
+  std::vector<int> nodes;                      // front nodes in the search sphere's box
   std::vector<std::pair<double, int>> ranked;  // (-Q_E, node) of candidate nodes
+  std::vector<Point> ideal_points;             // P_ideal at the heights that pass Q1
 };
 
 // Steps 3-8: computes P_ideal and the search sphere, ranks the front nodes

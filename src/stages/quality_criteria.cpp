@@ -39,10 +39,8 @@ class CriteriaCheck {
     reach_box_ = grown(points[c.base[0]].bbox() + points[c.base[1]].bbox() +
                            points[c.base[2]].bbox() + c.apex_point.bbox(),
                        reach);
-    for (int f : near.faces)
-      if (CGAL::do_overlap(front.face(f).box, reach_box_)) faces_.push_back(f);
-    for (int q : near.nodes)
-      if (!in_tet(q) && CGAL::do_overlap(points[q].bbox(), reach_box_)) nodes_.push_back(q);
+    if (reach > 0 || k.min_face_face_angle > 0 || k.min_face_edge_angle > 0)
+      gather_in_reach();
   }
 
   bool all() const {
@@ -73,6 +71,22 @@ class CriteriaCheck {
     return v[0] == q || v[1] == q || v[2] == q;
   }
 
+  // The near faces and nodes in reach_box_. A node in it belongs to a face
+  // whose box meets it.
+  void gather_in_reach() {
+    faces_meeting(front_, near_, reach_box_, faces_);
+    Neighbourhood::Scratch& s = near_.scratch;
+    ++s.stamp;
+    for (int f : faces_)
+      for (int q : front_.face(f).v) {
+        if (q >= int(s.node_stamp.size())) s.node_stamp.resize(2 * q + 16, 0);
+        if (s.node_stamp[q] == s.stamp) continue;
+        s.node_stamp[q] = s.stamp;
+        if (!in_tet(q) && CGAL::do_overlap(points_[q].bbox(), reach_box_))
+          nodes_.push_back({q, f});
+      }
+  }
+
   // Records the front face that failed the test (a node's: one that has it).
   bool blocked_by(int face) const {
     blocker_ = face;
@@ -98,9 +112,9 @@ class CriteriaCheck {
   bool face_point_ok() const {
     const double bound = k_.min_face_point * length_;
     if (bound <= 0) return true;
-    for (int q : nodes_) {
+    for (const Node& q : nodes_) {
       for (const SideFace& s : open_sides_)
-        if (over_face_closer_than(s, points_[q], bound)) return blocked_by(near_.node_face[q]);
+        if (over_face_closer_than(s, points_[q.id], bound)) return blocked_by(q.face);
     }
     return true;
   }
@@ -133,9 +147,9 @@ class CriteriaCheck {
       const Point& px = point(x);
       const Point& py = point(y);
       if (point_bound > 0)
-        for (int q : nodes_)
-          if (quality::point_segment_distance(points_[q], px, py) < point_bound)
-            return blocked_by(near_.node_face[q]);
+        for (const Node& q : nodes_)
+          if (quality::point_segment_distance(points_[q.id], px, py) < point_bound)
+            return blocked_by(q.face);
       const bool edges_ok = edge_bound <= 0 || all_edges([&](int u, int w) {
         if (u == x || u == y || w == x || w == y || (in_tet(u) && in_tet(w))) return true;
         if (boxes_apart(px, py, points_[u], points_[w], edge_bound)) return true;
@@ -224,7 +238,11 @@ class CriteriaCheck {
 
   CGAL::Bbox_3 reach_box_;  // E's box grown by the largest distance bound
   std::vector<int> faces_;  // the near front faces within reach_box_
-  std::vector<int> nodes_;  // the near front nodes within reach_box_, E's own left out
+  struct Node {
+    int id;
+    int face;  // a front face that has it
+  };
+  std::vector<Node> nodes_;  // the front nodes within reach_box_, E's own left out
   const std::vector<Point>& points_;
   const front::Front& front_;
   const Neighbourhood& near_;

@@ -41,9 +41,10 @@ bool is_valid(const std::vector<Point>& points, const front::Front& front,
     sides[i] = indexed(points, c, faces[i]);
     side_boxes[i] = sides[i].p[0].bbox() + sides[i].p[1].bbox() + sides[i].p[2].bbox();
   }
-  for (int f : near.faces) {
+  std::vector<int>& meeting = near.scratch.faces;  // the front faces whose boxes meet E's
+  faces_meeting(front, near, tet_box, meeting);
+  for (int f : meeting) {
     const front::FrontFace& face = front.face(f);
-    if (!CGAL::do_overlap(face.box, tet_box)) continue;
     const IndexedTriangle other{face.v, {points[face.v[0]], points[face.v[1]], points[face.v[2]]}};
     for (int i = 0; i < 3; ++i) {
       if (c.closes[i] >= 0) continue;  // it is a front face: no conflict by invariant
@@ -55,9 +56,8 @@ bool is_valid(const std::vector<Point>& points, const front::Front& front,
     }
   }
   // A front vertex in the closed tet belongs to a face whose box meets it.
-  for (int f : near.faces) {
+  for (int f : meeting) {
     const front::FrontFace& face = front.face(f);
-    if (!CGAL::do_overlap(face.box, tet_box)) continue;
     for (int q : face.v) {
       if (is_tet_vertex(c, q)) continue;
       const Point& pq = points[q];

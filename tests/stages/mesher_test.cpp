@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "exact_volume.h"
+#include "graded_shell.h"
 #include "kernel.h"
 #include "quality/quality_report.h"
 #include "test_paths.h"
@@ -50,11 +51,13 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-void check_mesh(const std::string& name, double nominal_volume, double nominal_tolerance) {
+// Meshes `surface` and checks everything a user relies on; returns the result.
+MeshResult check_mesh_of(const std::string& name, const SurfaceMesh& surface,
+                         const tetfront::Options& options, double nominal_volume,
+                         double nominal_tolerance) {
   INFO(name);
-  const SurfaceMesh surface = tetfront::read_surface(tetfront_test::data_path(name));
   const auto start = std::chrono::steady_clock::now();
-  const MeshResult r = tetfront::mesh_surface(surface);
+  const MeshResult r = tetfront::mesh_surface(surface, options);
   const double first_run = seconds_since(start);
   std::cout << name << ": " << r.mesh.tets.size() << " tets (" << r.stage1_tets << " + "
             << r.stage2_tets << "), " << r.restarts << " restarts, " << r.star_fills
@@ -115,13 +118,19 @@ void check_mesh(const std::string& name, double nominal_volume, double nominal_t
   CHECK(std::abs(CGAL::to_double(enclosed) / 6 - nominal_volume) <= nominal_tolerance);
 
   // Deterministic: a second run gives the same mesh, element by element.
-  const MeshResult again = tetfront::mesh_surface(surface);
+  const MeshResult again = tetfront::mesh_surface(surface, options);
   REQUIRE(again.status == tetfront::Status::ok);
   CHECK(again.mesh.points.size() == m.points.size());
   CHECK(again.mesh.tets.size() == m.tets.size());
   CHECK(identical(again.mesh, m));
   CHECK(again.restarts == r.restarts);
   CHECK(again.stage1_tets == r.stage1_tets);
+  return r;
+}
+
+void check_mesh(const std::string& name, double nominal_volume, double nominal_tolerance) {
+  const SurfaceMesh surface = tetfront::read_surface(tetfront_test::data_path(name));
+  check_mesh_of(name, surface, tetfront::Options(), nominal_volume, nominal_tolerance);
 }
 
 }  // namespace
@@ -183,4 +192,38 @@ TEST_CASE("mesher: cube with a cavity", "[stages][mesher]") {
 TEST_CASE("mesher: torus", "[stages][mesher]") {
   check_mesh("torus.off", 2 * CGAL_PI * CGAL_PI * 1.0 * 0.4 * 0.4,
              0.05 * 2 * CGAL_PI * CGAL_PI * 0.16);
+}
+
+TEST_CASE("mesher: a graded surface gets a graded size field by default", "[stages][mesher]") {
+  const SurfaceMesh surface = tetfront_test::graded_shell_surface(2);
+  const double volume = 4.0 / 3 * M_PI * (1 - 0.008);  // of the round shell; the
+  // icospheres enclose a little less
+  const MeshResult graded =
+      check_mesh_of("graded shell, automatic", surface, tetfront::Options(), volume, 0.3);
+  const tetfront::SizeFieldReport& f = graded.size_field;
+  CHECK(f.graded);
+  CHECK(f.gradation == 1.3);
+  CHECK(f.h_min > 0);
+  CHECK(f.h_max > 4 * f.h_min);  // the surface's own spread
+  CHECK(f.ratio_mean > 0.7);
+  CHECK(f.ratio_mean < 1.4);
+  CHECK(f.ratio_frac_within > 0.6);
+
+  tetfront::Options uniform;
+  uniform.size_mode = tetfront::SizeMode::uniform;
+  const MeshResult constant = check_mesh_of("graded shell, uniform", surface, uniform, volume, 0.3);
+  CHECK_FALSE(constant.size_field.graded);
+  CHECK(constant.size_field.h_min == constant.size_field.h_max);
+  // One h_E for all: far fewer of its edges match it than in the graded mesh.
+  CHECK(constant.size_field.ratio_frac_within < f.ratio_frac_within);
+}
+
+TEST_CASE("mesher: a uniform surface stays uniform unless graded is asked", "[stages][mesher]") {
+  const SurfaceMesh surface = tetfront::read_surface(tetfront_test::data_path("cube_h5.off"));
+  CHECK_FALSE(tetfront::mesh_surface(surface).size_field.graded);
+  tetfront::Options graded;
+  graded.size_mode = tetfront::SizeMode::graded;
+  const MeshResult r = check_mesh_of("cube_h5, graded", surface, graded, 1.0, 0.0);
+  CHECK(r.size_field.graded);
+  CHECK(r.size_field.h_max <= r.size_used);  // capped by the largest surface size
 }

@@ -1,0 +1,54 @@
+// The target edge length h(x). The paper meshes with one constant h_E; a
+// graded field (beyond the paper) follows the sizes of the surface
+// triangles and grows into the interior by at most `gradation - 1` per unit
+// length:
+//     h(x) = min(cap, min over surface vertices v of  h_v + (gradation - 1) |x - v|),
+// with h_v the mean length of the surface edges at v. The minimum of cones
+// of slope g is g-Lipschitz, so the field never changes faster than that.
+// The surface vertices sit in a CGAL kd-tree; a query visits them by
+// distance and stops when no farther cone can be lower, so h is exact.
+#pragma once
+#include <memory>
+#include <vector>
+
+#include "kernel.h"
+#include "tetfront/mesh.h"
+
+namespace tetfront::size {
+
+class SizeField {
+ public:
+  // The paper's constant h_E.
+  static SizeField uniform(double h);
+  // Graded from the surface, capped at `cap` (> 0).
+  static SizeField graded(const SurfaceMesh& surface, double gradation, double cap);
+
+  bool is_uniform() const { return graded_ == nullptr; }
+  // h(x).
+  double at(const Point& x) const;
+  // h at input vertex `v` (precomputed).
+  double at_vertex(int v) const;
+  // The largest h of a graded field (its cap, scaled).
+  double cap() const;
+  // The same field times `factor` (the paper's restarts, h_E (1 + δ)).
+  SizeField scaled(double factor) const;
+
+ private:
+  struct Graded;
+  SizeField(double h, std::shared_ptr<const Graded> graded, double scale)
+      : uniform_h_(h), graded_(std::move(graded)), scale_(scale) {}
+
+  double uniform_h_ = 0;
+  std::shared_ptr<const Graded> graded_;  // null for a uniform field
+  double scale_ = 1;
+};
+
+// h_v of every input vertex: the mean length of the surface edges at it.
+std::vector<double> vertex_edge_sizes(const SurfaceMesh& surface);
+
+// True when the surface triangles have clearly different sizes: the 95th
+// percentile of h_v is more than twice the 5th. Such surfaces get a graded
+// field by default.
+bool sizes_vary(const std::vector<double>& vertex_sizes);
+
+}  // namespace tetfront::size
