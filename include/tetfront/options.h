@@ -23,7 +23,7 @@ struct Options {
   // Graded size field (beyond the paper): h(x) = min(cap, min over surface
   // vertices v of h_v + (gradation - 1)|x - v|), h_v the mean surface edge
   // length at v. `automatic` grades a surface whose h_v vary: 95th
-  // percentile > 2 x 5th. The paper's criteria (P_ideal height, r_S, Q2-Q7
+  // percentile > 3 x 5th. The paper's criteria (P_ideal height, r_S, Q2-Q7
   // distances) then scale with the local h of each base face.
   SizeMode size_mode = SizeMode::automatic;
   double gradation = 1.3;  // h grows by at most (gradation - 1) per unit length

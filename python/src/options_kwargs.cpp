@@ -50,6 +50,16 @@ std::array<double, n> to_numbers(const std::string& key, const py::handle& value
   return numbers;
 }
 
+SizeMode to_size_mode(const std::string& key, const py::handle& value) {
+  if (!py::isinstance<py::str>(value))
+    throw py::type_error(key + " must be 'automatic', 'uniform' or 'graded', not " + type_name(value));
+  const std::string mode = py::str(value);
+  if (mode == "automatic") return SizeMode::automatic;
+  if (mode == "uniform") return SizeMode::uniform;
+  if (mode == "graded") return SizeMode::graded;
+  throw py::value_error(key + " must be 'automatic', 'uniform' or 'graded', not '" + mode + "'");
+}
+
 // Sets the field named `key`; false if there is none.
 bool set_option(Options& o, const std::string& key, const py::handle& v) {
   if (key == "orient") o.orient = to_bool(key, v);
@@ -57,6 +67,11 @@ bool set_option(Options& o, const std::string& key, const py::handle& v) {
   else if (key == "progress") o.progress = to_bool(key, v);
   else if (key == "optimize") o.optimize = to_bool(key, v);
   else if (key == "optimize_passes") o.optimize_passes = to_count(key, v);
+  else if (key == "size_mode") o.size_mode = to_size_mode(key, v);
+  else if (key == "gradation") {
+    o.gradation = to_number(key, v);
+    if (o.gradation < 1.0) throw py::value_error("gradation must be >= 1");
+  }
   else if (key == "max_restarts") o.max_restarts = to_count(key, v);
   else if (key == "fallback_rounds") o.fallback_rounds = to_count(key, v);
   else if (key == "max_passes_per_level") o.max_passes_per_level = to_count(key, v);
@@ -80,7 +95,8 @@ bool set_option(Options& o, const std::string& key, const py::handle& v) {
 }  // namespace
 
 const char* mesh_keyword_names() {
-  return "orient, certify, progress, optimize, optimize_passes, max_restarts, fallback_rounds, max_passes_per_level, "
+  return "orient, certify, progress, optimize, optimize_passes, size_mode, gradation, max_restarts, "
+         "fallback_rounds, max_passes_per_level, "
          "restart_deltas, stage1_min_quality, stage2_min_quality, min_face_point_distance, "
          "min_edge_point_distance, min_edge_edge_distance, min_face_edge_angle_deg, "
          "min_face_face_angle_deg, criteria_decay, min_point_face_distance, "

@@ -72,7 +72,7 @@ bool sizes_vary(const std::vector<double>& sizes) {
   if (used.size() < 20) return false;
   std::sort(used.begin(), used.end());
   const double p5 = used[used.size() / 20], p95 = used[used.size() - 1 - used.size() / 20];
-  return p95 > 2.0 * p5;
+  return p95 > 3.0 * p5;
 }
 
 SizeField SizeField::uniform(double h) { return SizeField(h, nullptr, 1.0); }

@@ -47,8 +47,9 @@ class SizeField {
 std::vector<double> vertex_edge_sizes(const SurfaceMesh& surface);
 
 // True when the surface triangles have clearly different sizes: the 95th
-// percentile of h_v is more than twice the 5th. Such surfaces get a graded
-// field by default.
+// percentile of h_v is more than 3 times the 5th. Such surfaces get a graded
+// field by default. (At factors near 2, e.g. a scanned bunny, the uniform
+// h_E meshed faster in our corpus; from about 4 on, grading won clearly.)
 bool sizes_vary(const std::vector<double>& vertex_sizes);
 
 }  // namespace tetfront::size

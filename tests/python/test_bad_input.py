@@ -126,6 +126,13 @@ def test_bad_options(cube):
     assert report["size"] == 0.4
     with pytest.raises(ValueError, match="max_restarts must be in"):
         tetfront.mesh(*cube, max_restarts=-1)
+    with pytest.raises(ValueError, match="size_mode must be 'automatic', 'uniform' or 'graded', not 'fine'"):
+        tetfront.mesh(*cube, size_mode="fine")
+    with pytest.raises(ValueError, match="gradation must be >= 1"):
+        tetfront.mesh(*cube, gradation=0.5)
+    _, _, graded = tetfront.mesh(*cube, size_mode="graded", gradation=1.2, certify=False)
+    assert graded["size_field"]["mode"] == "graded"
+    assert graded["size_field"]["gradation"] == 1.2
 
 
 def _literal(text):

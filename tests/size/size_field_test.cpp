@@ -81,11 +81,11 @@ TEST_CASE("size field: graded is the cone minimum, exactly", "[size]") {
   CHECK(f.scaled(0.9).at(near_cavity) == Approx(0.9 * f.at(near_cavity)));
 }
 
-TEST_CASE("size field: sizes vary only past a factor 2 between percentiles", "[size]") {
+TEST_CASE("size field: sizes vary only past a factor 3 between percentiles", "[size]") {
   CHECK_FALSE(tetfront::size::sizes_vary(std::vector<double>(100, 1.0)));
   std::vector<double> two_sizes(100, 1.0);
-  for (int i = 0; i < 50; ++i) two_sizes[i] = 1.9;
+  for (int i = 0; i < 50; ++i) two_sizes[i] = 2.9;
   CHECK_FALSE(tetfront::size::sizes_vary(two_sizes));
-  for (int i = 0; i < 50; ++i) two_sizes[i] = 2.1;
+  for (int i = 0; i < 50; ++i) two_sizes[i] = 3.1;
   CHECK(tetfront::size::sizes_vary(two_sizes));
 }
