@@ -1,7 +1,7 @@
-// The part of the front around one base face, gathered once per base face
-// from the front's R-tree and shared by every candidate tet on that face.
+// The front around one base face, as the tests of its candidates see it:
+// each test asks the front's R-tree for the faces near its own tet (a tet's
+// reach is about a third of the volume around the whole search sphere).
 #pragma once
-#include <utility>
 #include <vector>
 
 #include <CGAL/Bbox_3.h>
@@ -11,8 +11,7 @@
 namespace tetfront::stages {
 
 struct Neighbourhood {
-  int base = -1;           // the base face
-  std::vector<int> faces;  // alive front faces, base face excluded
+  int base = -1;  // the base face, never a neighbour of itself
 
   // Scratch of the tests of one candidate, kept to spare allocations.
   struct Scratch {
@@ -23,13 +22,8 @@ struct Neighbourhood {
   mutable Scratch scratch;
 };
 
-// Fills `out` with the front around `box` (base face `base` left out).
-void gather_neighbourhood(const front::Front& front, int base, const CGAL::Bbox_3& box,
-                          Neighbourhood& out);
-
-// The gathered faces whose boxes meet `box` (which must lie inside the
-// gathered box), in no fixed order. A large neighbourhood is asked through
-// the front's R-tree instead of scanned.
+// The alive front faces whose boxes meet `box`, the base face left out, in
+// no fixed order.
 void faces_meeting(const front::Front& front, const Neighbourhood& near,
                    const CGAL::Bbox_3& box, std::vector<int>& out);
 

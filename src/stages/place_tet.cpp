@@ -10,10 +10,6 @@
 namespace tetfront::stages {
 namespace {
 
-double criteria_reach(const LoopCriteria& k) {
-  return std::max({k.min_face_point, k.min_edge_point, k.min_edge_edge, k.min_point_face});
-}
-
 // Front nodes in the search sphere on the unmeshed side that pass Q1, best
 // Q_E first (ties by index, so the order is deterministic).
 void rank_nodes(const BuildState& s, const std::array<int, 3>& base, const Point& centre,
@@ -78,9 +74,7 @@ bool place_tet(BuildState& s, int base_face, const LoopCriteria& k, PlacementWor
   // Q1 depends on E alone: with no candidate left the front is not needed.
   if (ws.ranked.empty() && ws.ideal_points.empty()) return false;
 
-  const double margin = criteria_reach(k) * size;
-  gather_neighbourhood(s.front, base_face,
-                       grown(sphere_box + s.front.face(base_face).box, margin), ws.near);
+  ws.near.base = base_face;
   Candidate cand;
   for (const auto& [neg_quality, q] : ws.ranked) {
     why.tried.push_back(q);

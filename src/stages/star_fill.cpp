@@ -67,8 +67,7 @@ bool fill_star(BuildState& s, const std::vector<int>& faces, const Point& centre
     Candidate c;
     int blocker = -1;  // no retry here: the first failure ends the fill
     if (!make_candidate(s.front, base, apex, centre, c, blocker)) return false;
-    const CGAL::Bbox_3 box = s.front.face(f).box + centre.bbox();
-    gather_neighbourhood(s.front, f, box, near);
+    near.base = f;
     if (!is_valid(s.points, s.front, near, c, blocker)) return false;
     s.add_tet(f, apex, 2);
   }
