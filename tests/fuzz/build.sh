@@ -1,7 +1,11 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets of the tet-mesh readers with Debian's clang
-# (not part of the default gcc build):  tests/fuzz/build.sh [OUT_DIR]
-# then e.g.:  OUT_DIR/fuzz_vtk -max_total_time=300 -rss_limit_mb=2048 CORPUS_DIR
+# Builds the libFuzzer targets with Debian's clang and ASan+UBSan (not part
+# of the default gcc build):  tests/fuzz/build.sh [OUT_DIR]   (default build-fuzz)
+#   fuzz_medit fuzz_gmsh fuzz_vtu fuzz_vtk fuzz_tetgen  tet-mesh readers + check (fuzz_reader.cpp)
+#   fuzz_off fuzz_obj fuzz_stl fuzz_ply  surface reader + validation (fuzz_surface.cpp)
+# Run one at a time, niced, one job; see tests/fuzz/README.md, e.g.
+#   nice -n 19 OUT_DIR/fuzz_off -max_total_time=660 -timeout=10 -rss_limit_mb=2048 \
+#     -max_len=65536 CORPUS_DIR tests/fuzz/seeds/off
 set -euo pipefail
 root="$(cd "$(dirname "$0")/../.." && pwd)"
 out="${1:-$root/build-fuzz}"
@@ -10,6 +14,8 @@ cxx="${CXX_FUZZ:-clang++-14}"
 flags=(-std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
        -I"$root/src" -I"$root/include" -DCGAL_DISABLE_ROUNDING_MATH_CHECK)
 sources=("$root"/src/io/tet_mesh_io.cpp "$root"/src/io/read_tet_formats.cpp
+         "$root"/src/io/read_surface.cpp "$root"/src/io/validate_surface.cpp
+         "$root"/src/io/surface_api.cpp
          "$root"/src/quality/tet_metrics.cpp "$root"/src/predicates/*.cpp "$root"/src/check/*.cpp)
 # One object set, shared by every target.
 objects=()
@@ -20,6 +26,10 @@ for s in "${sources[@]}"; do
 done
 for format in medit gmsh vtu vtk tetgen; do
   "$cxx" "${flags[@]}" -DTETFRONT_FUZZ_FORMAT="\"$format\"" "$root/tests/fuzz/fuzz_reader.cpp" \
+    "${objects[@]}" -lgmp -lmpfr -o "$out/fuzz_$format"
+done
+for format in off obj stl ply; do
+  "$cxx" "${flags[@]}" -DTETFRONT_FUZZ_FORMAT="\"$format\"" "$root/tests/fuzz/fuzz_surface.cpp" \
     "${objects[@]}" -lgmp -lmpfr -o "$out/fuzz_$format"
 done
 echo "built: $(ls "$out"/fuzz_* | tr '\n' ' ')"

@@ -1,0 +1,100 @@
+// libFuzzer target for one surface reader and the surface validation, the
+// path of `tetfront mesh SURFACE` (read_surface = validate_soup(read_soup)),
+// the format chosen at compile time by TETFRONT_FUZZ_FORMAT (off, obj, stl,
+// ply). The bytes go to parse_soup, the in-memory reader behind read_soup.
+//
+// Expected for garbage: an InputError whose what() is one line
+// "fuzz.FMT[:LINE]: error: ...". A finding is anything else: a crash, a
+// sanitizer report, another exception (libFuzzer reports the abort), a
+// message breaking that form or saying "internal error", or --orient and
+// the default disagreeing (below).
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "io/read_surface.h"
+#include "io/validate_surface.h"
+#include "tetfront/tetfront.h"
+
+namespace {
+
+const std::string kFormat = TETFRONT_FUZZ_FORMAT;
+const std::string kName = "fuzz." + kFormat;
+const std::string kInward = kName + ": error: inward orientation:";
+
+[[noreturn]] void finding(const std::string& what) {
+  std::fprintf(stderr, "fuzz_surface finding: %s\n", what.c_str());
+  std::abort();
+}
+
+void check_message(const tetfront::InputError& e) {
+  const std::string m = e.what();
+  const std::size_t colon = m.find(": error: ");
+  const bool where_ok =
+      colon != std::string::npos && m.compare(0, kName.size(), kName) == 0 &&
+      (colon == kName.size() ||
+       (m[kName.size()] == ':' && colon > kName.size() + 1 &&
+        m.find_first_not_of("0123456789", kName.size() + 1) == colon));
+  if (!where_ok || colon + 9 == m.size() || m.find('\n') != std::string::npos ||
+      m.find("internal error") != std::string::npos)
+    finding("bad InputError message: " + m);
+}
+
+// The validation's outcome: the surface, or the message of its InputError.
+struct Outcome {
+  std::optional<tetfront::SurfaceMesh> surface;
+  std::string error;
+};
+
+Outcome validate(const tetfront::io::Soup& soup, bool orient) {
+  try {
+    return {tetfront::io::validate_soup(soup, kName, orient), ""};
+  } catch (const tetfront::InputError& e) {
+    check_message(e);
+    return {std::nullopt, e.what()};
+  }
+}
+
+bool same(const tetfront::SurfaceMesh& a, const tetfront::SurfaceMesh& b) {
+  return a.points == b.points && a.triangles == b.triangles;
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string_view bytes(reinterpret_cast<const char*>(data), size);
+  tetfront::io::Soup soup;
+  try {
+    soup = tetfront::io::parse_soup(bytes, kFormat, kName);
+  } catch (const tetfront::InputError& e) {
+    check_message(e);
+    return 0;
+  }
+  // --orient changes only what happens to an inward surface: anything else
+  // gets the same verdict, and what it reorients then passes without it.
+  const Outcome plain = validate(soup, false);
+  const Outcome oriented = validate(soup, true);
+  if (plain.surface) {
+    if (!oriented.surface || !same(*plain.surface, *oriented.surface))
+      finding("accepted as is but not identically with --orient: " + oriented.error);
+    return 0;
+  }
+  if (plain.error.compare(0, kInward.size(), kInward) != 0) {
+    if (oriented.error != plain.error)
+      finding("--orient changed the error '" + plain.error + "' to '" + oriented.error + "'");
+    return 0;
+  }
+  // Every other check passed, so the shells are closed, consistently
+  // oriented and disjoint: orienting them cannot fail.
+  if (!oriented.surface) finding("--orient failed on an inward surface: " + oriented.error);
+  try {
+    tetfront::validate_surface(*oriented.surface, kName, false);
+  } catch (const tetfront::InputError& e) {
+    finding(std::string("the surface --orient returned is invalid: ") + e.what());
+  }
+  return 0;
+}

@@ -1,0 +1,138 @@
+#!/usr/bin/python3
+"""Makes the seeds of the surface fuzz targets, tests/fuzz/seeds/{off,obj,
+stl,ply}: a unit cube and a tetrahedron in each format's variants (valid),
+and a few invalid surfaces (inward, open, non-manifold, self-intersecting,
+degenerate, truncated), so that the fuzzer starts on both sides of every
+check. Standard library only.
+
+  /usr/bin/python3 tests/fuzz/make_surface_seeds.py
+"""
+import struct
+from pathlib import Path
+
+SEEDS = Path(__file__).resolve().parent / "seeds"
+
+CUBE_POINTS = [(x, y, z) for z in (0, 1) for (x, y) in ((0, 0), (1, 0), (1, 1), (0, 1))]
+CUBE_FACES = [(0, 2, 1), (0, 3, 2), (4, 5, 6), (4, 6, 7), (0, 1, 5), (0, 5, 4),
+              (1, 2, 6), (1, 6, 5), (2, 3, 7), (2, 7, 6), (3, 0, 4), (3, 4, 7)]
+TET_POINTS = [(0, 0, 0), (1, 0, 0), (0, 1, 0), (0, 0, 1)]
+TET_FACES = [(0, 2, 1), (0, 1, 3), (1, 2, 3), (0, 3, 2)]
+
+
+def inward(faces):
+    return [(a, c, b) for a, b, c in faces]
+
+
+def shifted(points, d):
+    return [(x + d, y + d, z + d) for x, y, z in points]
+
+
+# Invalid surfaces, each failing one check of validate_soup.
+def invalid_surfaces():
+    two = CUBE_POINTS + shifted(CUBE_POINTS, 0.5)
+    return {
+        "inward_cube": (CUBE_POINTS, inward(CUBE_FACES)),
+        "open_cube": (CUBE_POINTS, CUBE_FACES[:-1]),
+        "fin_tet": (TET_POINTS + [(1, 1, 0)], TET_FACES + [(1, 2, 4)]),
+        "intersecting_cubes": (two, CUBE_FACES + [tuple(v + 8 for v in f) for f in CUBE_FACES]),
+        "flat_tet": ([(0, 0, 0), (1, 0, 0), (2, 0, 0), (0, 0, 1)], TET_FACES),
+        "flipped_face_tet": (TET_POINTS, TET_FACES[:-1] + [inward(TET_FACES[-1:])[0]]),
+    }
+
+
+def off(points, faces, header="OFF"):
+    lines = [header, "%d %d 0" % (len(points), len(faces))]
+    lines += ["%r %r %r" % p for p in points]
+    lines += ["%d %s" % (len(f), " ".join(map(str, f))) for f in faces]
+    return ("\n".join(lines) + "\n").encode()
+
+
+def obj(points, faces, style="plain"):
+    lines = ["# seed", "o seed"] + ["v %r %r %r" % p for p in points]
+    if style == "slashes":
+        lines += ["vt 0 0", "vn 0 0 1"]
+        lines += ["f " + " ".join("%d/1/1" % (v + 1) for v in f) for f in faces]
+    elif style == "relative":
+        n = len(points)
+        lines += ["f " + " ".join(str(v - n) for v in f) for f in faces]
+    else:
+        lines += ["f " + " ".join(str(v + 1) for v in f) for f in faces]
+    return ("\n".join(lines) + "\n").encode()
+
+
+def stl_ascii(points, faces):
+    out = ["solid seed"]
+    for f in faces:
+        out += ["facet normal 0 0 0", " outer loop"]
+        out += ["  vertex %r %r %r" % points[v] for v in f]
+        out += [" endloop", "endfacet"]
+    out.append("endsolid seed")
+    return ("\n".join(out) + "\n").encode()
+
+
+def stl_binary(points, faces, header=b"binary seed"):
+    body = b"".join(struct.pack("<12fH", 0, 0, 0, *[c for v in f for c in points[v]], 0) for f in faces)
+    return header.ljust(80, b" ") + struct.pack("<I", len(faces)) + body
+
+
+def ply(points, faces, fmt="ascii", extra=False):
+    header = ["ply", "format %s 1.0" % fmt, "comment seed", "element vertex %d" % len(points),
+              "property float x", "property float y", "property float z"]
+    if extra:
+        header += ["property uchar red"]
+    header += ["element face %d" % len(faces), "property list uchar int vertex_indices"]
+    if extra:
+        header += ["property float quality", "element edge 1", "property int vertex1",
+                   "property int vertex2"]
+    header.append("end_header")
+    text = ("\n".join(header) + "\n").encode()
+    if fmt == "ascii":
+        body = ["%r %r %r" % p + (" 7" if extra else "") for p in points]
+        body += ["%d %s" % (len(f), " ".join(map(str, f))) + (" 0.5" if extra else "") for f in faces]
+        body += ["0 1"] if extra else []
+        return text + ("\n".join(body) + "\n").encode()
+    e = "<" if fmt == "binary_little_endian" else ">"
+    data = b"".join(struct.pack(e + "3f", *p) + (b"\x07" if extra else b"") for p in points)
+    data += b"".join(struct.pack(e + "B%di" % len(f), len(f), *f) + (struct.pack(e + "f", 0.5) if extra else b"")
+                     for f in faces)
+    data += struct.pack(e + "2i", 0, 1) if extra else b""
+    return text + data
+
+
+def write(fmt, name, data):
+    (SEEDS / fmt).mkdir(parents=True, exist_ok=True)
+    (SEEDS / fmt / (name + "." + fmt)).write_bytes(data)
+
+
+def main():
+    bad = invalid_surfaces()
+    write("off", "cube", off(CUBE_POINTS, CUBE_FACES))
+    write("off", "tet_coff", b"COFF\n4 4 6\n" + b"".join(b"%r %r %r 255 0 0 255\n" % p for p in TET_POINTS)
+          + b"".join(b"3 %d %d %d\n" % f for f in TET_FACES))
+    write("off", "quads_cube", b"OFF 8 6 0\n" + b"".join(b"%d %d %d\n" % p for p in CUBE_POINTS)
+          + b"4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n")
+    write("off", "truncated_tet", off(TET_POINTS, TET_FACES)[:-9])
+    write("obj", "cube", obj(CUBE_POINTS, CUBE_FACES))
+    write("obj", "cube_slashes", obj(CUBE_POINTS, CUBE_FACES, "slashes"))
+    write("obj", "tet_relative", obj(TET_POINTS, TET_FACES, "relative"))
+    write("stl", "cube_ascii", stl_ascii(CUBE_POINTS, CUBE_FACES))
+    write("stl", "tet_binary", stl_binary(TET_POINTS, TET_FACES))
+    write("stl", "cube_binary_solid_header", stl_binary(CUBE_POINTS, CUBE_FACES, b"solid seed"))
+    write("ply", "cube_ascii", ply(CUBE_POINTS, CUBE_FACES))
+    write("ply", "tet_ascii_extra", ply(TET_POINTS, TET_FACES, extra=True))
+    write("ply", "tet_le", ply(TET_POINTS, TET_FACES, "binary_little_endian"))
+    write("ply", "tet_be_extra", ply(TET_POINTS, TET_FACES, "binary_big_endian", extra=True))
+    for name, (points, faces) in bad.items():
+        write("off", name, off(points, faces))
+    for name in ("inward_cube", "fin_tet", "intersecting_cubes"):
+        points, faces = bad[name]
+        write("obj", name, obj(points, faces))
+        write("ply", name, ply(points, faces, "binary_little_endian"))
+    for name in ("open_cube", "flat_tet", "flipped_face_tet", "inward_cube", "intersecting_cubes"):
+        points, faces = bad[name]
+        ascii = name in ("open_cube", "intersecting_cubes")
+        write("stl", name, stl_ascii(points, faces) if ascii else stl_binary(points, faces))
+
+
+if __name__ == "__main__":
+    main()
