@@ -68,12 +68,16 @@ struct Run {
 };
 
 // Runs the CLI with `args`; stdout and stderr go to files in `scratch`
-// (a directory other than the one whose contents a test inspects).
-inline Run run_cli(const std::vector<std::string>& args, const TempDir& scratch) {
+// (a directory other than the one whose contents a test inspects). With
+// timeout_seconds > 0 a longer run is killed (exit code 124, timeout(1)),
+// so that a hang fails the test at once instead of at the ctest timeout.
+inline Run run_cli(const std::vector<std::string>& args, const TempDir& scratch,
+                   int timeout_seconds = 0) {
   static int serial = 0;
   const std::string out = scratch.file("stdout" + std::to_string(serial));
   const std::string err = scratch.file("stderr" + std::to_string(serial++));
   std::string command = shell_quoted(cli_path());
+  if (timeout_seconds > 0) command = "timeout " + std::to_string(timeout_seconds) + " " + command;
   for (const std::string& a : args) command += " " + shell_quoted(a);
   command += " > " + shell_quoted(out) + " 2> " + shell_quoted(err) + " < /dev/null";
   const int status = std::system(command.c_str());

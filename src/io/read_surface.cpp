@@ -802,6 +802,9 @@ void read_ply_body(Source& src, const PlyHeader& h, std::size_t size, Soup& soup
       soup.point_lines.reserve(soup.points.capacity());
     }
     if (e.name == "face") soup.faces.reserve(capped(e.count, size, 4));
+    // Records without properties are empty (no bytes, blank lines): there is
+    // nothing to read, and looping over a huge count would hang.
+    if (e.properties.empty()) continue;
     for (long long i = 0; i < e.count; ++i) {
       src.begin_record(e, i);
       if (e.name == "vertex") read_ply_vertex(src, e, soup);
