@@ -270,7 +270,7 @@ std::string off_vertex_sizes(const OffKind& kind) {
 // "n i1 ... in": what a face line read in place of a vertex looks like.
 bool looks_like_off_face(const std::vector<std::string_view>& t) {
   long long n = 0, index = 0;
-  if (!parse_integer(t[0], n) || n < 3 || static_cast<long long>(t.size()) < n + 1) return false;
+  if (!parse_integer(t[0], n) || n < 3 || n > static_cast<long long>(t.size()) - 1) return false;
   for (long long k = 1; k <= n; ++k)
     if (!parse_integer(t[k], index)) return false;
   return true;

@@ -2,7 +2,9 @@
 // surface validation (tests/fuzz/fuzz_surface.cpp, and code review), kept
 // byte for byte in tests/io/fuzz_regressions/. Each is read as the CLI reads
 // it, in a child process `tetfront mesh FILE` (exit code, one-line message,
-// and a time limit so that a hang fails fast), then in process.
+// and a time limit so that a hang fails fast), then in process. Undefined
+// behaviour may go unseen in this build; the fuzz targets replay the same
+// files under the sanitizers (tests/fuzz/README.md).
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -34,6 +36,10 @@ const Regression kRegressions[] = {
     // reader looped over its 1e14 records without reading anything.
     {"ply_empty_element_huge_count.ply", "hang", 3, ": error: no faces", 0},
     {"ply_cube_with_empty_element_huge_count.ply", "hang", 0, "", 12},
+    // fuzz_off: a vertex line that could be a face of 2^63-1 vertices; the
+    // check of its length overflowed (UBSan).
+    {"off_vertex_line_huge_face_count.off", "signed overflow", 3,
+     ":3: error: vertex 0 has 4 values, expected 3", 0},
 };
 
 TEST_CASE("every file in tests/io/fuzz_regressions has its expectation", "[io][fuzz]") {
