@@ -270,7 +270,7 @@ std::string off_vertex_sizes(const OffKind& kind) {
 // "n i1 ... in": what a face line read in place of a vertex looks like.
 bool looks_like_off_face(const std::vector<std::string_view>& t) {
   long long n = 0, index = 0;
-  if (!parse_integer(t[0], n) || n < 3 || static_cast<long long>(t.size()) < n + 1) return false;
+  if (!parse_integer(t[0], n) || n < 3 || n > static_cast<long long>(t.size()) - 1) return false;
   for (long long k = 1; k <= n; ++k)
     if (!parse_integer(t[k], index)) return false;
   return true;
@@ -802,6 +802,9 @@ void read_ply_body(Source& src, const PlyHeader& h, std::size_t size, Soup& soup
       soup.point_lines.reserve(soup.points.capacity());
     }
     if (e.name == "face") soup.faces.reserve(capped(e.count, size, 4));
+    // Records without properties are empty (no bytes, blank lines): there is
+    // nothing to read, and looping over a huge count would hang.
+    if (e.properties.empty()) continue;
     for (long long i = 0; i < e.count; ++i) {
       src.begin_record(e, i);
       if (e.name == "vertex") read_ply_vertex(src, e, soup);
