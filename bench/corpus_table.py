@@ -4,14 +4,16 @@ one markdown row per file: tets, seconds, % Stage 1, fallbacks used, min
 dihedral and mean η, certified or not. Optionally writes a CSV.
 
     /usr/bin/python3 bench/corpus_table.py --tetfront build/tetfront \
-        [--data ../shared/data] [--folders surfaces nasty] [--timeout 60] [--csv F]
+        [--data ../shared/data] [--folders surfaces nasty] [--timeout 60] [--jobs 1] [--csv F]
 
 Each run is `tetfront mesh IN -o OUT.mesh --quiet --report R.json`, killed
-after --timeout seconds (a row then says "timeout"). Exits 1 unless every
+after --timeout seconds (a row then says "timeout"); --jobs runs that many
+files at once (each tetfront run is single-threaded). Exits 1 unless every
 file converged, was certified and finished within the timeout.
 Plain Python 3 standard library.
 """
 import argparse
+import concurrent.futures
 import csv
 import json
 import subprocess
@@ -24,7 +26,7 @@ REPO = Path(__file__).resolve().parent.parent
 COLUMNS = ["file", "tets", "seconds", "stage1_pct", "fallbacks", "min_dihedral", "mean_eta",
            "h_range", "result"]
 HEADER = ["file", "tets", "s", "% Stage 1", "fallbacks", "min dihedral °", "mean η",
-          "h_min..h_max", "result"]
+          "size field h", "result"]
 
 
 def fallbacks(report):
@@ -64,8 +66,9 @@ def mesh_one(tetfront, surface, tmp, timeout):
         "result": "certified" if p.returncode == 0 and r.get("certified") else
                   f"exit {p.returncode} ({r.get('status', '?')})",
     })
-    if "size_field" in r:
-        row["h_range"] = f"{r['size_field']['h_min']:.3g}..{r['size_field']['h_max']:.3g}"
+    f = r["size_field"]
+    row["h_range"] = (f"graded {f['h_min']:.3g}..{f['h_max']:.3g}" if f["mode"] == "graded"
+                      else f"uniform {f['h_min']:.3g}")
     return row
 
 
@@ -75,20 +78,25 @@ def main():
     ap.add_argument("--data", default=str(REPO.parent / "shared" / "data"))
     ap.add_argument("--folders", nargs="+", default=["surfaces", "nasty"])
     ap.add_argument("--timeout", type=float, default=60.0)
+    ap.add_argument("--jobs", type=int, default=1)
     ap.add_argument("--csv")
     args = ap.parse_args()
     files = [f for folder in args.folders for f in sorted((Path(args.data) / folder).glob("*.off"))]
     if not files:
         sys.exit(f"corpus_table: no .off files under {args.data}/{{{','.join(args.folders)}}}")
-    rows = []
     print("| " + " | ".join(HEADER) + " |")
     print("|" + "---|" * len(HEADER))
-    with tempfile.TemporaryDirectory() as tmp:
-        for f in files:
-            row = mesh_one(args.tetfront, f, Path(tmp), args.timeout)
-            row["file"] = f"{f.parent.name}/{f.name}"
-            rows.append(row)
-            print("| " + " | ".join(str(row.get(c, "")) for c in COLUMNS) + " |", flush=True)
+
+    def run(k):
+        with tempfile.TemporaryDirectory() as tmp:
+            row = mesh_one(args.tetfront, files[k], Path(tmp), args.timeout)
+        row["file"] = f"{files[k].parent.name}/{files[k].name}"
+        return row
+
+    with concurrent.futures.ThreadPoolExecutor(max_workers=max(args.jobs, 1)) as pool:
+        rows = list(pool.map(run, range(len(files))))  # in file order
+    for row in rows:
+        print("| " + " | ".join(str(row.get(c, "")) for c in COLUMNS) + " |", flush=True)
     if args.csv:
         with open(args.csv, "w", newline="") as out:
             w = csv.DictWriter(out, fieldnames=COLUMNS)
