@@ -117,7 +117,9 @@ bool collapse_edge(TetComplex& m, int u, int v, double mean_eta, bool any_length
   std::vector<Point> positions = {m.point(v)};
   if (!m.is_fixed(v)) positions.push_back(CGAL::midpoint(m.point(u), m.point(v)));
   for (const Point& x : positions) {
-    if (!move_pays(old_worst, old_eta_sum, score_with_vertex_at(m, merged, v, x), added, mean_eta))
+    const TetsScore score =
+        score_with_vertex_at(m, merged, v, x, acceptable_floor(old_worst));
+    if (!move_pays(old_worst, old_eta_sum, score, added, mean_eta))
       continue;
     m.replace(star, fresh, kOptimizedStage);
     if (!(x == m.point(v))) m.move_vertex(v, x);

@@ -38,7 +38,7 @@ bool flip_face_2_3(TetComplex& m, int t, int corner, double mean_eta) {
   std::vector<Tet> fresh;
   for (int i = 0; i < 3; ++i) fresh.push_back({face[i], face[(i + 1) % 3], e, d});
   const double old_worst = std::min(m.objective(t), m.objective(other));
-  const TetsScore score = score_with_vertex_at(m, fresh, -1, Point());
+  const TetsScore score = score_with_vertex_at(m, fresh, -1, Point(), acceptable_floor(old_worst));
   if (!move_pays(old_worst, m.eta(t) + m.eta(other), score, 1.0, mean_eta)) return false;
   m.replace({t, other}, fresh, kOptimizedStage);
   return true;

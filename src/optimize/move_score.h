@@ -19,9 +19,18 @@ struct TetsScore {
   double eta_sum = 0;  // their sum of η
 };
 
-// `tets` scored with vertex v placed at x (v = -1: as they are).
+// `tets` scored with vertex v placed at x (v = -1: as they are). Scoring
+// stops, returning an invalid score, at the first tet below `floor`: callers
+// pass the level that no acceptable move may go below, so that most
+// rejected candidates cost a few tets, not the whole set.
 TetsScore score_with_vertex_at(const TetComplex& mesh, const std::vector<Tet>& tets, int v,
-                               const Point& x);
+                               const Point& x, double floor = -1.0);
+
+// The lowest worst objective that a move from tets whose worst is
+// `old_worst` may leave: below it, neither rule below can hold.
+inline double acceptable_floor(double old_worst) {
+  return std::min(old_worst, kComfortableObjective);
+}
 
 // The worst tet of an uncomfortable set improves.
 inline bool worst_gains(double old_worst, double new_worst) {

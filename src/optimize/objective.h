@@ -13,6 +13,9 @@ struct TetShape {
   double objective = -1;  // min(η, min_i sin θ_i / sin θ_regular); -1 likewise
 };
 
+// The cube root of x > 0, as std::cbrt to within 1e-13 (relative), faster.
+double positive_cbrt(double x);
+
 TetShape tet_shape(const Point& a, const Point& b, const Point& c, const Point& d);
 
 inline double tet_objective(const Point& a, const Point& b, const Point& c, const Point& d) {

@@ -11,30 +11,42 @@ namespace tetfront::optimize {
 namespace {
 
 // The two tets made from link triangle (i, j, k): their worst objective (-1
-// unless both are positively oriented, exact) and their sum of η.
+// unless both are positively oriented, exact, and reach `floor`) and their
+// sum of η. Below `floor` a triangle can serve no acceptable triangulation.
 struct TriangleShape {
   double worst = -1, eta_sum = 0;
 };
 
 TriangleShape triangle_shape(const TetComplex& m, int a, int b, const std::vector<int>& r, int i,
-                             int j, int k) {
+                             int j, int k, double floor) {
   const Point &pa = m.point(a), &pb = m.point(b);
   const Point &pi = m.point(r[i]), &pj = m.point(r[j]), &pk = m.point(r[k]);
-  if (!positive(pi, pj, pk, pb) || !positive(pk, pj, pi, pa)) return {};
-  const TetShape below = tet_shape(pi, pj, pk, pb), above = tet_shape(pk, pj, pi, pa);
+  const TetShape below = tet_shape(pi, pj, pk, pb);
+  if (below.objective < floor || !positive(pi, pj, pk, pb)) return {};
+  const TetShape above = tet_shape(pk, pj, pi, pa);
+  if (above.objective < floor || !positive(pk, pj, pi, pa)) return {};
   return {std::min(below.objective, above.objective), below.eta + above.eta};
 }
 
-// Every link triangle's shape, indexed [i][j][k] for i < j < k.
-using ShapeTable = std::vector<std::vector<std::vector<TriangleShape>>>;
+// Every link triangle's shape, indexed [i][j][k] for i < j < k; fixed-size
+// arrays, as this runs for every edge of every poor tet.
+template <class T>
+using LinkTable = std::array<std::array<std::array<T, kMaxEdgeRing>, kMaxEdgeRing>, kMaxEdgeRing>;
+template <class T>
+using LinkSquare = std::array<std::array<T, kMaxEdgeRing>, kMaxEdgeRing>;
 
-ShapeTable shape_table(const TetComplex& m, int a, int b, const std::vector<int>& r) {
-  const int n = int(r.size());
-  ShapeTable table(n, std::vector<std::vector<TriangleShape>>(n, std::vector<TriangleShape>(n)));
-  for (int i = 0; i < n; ++i)
-    for (int j = i + 1; j < n; ++j)
-      for (int k = j + 1; k < n; ++k) table[i][j][k] = triangle_shape(m, a, b, r, i, j, k);
-  return table;
+struct ShapeTable {
+  int n = 0;
+  LinkTable<TriangleShape> shape;
+};
+
+void fill_shape_table(const TetComplex& m, int a, int b, const std::vector<int>& r, double floor,
+                      ShapeTable& table) {
+  table.n = int(r.size());
+  for (int i = 0; i < table.n; ++i)
+    for (int j = i + 1; j < table.n; ++j)
+      for (int k = j + 1; k < table.n; ++k)
+        table.shape[i][j][k] = triangle_shape(m, a, b, r, i, j, k, floor);
 }
 
 struct Triangulation {
@@ -46,17 +58,19 @@ struct Triangulation {
 // Best triangulation of the link polygon: by its worst tet (max-min) when
 // `floor` < 0, else by its sum of η among those whose tets all reach `floor`.
 Triangulation best_triangulation(const ShapeTable& table, double floor) {
-  const int n = int(table.size());
+  const int n = table.n;
   const bool by_sum = floor >= 0;
   // value[i][k]: best worst-objective (or η sum) of polygon r_i .. r_k.
-  std::vector<std::vector<double>> value(n, std::vector<double>(n, by_sum ? 0.0 : 2.0));
-  std::vector<std::vector<int>> split(n, std::vector<int>(n, -1));
+  LinkSquare<double> value;
+  LinkSquare<int> split;
+  for (int i = 0; i + 1 < n; ++i) value[i][i + 1] = by_sum ? 0.0 : 2.0;
   for (int span = 2; span < n; ++span)
     for (int i = 0; i + span < n; ++i) {
       const int k = i + span;
       value[i][k] = -1.0;
+      split[i][k] = -1;
       for (int j = i + 1; j < k; ++j) {
-        const TriangleShape& t = table[i][j][k];
+        const TriangleShape& t = table.shape[i][j][k];
         if (value[i][j] < 0 || value[j][k] < 0 || t.worst <= 0) continue;
         if (by_sum && t.worst < floor) continue;
         const double v = by_sum ? value[i][j] + value[j][k] + t.eta_sum
@@ -75,8 +89,8 @@ Triangulation best_triangulation(const ShapeTable& table, double floor) {
     if (k - i < 2) continue;
     const int j = split[i][k];
     result.triangles.push_back({i, j, k});
-    result.worst = std::min(result.worst, table[i][j][k].worst);
-    result.eta_sum += table[i][j][k].eta_sum;
+    result.worst = std::min(result.worst, table.shape[i][j][k].worst);
+    result.eta_sum += table.shape[i][j][k].eta_sum;
     pending.push_back({i, j});
     pending.push_back({j, k});
   }
@@ -92,13 +106,14 @@ bool remove_edge(TetComplex& m, int a, int b, double mean_eta) {
   if (link.empty()) return false;
   double old_worst = 2.0, old_eta_sum = 0;
   for (int t : ring) old_worst = std::min(old_worst, m.objective(t)), old_eta_sum += m.eta(t);
-  const ShapeTable table = shape_table(m, a, b, link);
+  ShapeTable table;
+  fill_shape_table(m, a, b, link, acceptable_floor(old_worst), table);
   Triangulation tri = best_triangulation(table, -1.0);
   if (!worst_gains(old_worst, tri.worst)) {
     // No gain for the worst tet: take a gain in the mesh's mean η that
     // keeps it. The flip changes the tet count by n - 4, so the mean rises
     // when the η sum gains more than mean_eta per added tet.
-    tri = best_triangulation(table, std::min(old_worst, kComfortableObjective));
+    tri = best_triangulation(table, acceptable_floor(old_worst));
     const double added = double(2 * (int(ring.size()) - 2)) - double(ring.size());
     if (!mean_gains(old_worst, old_eta_sum, tri.worst, tri.eta_sum, added, mean_eta)) return false;
   }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <initializer_list>
 #include <utility>
 #include <vector>
 
@@ -41,7 +42,7 @@ std::vector<Tet> star_tets(const TetComplex& m, int v) {
 // comfortable star is no gain: it would undo the η moves, and cycle.
 bool better(const TetsScore& candidate, const TetsScore& current) {
   if (!candidate.valid) return false;
-  const double floor = std::min(current.worst, kComfortableObjective);
+  const double floor = acceptable_floor(current.worst);
   if (current.worst < kComfortableObjective && candidate.worst > current.worst + kMinObjectiveGain)
     return true;
   return candidate.worst >= floor && candidate.eta_sum > current.eta_sum + kMinEtaGain;
@@ -84,7 +85,7 @@ std::pair<Vector, double> eta_gradient(const TetComplex& m, int v, bool worst_on
     const double s = (x - p).squared_length() + (x - q).squared_length() +
                      (x - r).squared_length() + (q - p).squared_length() +
                      (r - q).squared_length() + (p - r).squared_length();
-    const double eta = 12.0 * std::cbrt(9.0 * six_volume * six_volume / 36.0) / s;
+    const double eta = 12.0 * positive_cbrt(six_volume * six_volume / 4.0) / s;
     const Vector s_gradient = 2.0 * ((x - p) + (x - q) + (x - r));
     gradient = gradient + eta * ((2.0 / 3.0) * normal / six_volume - s_gradient / s);
     edge_sum += std::sqrt((x - p).squared_length()) + std::sqrt((x - q).squared_length()) +
@@ -93,18 +94,37 @@ std::pair<Vector, double> eta_gradient(const TetComplex& m, int v, bool worst_on
   return {gradient, edge_sum / (3.0 * (worst_only ? 1.0 : double(m.tets_around(v).size())))};
 }
 
+// v's star as it is, from the cached shapes (the same sums as scoring it).
+TetsScore current_score(const TetComplex& m, int v) {
+  TetsScore s;
+  for (int t : m.tets_around(v)) {
+    s.worst = std::min(s.worst, m.objective(t));
+    s.eta_sum += m.eta(t);
+  }
+  s.valid = true;
+  return s;
+}
+
+// Tries x + step * towards for each step, keeping the best in best.
+void search_line(const TetComplex& m, const std::vector<Tet>& star, int v, const Vector& towards,
+                 const std::initializer_list<double>& steps, TetsScore& best,
+                 Point& best_position) {
+  const Point x = m.point(v);
+  for (double step : steps) {
+    const Point y = x + step * towards;
+    const TetsScore s = score_with_vertex_at(m, star, v, y, acceptable_floor(best.worst));
+    if (better(s, best)) best = s, best_position = y;
+  }
+}
+
 // The best of the positions x + step (target - x), if better than x.
 bool move_towards_targets(TetComplex& m, int v) {
   const Point x = m.point(v);
   const std::vector<Tet> star = star_tets(m, v);
-  TetsScore best = score_with_vertex_at(m, star, v, x);
+  TetsScore best = current_score(m, v);
   Point best_position = x;
   for (const Point& target : targets(m, v))
-    for (double step : {1.0, 0.5, 0.25}) {
-      const Point y = x + step * (target - x);
-      const TetsScore s = score_with_vertex_at(m, star, v, y);
-      if (better(s, best)) best = s, best_position = y;
-    }
+    search_line(m, star, v, target - x, {1.0, 0.5, 0.25}, best, best_position);
   if (best_position == x) return false;
   m.move_vertex(v, best_position);
   return true;
@@ -115,16 +135,12 @@ bool move_towards_targets(TetComplex& m, int v) {
 bool gradient_step(TetComplex& m, int v) {
   const Point x = m.point(v);
   const std::vector<Tet> star = star_tets(m, v);
-  TetsScore best = score_with_vertex_at(m, star, v, x);
+  TetsScore best = current_score(m, v);
   const auto [gradient, edge] = eta_gradient(m, v, best.worst < kComfortableObjective);
   const double norm = std::sqrt(gradient.squared_length());
   if (!(norm > 0)) return false;
   Point best_position = x;
-  for (double step : {0.3, 0.1, 0.03, 0.01}) {
-    const Point y = x + gradient * (step * edge / norm);
-    const TetsScore s = score_with_vertex_at(m, star, v, y);
-    if (better(s, best)) best = s, best_position = y;
-  }
+  search_line(m, star, v, gradient * (edge / norm), {0.3, 0.1, 0.03, 0.01}, best, best_position);
   if (best_position == x) return false;
   m.move_vertex(v, best_position);
   return true;

@@ -1,7 +1,7 @@
 #include "optimize/tet_complex.h"
 
 #include <algorithm>
-#include <map>
+#include <array>
 
 namespace tetfront::optimize {
 namespace {
@@ -21,7 +21,15 @@ bool even_permutation(const Tet& t, const Tet& order) {
 
 std::vector<int> closed_edge_link(const TetComplex& m, int a, int b, const std::vector<int>& ring) {
   if (ring.size() < 3) return {};
-  std::map<int, int> next;
+  // Each ring tet (a, b, r, s) as the link edge r -> s; rings are small, so a
+  // linear search beats a map.
+  std::vector<std::array<int, 2>> next;
+  next.reserve(ring.size());
+  const auto successor = [&next](int r) {
+    for (const auto& e : next)
+      if (e[0] == r) return e[1];
+    return -1;
+  };
   for (int t : ring) {
     const Tet& v = m.tet(t);
     Tet order = {a, b, -1, -1};
@@ -29,16 +37,19 @@ std::vector<int> closed_edge_link(const TetComplex& m, int a, int b, const std::
     for (int u : v)
       if (u != a && u != b) order[k++] = u;
     if (!even_permutation(v, order)) std::swap(order[2], order[3]);
-    if (!next.emplace(order[2], order[3]).second) return {};
+    if (successor(order[2]) >= 0) return {};
+    next.push_back({order[2], order[3]});
   }
-  std::vector<int> link = {next.begin()->first};
-  while (int(link.size()) < int(ring.size())) {
-    const auto it = next.find(link.back());
-    if (it == next.end()) return {};
-    link.push_back(it->second);
+  // Start at the smallest vertex, as the map this replaced did.
+  int first = next.front()[0];
+  for (const auto& e : next) first = std::min(first, e[0]);
+  std::vector<int> link = {first};
+  while (link.size() < ring.size()) {
+    const int s = successor(link.back());
+    if (s < 0 || std::find(link.begin(), link.end(), s) != link.end()) return {};  // open, or two cycles
+    link.push_back(s);
   }
-  const auto closing = next.find(link.back());
-  if (closing == next.end() || closing->second != link.front()) return {};
+  if (successor(link.back()) != link.front()) return {};
   return link;
 }
 

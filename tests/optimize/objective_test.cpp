@@ -45,3 +45,12 @@ TEST_CASE("inverted and flat tets score -1", "[optimize]") {
   CHECK(tet_shape(a, b, c, Point(0.3, 0.3, 0)).objective == -1);  // coplanar
   CHECK(tet_shape(a, b, c, Point(0.3, 0.3, 0)).eta == -1);
 }
+
+TEST_CASE("positive_cbrt matches std::cbrt to 1e-13", "[optimize]") {
+  for (double x = 1e-290; x < 1e290; x *= 1.7) {
+    CAPTURE(x);
+    CHECK(tetfront::optimize::positive_cbrt(x) == Approx(std::cbrt(x)).epsilon(1e-13));
+  }
+  CHECK(tetfront::optimize::positive_cbrt(27.0) == Approx(3.0).epsilon(1e-13));
+  CHECK(tetfront::optimize::positive_cbrt(1e-310) == Approx(std::cbrt(1e-310)).epsilon(1e-15));
+}
