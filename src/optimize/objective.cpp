@@ -11,16 +11,6 @@ namespace {
 // sin² of the regular tet's dihedral angle acos(1/3).
 constexpr double kRegularDihedralSine2 = 8.0 / 9.0;
 
-struct Vec {
-  double x, y, z;
-};
-
-Vec operator-(const Point& p, const Point& q) { return {p.x() - q.x(), p.y() - q.y(), p.z() - q.z()}; }
-Vec cross(const Vec& u, const Vec& v) {
-  return {u.y * v.z - u.z * v.y, u.z * v.x - u.x * v.z, u.x * v.y - u.y * v.x};
-}
-double dot(const Vec& u, const Vec& v) { return u.x * v.x + u.y * v.y + u.z * v.z; }
-
 }  // namespace
 
 double positive_cbrt(double x) {
@@ -40,15 +30,8 @@ double positive_cbrt(double x) {
   return y;
 }
 
-TetShape tet_shape(const Point& a, const Point& b, const Point& c, const Point& d) {
-  const Vec ab = b - a, ac = c - a, ad = d - a, bc = c - b, bd = d - b, cd = d - c;
-  const double six_volume = dot(ab, cross(ac, ad));
+TetShape shape_of(double six_volume, const double area2[4], const double len2[6]) {
   if (!(six_volume > 0)) return TetShape{};
-  // Squares of twice the face areas; face k is opposite vertex k.
-  const double area2[4] = {dot(cross(bc, bd), cross(bc, bd)), dot(cross(ac, ad), cross(ac, ad)),
-                           dot(cross(ab, ad), cross(ab, ad)), dot(cross(ab, ac), cross(ab, ac))};
-  const double len2[6] = {dot(ab, ab), dot(ac, ac), dot(ad, ad),
-                          dot(bc, bc), dot(bd, bd), dot(cd, cd)};
   // Edge e = (i, j) lies between the faces opposite its two other vertices:
   // sin θ_e = six_volume |e| / (2A_k 2A_l); compared squared, one root at the end.
   const int other[6][2] = {{2, 3}, {1, 3}, {1, 2}, {0, 3}, {0, 2}, {0, 1}};
@@ -62,6 +45,17 @@ TetShape tet_shape(const Point& a, const Point& b, const Point& c, const Point& 
   // η = 12 (3V)^(2/3) / Σ|e|² with 3V = six_volume / 2.
   const double eta = std::min(1.0, 12.0 * positive_cbrt(0.25 * six_volume * six_volume) / sum_len2);
   return TetShape{eta, std::min(eta, std::sqrt(min_sine2 / kRegularDihedralSine2))};
+}
+
+TetShape tet_shape(const Point& a, const Point& b, const Point& c, const Point& d) {
+  const Vector ab = b - a, ac = c - a, ad = d - a, bc = c - b, bd = d - b, cd = d - c;
+  const double six_volume = ab * CGAL::cross_product(ac, ad);
+  if (!(six_volume > 0)) return TetShape{};
+  const double area2[4] = {
+      CGAL::cross_product(bc, bd).squared_length(), CGAL::cross_product(ac, ad).squared_length(),
+      CGAL::cross_product(ab, ad).squared_length(), CGAL::cross_product(ab, ac).squared_length()};
+  const double len2[6] = {ab * ab, ac * ac, ad * ad, bc * bc, bd * bd, cd * cd};
+  return shape_of(six_volume, area2, len2);
 }
 
 }  // namespace tetfront::optimize

@@ -18,6 +18,12 @@ double positive_cbrt(double x);
 
 TetShape tet_shape(const Point& a, const Point& b, const Point& c, const Point& d);
 
+// The shape of tet (0, 1, 2, 3) from six times its volume, the squares of
+// twice its face areas (face k opposite vertex k) and its squared edge
+// lengths in the order 01, 02, 03, 12, 13, 23: for callers that keep parts
+// of a tet fixed (star_score.h).
+TetShape shape_of(double six_volume, const double area2[4], const double len2[6]);
+
 inline double tet_objective(const Point& a, const Point& b, const Point& c, const Point& d) {
   return tet_shape(a, b, c, d).objective;
 }

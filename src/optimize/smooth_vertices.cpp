@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "optimize/objective.h"
+#include "optimize/star_score.h"
 
 namespace tetfront::optimize {
 namespace {
@@ -28,13 +29,6 @@ std::array<int, 3> opposite_face(const Tet& t, int v) {
 
 Point ideal_apex(const TetComplex& m, const std::array<int, 3>& f, const Point& side) {
   return optimize::ideal_apex(m.point(f[0]), m.point(f[1]), m.point(f[2]), side);
-}
-
-// The star of v as tets, for scoring v at other positions.
-std::vector<Tet> star_tets(const TetComplex& m, int v) {
-  std::vector<Tet> tets;
-  for (int t : m.tets_around(v)) tets.push_back(m.tet(t));
-  return tets;
 }
 
 // Below kComfortableObjective the worst tet comes first; above it, the η
@@ -106,13 +100,12 @@ TetsScore current_score(const TetComplex& m, int v) {
 }
 
 // Tries x + step * towards for each step, keeping the best in best.
-void search_line(const TetComplex& m, const std::vector<Tet>& star, int v, const Vector& towards,
+void search_line(const StarScore& star, const Point& x, const Vector& towards,
                  const std::initializer_list<double>& steps, TetsScore& best,
                  Point& best_position) {
-  const Point x = m.point(v);
   for (double step : steps) {
     const Point y = x + step * towards;
-    const TetsScore s = score_with_vertex_at(m, star, v, y, acceptable_floor(best.worst));
+    const TetsScore s = star.at(y, acceptable_floor(best.worst));
     if (better(s, best)) best = s, best_position = y;
   }
 }
@@ -120,11 +113,11 @@ void search_line(const TetComplex& m, const std::vector<Tet>& star, int v, const
 // The best of the positions x + step (target - x), if better than x.
 bool move_towards_targets(TetComplex& m, int v) {
   const Point x = m.point(v);
-  const std::vector<Tet> star = star_tets(m, v);
+  const StarScore star(m, v);
   TetsScore best = current_score(m, v);
   Point best_position = x;
   for (const Point& target : targets(m, v))
-    search_line(m, star, v, target - x, {1.0, 0.5, 0.25}, best, best_position);
+    search_line(star, x, target - x, {1.0, 0.5, 0.25}, best, best_position);
   if (best_position == x) return false;
   m.move_vertex(v, best_position);
   return true;
@@ -134,13 +127,13 @@ bool move_towards_targets(TetComplex& m, int v) {
 // Below kComfortableObjective the search follows the worst tet's gradient.
 bool gradient_step(TetComplex& m, int v) {
   const Point x = m.point(v);
-  const std::vector<Tet> star = star_tets(m, v);
+  const StarScore star(m, v);
   TetsScore best = current_score(m, v);
   const auto [gradient, edge] = eta_gradient(m, v, best.worst < kComfortableObjective);
   const double norm = std::sqrt(gradient.squared_length());
   if (!(norm > 0)) return false;
   Point best_position = x;
-  search_line(m, star, v, gradient * (edge / norm), {0.3, 0.1, 0.03, 0.01}, best, best_position);
+  search_line(star, x, gradient * (edge / norm), {0.3, 0.1, 0.03, 0.01}, best, best_position);
   if (best_position == x) return false;
   m.move_vertex(v, best_position);
   return true;
