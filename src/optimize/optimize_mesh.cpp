@@ -65,13 +65,20 @@ bool improve_tet(TetComplex& m, int t, double mean_eta, OptimizeCounts& counts) 
   return false;
 }
 
-bool recent(const TetComplex& m, int t) {
-  const Tet& v = m.tet(t);
-  return m.recent(v[0]) || m.recent(v[1]) || m.recent(v[2]) || m.recent(v[3]);
+// Per tet slot, mesh.changes() when improve_tet last failed on it (-1:
+// never). Every move it tries reads only tets around t's vertices, so it
+// fails again until one of their stars changes.
+using FailedAt = std::vector<long>;
+
+bool worth_trying(const TetComplex& m, int t, const FailedAt& failed_at) {
+  if (t >= int(failed_at.size()) || failed_at[t] < 0) return true;
+  for (int v : m.tet(t))
+    if (m.changed_at(v) > failed_at[t]) return true;
+  return false;
 }
 
 // One sweep of flips over the tets below kFlipObjective, worst first.
-int flip_sweep(TetComplex& m, OptimizeCounts& counts) {
+int flip_sweep(TetComplex& m, FailedAt& failed_at, OptimizeCounts& counts) {
   std::vector<std::pair<double, int>> worst;
   double eta_sum = 0;
   int alive = 0;
@@ -79,12 +86,20 @@ int flip_sweep(TetComplex& m, OptimizeCounts& counts) {
     if (m.alive(t)) eta_sum += m.eta(t), ++alive;
   const double mean_eta = alive > 0 ? eta_sum / alive : 0.0;
   for (int t = 0; t < m.tet_slots(); ++t)
-    if (m.alive(t) && m.objective(t) < kFlipObjective && recent(m, t))
+    if (m.alive(t) && m.objective(t) < kFlipObjective && worth_trying(m, t, failed_at))
       worst.push_back({m.objective(t), t});
   std::sort(worst.begin(), worst.end());
   int flips = 0;
-  for (const auto& [objective, t] : worst)
-    if (m.alive(t) && improve_tet(m, t, mean_eta, counts)) ++flips;
+  for (const auto& [objective, t] : worst) {
+    if (!m.alive(t)) continue;
+    const long now = m.changes();
+    if (improve_tet(m, t, mean_eta, counts)) {
+      ++flips;
+    } else {
+      failed_at.resize(m.tet_slots(), -1);
+      failed_at[t] = now;
+    }
+  }
   return flips;
 }
 
@@ -93,12 +108,13 @@ int flip_sweep(TetComplex& m, OptimizeCounts& counts) {
 TetMesh optimize_mesh(const TetMesh& mesh, int fixed_vertices, int max_passes,
                       const std::function<bool()>& should_stop, OptimizeCounts& counts) {
   TetComplex m(mesh, fixed_vertices);
+  Smoother smoother(m);
+  FailedAt failed_at;
   for (int pass = 0; pass < max_passes && !should_stop(); ++pass) {
     ++counts.passes;
-    m.next_sweep();
-    const int moved = smooth_vertices(m);
+    const int moved = smoother.sweep(m);
     counts.vertices_moved += moved;
-    if (moved + flip_sweep(m, counts) == 0) break;
+    if (moved + flip_sweep(m, failed_at, counts) == 0) break;
   }
   return m.to_tet_mesh(mesh.boundary);
 }

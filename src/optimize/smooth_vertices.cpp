@@ -13,8 +13,14 @@
 namespace tetfront::optimize {
 namespace {
 
-// Smaller gains in a star's η sum are not worth a move (nor a revisit).
-constexpr double kMinEtaGain = 1e-4;
+// Smaller gains in a star's η sum are not worth a move. (3e-4 rather than
+// 1e-4: as good a mesh or better on the cubes and the sphere, fewer moves.)
+constexpr double kMinEtaGain = 3e-4;
+// A comfortable star's move that gains less than this is not noticed by the
+// neighbours (TetComplex::move_vertex): it changes their tets too little to
+// be worth revisiting them and retrying their flips, and such moves are most
+// of the late sweeps.
+constexpr double kNoticedEtaGain = 1e-3;
 constexpr int kGradientSteps = 6;  // line searches per visit, at most
 constexpr double kMinObjectiveGain = 1e-12;
 
@@ -99,6 +105,10 @@ TetsScore current_score(const TetComplex& m, int v) {
   return s;
 }
 
+bool noticed(const TetsScore& moved, const TetsScore& current) {
+  return current.worst < kComfortableObjective || moved.eta_sum - current.eta_sum >= kNoticedEtaGain;
+}
+
 // Tries x + step * towards for each step, keeping the best in best.
 void search_line(const StarScore& star, const Point& x, const Vector& towards,
                  const std::initializer_list<double>& steps, TetsScore& best,
@@ -114,12 +124,13 @@ void search_line(const StarScore& star, const Point& x, const Vector& towards,
 bool move_towards_targets(TetComplex& m, int v) {
   const Point x = m.point(v);
   const StarScore star(m, v);
-  TetsScore best = current_score(m, v);
+  const TetsScore current = current_score(m, v);
+  TetsScore best = current;
   Point best_position = x;
   for (const Point& target : targets(m, v))
     search_line(star, x, target - x, {1.0, 0.5, 0.25}, best, best_position);
   if (best_position == x) return false;
-  m.move_vertex(v, best_position);
+  m.move_vertex(v, best_position, noticed(best, current));
   return true;
 }
 
@@ -128,14 +139,15 @@ bool move_towards_targets(TetComplex& m, int v) {
 bool gradient_step(TetComplex& m, int v) {
   const Point x = m.point(v);
   const StarScore star(m, v);
-  TetsScore best = current_score(m, v);
+  const TetsScore current = current_score(m, v);
+  TetsScore best = current;
   const auto [gradient, edge] = eta_gradient(m, v, best.worst < kComfortableObjective);
   const double norm = std::sqrt(gradient.squared_length());
   if (!(norm > 0)) return false;
   Point best_position = x;
   search_line(star, x, gradient * (edge / norm), {0.3, 0.1, 0.03, 0.01}, best, best_position);
   if (best_position == x) return false;
-  m.move_vertex(v, best_position);
+  m.move_vertex(v, best_position, noticed(best, current));
   return true;
 }
 
@@ -158,10 +170,16 @@ Point ideal_apex(const Point& p, const Point& q, const Point& r, const Point& si
   return CGAL::centroid(p, q, r) + normal * (std::sqrt(2.0 / 3.0) * mean_edge / length);
 }
 
-int smooth_vertices(TetComplex& mesh) {
+Smoother::Smoother(const TetComplex& mesh) : visited_at_(mesh.vertex_count(), 0) {}
+
+int Smoother::sweep(TetComplex& mesh) {
+  visited_at_.resize(mesh.vertex_count(), 0);
   int moved = 0;
-  for (int v = 0; v < mesh.vertex_count(); ++v)
-    if (!mesh.is_fixed(v) && mesh.recent(v) && smooth_vertex(mesh, v)) ++moved;
+  for (int v = 0; v < mesh.vertex_count(); ++v) {
+    if (mesh.is_fixed(v) || mesh.changed_at(v) <= visited_at_[v]) continue;
+    if (smooth_vertex(mesh, v)) ++moved;
+    visited_at_[v] = mesh.changes();
+  }
   return moved;
 }
 

@@ -3,18 +3,26 @@
 // (the mean of its incident tets' ideal apexes, its neighbours' centroid, the
 // ideal apex of its worst tet), judged by the worst objective of its star.
 #pragma once
+#include <vector>
+
 #include "optimize/move_score.h"
 #include "optimize/tet_complex.h"
 
 namespace tetfront::optimize {
 
-// One sweep over the free vertices whose star changed recently, in index
-// order. A move is taken when it
+// Smoothing sweeps over the free vertices, in index order, each visiting
+// those whose star changed since their last visit. A move is taken when it
 // raises the star's minimum objective, or keeps that minimum above
 // min(old minimum, kComfortableObjective) while raising the star's sum.
-// Every incident tet stays positively oriented (exact). Returns the number of
-// vertices moved.
-int smooth_vertices(TetComplex& mesh);
+// Every incident tet stays positively oriented (exact).
+class Smoother {
+ public:
+  explicit Smoother(const TetComplex& mesh);
+  int sweep(TetComplex& mesh);  // returns the number of vertices moved
+
+ private:
+  std::vector<long> visited_at_;  // per vertex, mesh.changes() after its last visit
+};
 
 // Moves free vertex v once as a sweep does; true when it moved.
 bool smooth_vertex(TetComplex& mesh, int v);

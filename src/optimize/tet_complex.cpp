@@ -55,7 +55,7 @@ std::vector<int> closed_edge_link(const TetComplex& m, int a, int b, const std::
 
 TetComplex::TetComplex(const TetMesh& mesh, int fixed_vertices)
     : tets_of_vertex_(mesh.points.size()),
-      touched_(mesh.points.size(), 1),
+      changed_at_(mesh.points.size(), 1),
       fixed_vertices_(fixed_vertices) {
   points_.reserve(mesh.points.size());
   for (const Point3& p : mesh.points) points_.emplace_back(p[0], p[1], p[2]);
@@ -88,16 +88,16 @@ std::vector<int> TetComplex::tets_around_edge(int a, int b) const {
 int TetComplex::add_vertex(const Point& p) {
   points_.push_back(p);
   tets_of_vertex_.emplace_back();
-  touched_.push_back(sweep_);
+  changed_at_.push_back(++changes_);
   return int(points_.size()) - 1;
 }
 
-void TetComplex::move_vertex(int v, const Point& p) {
+void TetComplex::move_vertex(int v, const Point& p, bool noticed) {
   points_[v] = p;
   for (int t : tets_of_vertex_[v]) {
     const Tet& q = tets_[t];
     shape_[t] = tet_shape(points_[q[0]], points_[q[1]], points_[q[2]], points_[q[3]]);
-    touch(q);
+    if (noticed) touch(q);
   }
 }
 

@@ -33,17 +33,20 @@ class TetComplex {
   // Adds a free vertex (with no tets yet); returns its index.
   int add_vertex(const Point& p);
 
-  // Moves vertex v (not fixed); refreshes the objective of its tets.
-  void move_vertex(int v, const Point& p);
+  // Moves vertex v (not fixed); refreshes the objective of its tets. A move
+  // that is not `noticed` (a smoothing move of small gain) advances no
+  // change stamp: it makes no move be retried.
+  void move_vertex(int v, const Point& p, bool noticed = true);
 
   // Kills the tets `old` and adds `fresh` (positively oriented) with `stage`.
   void replace(const std::vector<int>& old, const std::vector<Tet>& fresh, std::uint8_t stage);
 
-  // Sweeps: a vertex is "recent" when its star changed in this sweep or the
-  // one before; a sweep need not revisit the others, whose moves it already
-  // tried on the same configuration.
-  void next_sweep() { ++sweep_; }
-  bool recent(int v) const { return touched_[v] >= sweep_ - 1; }
+  // Change stamps: a count of the star changes so far, and per vertex the
+  // count at its star's last change. A move that failed on some vertices'
+  // stars fails again while none of them changed after it; the sweeps retry
+  // only what changed.
+  long changes() const { return changes_; }
+  long changed_at(int v) const { return changed_at_[v]; }
 
   // Stage tag of tet t (1, 2, or kOptimizedStage for tets made by a move).
   std::uint8_t stage(int t) const { return stage_[t]; }
@@ -55,7 +58,8 @@ class TetComplex {
  private:
   void add_tet(const Tet& t, std::uint8_t stage);
   void touch(const Tet& t) {
-    for (int v : t) touched_[v] = sweep_;
+    ++changes_;
+    for (int v : t) changed_at_[v] = changes_;
   }
 
   std::vector<Point> points_;
@@ -64,8 +68,8 @@ class TetComplex {
   std::vector<TetShape> shape_;
   std::vector<std::uint8_t> stage_;
   std::vector<std::vector<int>> tets_of_vertex_;
-  std::vector<int> touched_;  // per vertex, the last sweep that changed its star
-  int sweep_ = 1;
+  std::vector<long> changed_at_;  // per vertex, changes_ at its star's last change
+  long changes_ = 1;
   int fixed_vertices_;
 };
 

@@ -41,10 +41,8 @@ TEST_CASE("a displaced centre moves back towards the middle", "[optimize]") {
                               m.point(m.tet(t)[3])) == CGAL::POSITIVE);
   const double before = worst_objective(m);
   const Point fixed_before = m.point(0);
-  for (int sweep = 0; sweep < 10; ++sweep) {
-    m.next_sweep();
-    optimize::smooth_vertices(m);
-  }
+  optimize::Smoother smoother(m);
+  for (int sweep = 0; sweep < 10; ++sweep) smoother.sweep(m);
   CHECK(worst_objective(m) > before);
   const double centred = worst_objective(TetComplex(octahedron_star({0, 0, 0}), 7));  // the optimum
   CHECK(worst_objective(m) > centred - 1e-3);
@@ -57,6 +55,24 @@ TEST_CASE("a displaced centre moves back towards the middle", "[optimize]") {
 
 TEST_CASE("fixed vertices never move", "[optimize]") {
   TetComplex m(octahedron_star({0.4, 0.25, -0.15}), 7);  // all fixed
-  CHECK(optimize::smooth_vertices(m) == 0);
+  optimize::Smoother smoother(m);
+  CHECK(smoother.sweep(m) == 0);
   CHECK(m.point(6) == Point(0.4, 0.25, -0.15));
+}
+
+TEST_CASE("a sweep revisits only the vertices whose star changed", "[optimize]") {
+  TetComplex m(octahedron_star({0.4, 0.25, -0.15}), 6);
+  optimize::Smoother smoother(m);
+  int sweeps = 0;
+  while (smoother.sweep(m) > 0) REQUIRE(++sweeps < 50);
+  const Point settled = m.point(6);
+  const Point displaced(0.4, 0.25, -0.15);
+  // An unnoticed move changes no star: the centre is not visited again.
+  m.move_vertex(6, displaced, false);
+  CHECK(smoother.sweep(m) == 0);
+  CHECK(m.point(6) == displaced);
+  // A noticed one does: the centre is visited and moves back.
+  m.move_vertex(6, displaced);
+  CHECK(smoother.sweep(m) == 1);
+  CHECK((m.point(6) - settled).squared_length() < (displaced - settled).squared_length());
 }
