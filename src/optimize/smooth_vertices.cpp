@@ -105,8 +105,11 @@ TetsScore current_score(const TetComplex& m, int v) {
   return s;
 }
 
+// Whether a move from `current` to `moved` counts as a change of the stars
+// it touches: always while the star is uncomfortable, else on a large gain.
 bool noticed(const TetsScore& moved, const TetsScore& current) {
-  return current.worst < kComfortableObjective || moved.eta_sum - current.eta_sum >= kNoticedEtaGain;
+  return current.worst < kComfortableObjective ||
+         moved.eta_sum - current.eta_sum >= kNoticedEtaGain;
 }
 
 // Tries x + step * towards for each step, keeping the best in best.
@@ -121,9 +124,8 @@ void search_line(const StarScore& star, const Point& x, const Vector& towards,
 }
 
 // The best of the positions x + step (target - x), if better than x.
-bool move_towards_targets(TetComplex& m, int v) {
+bool move_towards_targets(TetComplex& m, int v, const StarScore& star) {
   const Point x = m.point(v);
-  const StarScore star(m, v);
   const TetsScore current = current_score(m, v);
   TetsScore best = current;
   Point best_position = x;
@@ -136,9 +138,8 @@ bool move_towards_targets(TetComplex& m, int v) {
 
 // A line search along the gradient of the star's η sum; true if it moved.
 // Below kComfortableObjective the search follows the worst tet's gradient.
-bool gradient_step(TetComplex& m, int v) {
+bool gradient_step(TetComplex& m, int v, const StarScore& star) {
   const Point x = m.point(v);
-  const StarScore star(m, v);
   const TetsScore current = current_score(m, v);
   TetsScore best = current;
   const auto [gradient, edge] = eta_gradient(m, v, best.worst < kComfortableObjective);
@@ -155,8 +156,9 @@ bool gradient_step(TetComplex& m, int v) {
 
 bool smooth_vertex(TetComplex& m, int v) {
   if (m.tets_around(v).empty()) return false;
-  bool moved = move_towards_targets(m, v);
-  for (int i = 0; i < kGradientSteps && gradient_step(m, v); ++i) moved = true;
+  const StarScore star(m, v);  // v's moves leave the faces opposite it as they are
+  bool moved = move_towards_targets(m, v, star);
+  for (int i = 0; i < kGradientSteps && gradient_step(m, v, star); ++i) moved = true;
   return moved;
 }
 

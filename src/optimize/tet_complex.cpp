@@ -46,7 +46,8 @@ std::vector<int> closed_edge_link(const TetComplex& m, int a, int b, const std::
   std::vector<int> link = {first};
   while (link.size() < ring.size()) {
     const int s = successor(link.back());
-    if (s < 0 || std::find(link.begin(), link.end(), s) != link.end()) return {};  // open, or two cycles
+    // Open (no successor) or a second cycle (a vertex seen again): no closed link.
+    if (s < 0 || std::find(link.begin(), link.end(), s) != link.end()) return {};
     link.push_back(s);
   }
   if (successor(link.back()) != link.front()) return {};

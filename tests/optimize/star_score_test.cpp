@@ -71,7 +71,8 @@ TEST_CASE("StarScore stops below the floor", "[optimize]") {
   CHECK(star.at(near_face, s.worst - 1e-6).valid);
 }
 
-TEST_CASE("change stamps: a noticed move changes its star, an unnoticed one does not", "[optimize]") {
+TEST_CASE("change stamps: a noticed move changes its star, an unnoticed one not",
+          "[optimize]") {
   TetComplex m(octahedron_star(), 6);
   const long start = m.changes();
   m.move_vertex(6, Point(0.05, 0.1, 0.05), false);
