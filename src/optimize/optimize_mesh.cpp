@@ -67,7 +67,8 @@ bool improve_tet(TetComplex& m, int t, double mean_eta, OptimizeCounts& counts) 
 
 // Per tet slot, mesh.changes() when improve_tet last failed on it (-1:
 // never). Every move it tries reads only tets around t's vertices, so it
-// fails again until one of their stars changes.
+// fails again until one of their stars changes (but for unnoticed smoothing
+// moves and the small drift of the mean η between sweeps).
 using FailedAt = std::vector<long>;
 
 bool worth_trying(const TetComplex& m, int t, const FailedAt& failed_at) {
