@@ -3,16 +3,24 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <initializer_list>
 #include <utility>
 #include <vector>
 
 #include "optimize/objective.h"
+#include "optimize/star_score.h"
 
 namespace tetfront::optimize {
 namespace {
 
-// Smaller gains in a star's η sum are not worth a move (nor a revisit).
-constexpr double kMinEtaGain = 1e-4;
+// Smaller gains in a star's η sum are not worth a move. (3e-4 rather than
+// 1e-4: as good a mesh or better on the cubes and the sphere, fewer moves.)
+constexpr double kMinEtaGain = 3e-4;
+// A comfortable star's move that gains less than this is not noticed by the
+// neighbours (TetComplex::move_vertex): it changes their tets too little to
+// be worth revisiting them and retrying their flips, and such moves are most
+// of the late sweeps.
+constexpr double kNoticedEtaGain = 1e-3;
 constexpr int kGradientSteps = 6;  // line searches per visit, at most
 constexpr double kMinObjectiveGain = 1e-12;
 
@@ -29,19 +37,12 @@ Point ideal_apex(const TetComplex& m, const std::array<int, 3>& f, const Point& 
   return optimize::ideal_apex(m.point(f[0]), m.point(f[1]), m.point(f[2]), side);
 }
 
-// The star of v as tets, for scoring v at other positions.
-std::vector<Tet> star_tets(const TetComplex& m, int v) {
-  std::vector<Tet> tets;
-  for (int t : m.tets_around(v)) tets.push_back(m.tet(t));
-  return tets;
-}
-
 // Below kComfortableObjective the worst tet comes first; above it, the η
 // sum, as long as the worst stays comfortable. Raising the worst tet of a
 // comfortable star is no gain: it would undo the η moves, and cycle.
 bool better(const TetsScore& candidate, const TetsScore& current) {
   if (!candidate.valid) return false;
-  const double floor = std::min(current.worst, kComfortableObjective);
+  const double floor = acceptable_floor(current.worst);
   if (current.worst < kComfortableObjective && candidate.worst > current.worst + kMinObjectiveGain)
     return true;
   return candidate.worst >= floor && candidate.eta_sum > current.eta_sum + kMinEtaGain;
@@ -84,7 +85,7 @@ std::pair<Vector, double> eta_gradient(const TetComplex& m, int v, bool worst_on
     const double s = (x - p).squared_length() + (x - q).squared_length() +
                      (x - r).squared_length() + (q - p).squared_length() +
                      (r - q).squared_length() + (p - r).squared_length();
-    const double eta = 12.0 * std::cbrt(9.0 * six_volume * six_volume / 36.0) / s;
+    const double eta = 12.0 * positive_cbrt(six_volume * six_volume / 4.0) / s;
     const Vector s_gradient = 2.0 * ((x - p) + (x - q) + (x - r));
     gradient = gradient + eta * ((2.0 / 3.0) * normal / six_volume - s_gradient / s);
     edge_sum += std::sqrt((x - p).squared_length()) + std::sqrt((x - q).squared_length()) +
@@ -93,40 +94,61 @@ std::pair<Vector, double> eta_gradient(const TetComplex& m, int v, bool worst_on
   return {gradient, edge_sum / (3.0 * (worst_only ? 1.0 : double(m.tets_around(v).size())))};
 }
 
+// v's star as it is, from the cached shapes (the same sums as scoring it).
+TetsScore current_score(const TetComplex& m, int v) {
+  TetsScore s;
+  for (int t : m.tets_around(v)) {
+    s.worst = std::min(s.worst, m.objective(t));
+    s.eta_sum += m.eta(t);
+  }
+  s.valid = true;
+  return s;
+}
+
+// Whether a move from `current` to `moved` counts as a change of the stars
+// it touches: always while the star is uncomfortable, else on a large gain.
+bool noticed(const TetsScore& moved, const TetsScore& current) {
+  return current.worst < kComfortableObjective ||
+         moved.eta_sum - current.eta_sum >= kNoticedEtaGain;
+}
+
+// Tries x + step * towards for each step, keeping the best in best.
+void search_line(const StarScore& star, const Point& x, const Vector& towards,
+                 const std::initializer_list<double>& steps, TetsScore& best,
+                 Point& best_position) {
+  for (double step : steps) {
+    const Point y = x + step * towards;
+    const TetsScore s = star.at(y, acceptable_floor(best.worst));
+    if (better(s, best)) best = s, best_position = y;
+  }
+}
+
 // The best of the positions x + step (target - x), if better than x.
-bool move_towards_targets(TetComplex& m, int v) {
+bool move_towards_targets(TetComplex& m, int v, const StarScore& star) {
   const Point x = m.point(v);
-  const std::vector<Tet> star = star_tets(m, v);
-  TetsScore best = score_with_vertex_at(m, star, v, x);
+  const TetsScore current = current_score(m, v);
+  TetsScore best = current;
   Point best_position = x;
   for (const Point& target : targets(m, v))
-    for (double step : {1.0, 0.5, 0.25}) {
-      const Point y = x + step * (target - x);
-      const TetsScore s = score_with_vertex_at(m, star, v, y);
-      if (better(s, best)) best = s, best_position = y;
-    }
+    search_line(star, x, target - x, {1.0, 0.5, 0.25}, best, best_position);
   if (best_position == x) return false;
-  m.move_vertex(v, best_position);
+  m.move_vertex(v, best_position, noticed(best, current));
   return true;
 }
 
 // A line search along the gradient of the star's η sum; true if it moved.
 // Below kComfortableObjective the search follows the worst tet's gradient.
-bool gradient_step(TetComplex& m, int v) {
+bool gradient_step(TetComplex& m, int v, const StarScore& star) {
   const Point x = m.point(v);
-  const std::vector<Tet> star = star_tets(m, v);
-  TetsScore best = score_with_vertex_at(m, star, v, x);
+  const TetsScore current = current_score(m, v);
+  TetsScore best = current;
   const auto [gradient, edge] = eta_gradient(m, v, best.worst < kComfortableObjective);
   const double norm = std::sqrt(gradient.squared_length());
   if (!(norm > 0)) return false;
   Point best_position = x;
-  for (double step : {0.3, 0.1, 0.03, 0.01}) {
-    const Point y = x + gradient * (step * edge / norm);
-    const TetsScore s = score_with_vertex_at(m, star, v, y);
-    if (better(s, best)) best = s, best_position = y;
-  }
+  search_line(star, x, gradient * (edge / norm), {0.3, 0.1, 0.03, 0.01}, best, best_position);
   if (best_position == x) return false;
-  m.move_vertex(v, best_position);
+  m.move_vertex(v, best_position, noticed(best, current));
   return true;
 }
 
@@ -134,8 +156,9 @@ bool gradient_step(TetComplex& m, int v) {
 
 bool smooth_vertex(TetComplex& m, int v) {
   if (m.tets_around(v).empty()) return false;
-  bool moved = move_towards_targets(m, v);
-  for (int i = 0; i < kGradientSteps && gradient_step(m, v); ++i) moved = true;
+  const StarScore star(m, v);  // v's moves leave the faces opposite it as they are
+  bool moved = move_towards_targets(m, v, star);
+  for (int i = 0; i < kGradientSteps && gradient_step(m, v, star); ++i) moved = true;
   return moved;
 }
 
@@ -149,10 +172,16 @@ Point ideal_apex(const Point& p, const Point& q, const Point& r, const Point& si
   return CGAL::centroid(p, q, r) + normal * (std::sqrt(2.0 / 3.0) * mean_edge / length);
 }
 
-int smooth_vertices(TetComplex& mesh) {
+Smoother::Smoother(const TetComplex& mesh) : visited_at_(mesh.vertex_count(), 0) {}
+
+int Smoother::sweep(TetComplex& mesh) {
+  visited_at_.resize(mesh.vertex_count(), 0);
   int moved = 0;
-  for (int v = 0; v < mesh.vertex_count(); ++v)
-    if (!mesh.is_fixed(v) && mesh.recent(v) && smooth_vertex(mesh, v)) ++moved;
+  for (int v = 0; v < mesh.vertex_count(); ++v) {
+    if (mesh.is_fixed(v) || mesh.changed_at(v) <= visited_at_[v]) continue;
+    if (smooth_vertex(mesh, v)) ++moved;
+    visited_at_[v] = mesh.changes();
+  }
   return moved;
 }
 
