@@ -56,6 +56,18 @@ io::JsonObject summary_json(const QualitySummary& s) {
   return json;
 }
 
+io::JsonObject size_field_json(const SizeFieldReport& f) {
+  io::JsonObject json;
+  json.add("mode", f.graded ? "graded" : "uniform")
+      .add("gradation", f.gradation)
+      .add("h_min", f.h_min)
+      .add("h_max", f.h_max)
+      .add("ratio_mean", f.ratio_mean)
+      .add("ratio_std", f.ratio_std)
+      .add("ratio_frac_within_0.7_1.4", f.ratio_frac_within);
+  return json;
+}
+
 io::JsonObject optimization_json(const OptimizationReport& o) {
   io::JsonObject json;
   json.add("ran", o.ran)
@@ -112,15 +124,6 @@ std::string mesh_report_json(const MeshResult& r, const quality::QualityReport& 
       .add("optimize", r.seconds.optimize)
       .add("certify", r.seconds.certify)
       .add("total", r.seconds.total);
-  const SizeFieldReport& f = r.size_field;
-  io::JsonObject size_field;
-  size_field.add("mode", f.graded ? "graded" : "uniform")
-      .add("gradation", f.gradation)
-      .add("h_min", f.h_min)
-      .add("h_max", f.h_max)
-      .add("ratio_mean", f.ratio_mean)
-      .add("ratio_std", f.ratio_std)
-      .add("ratio_frac_within_0.7_1.4", f.ratio_frac_within);
   io::JsonArray failures;
   for (const std::string& f : r.certificate_failures) failures.push(f);
   io::JsonObject json;
@@ -133,7 +136,7 @@ std::string mesh_report_json(const MeshResult& r, const quality::QualityReport& 
       .add("generated_tets", r.stage1_tets + r.stage2_tets)
       .add("restarts", r.restarts)
       .add("size", r.size_used)
-      .add("size_field", size_field)
+      .add("size_field", size_field_json(r.size_field))
       .add("star_fills", r.star_fills)
       .add("retreats", r.retreats)
       .add("front_faces_left", r.front_faces_left)

@@ -28,7 +28,7 @@ class SizeField {
   double at(const Point& x) const;
   // h at input vertex `v` (precomputed).
   double at_vertex(int v) const;
-  // The largest h of a graded field (its cap, scaled).
+  // The largest h: h_E of a uniform field, the (scaled) cap of a graded one.
   double cap() const;
   // The same field times `factor` (the paper's restarts, h_E (1 + δ)).
   SizeField scaled(double factor) const;

@@ -175,7 +175,7 @@ MeshResult mesh_surface(const SurfaceMesh& surface, const Options& options) {
   for (int k = 0; k <= options.max_restarts; ++k) {
     result.restarts = k;
     const size::SizeField field = base_field.scaled(scale_of_try(options, k));
-    result.size_used = field.is_uniform() ? field.at(Point(0, 0, 0)) : field.cap();
+    result.size_used = field.cap();  // h_E when uniform
     state = std::make_unique<stages::BuildState>(
         surface, stages::derive_parameters(options, result.size_used), field);
     Clock::time_point t = Clock::now();
