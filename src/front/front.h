@@ -37,6 +37,9 @@ class Front {
   // The alive face with vertex set {a, b, c}, or -1.
   int find(int a, int b, int c) const;
 
+  // A key of the undirected edge {a, b}.
+  static std::uint64_t edge_key(int a, int b);
+
   // Number of alive faces using edge {a, b}.
   int edge_count(int a, int b) const;
 
@@ -62,7 +65,6 @@ class Front {
   }
 
  private:
-  static std::uint64_t edge_key(int a, int b);
   struct TripleHash {
     std::size_t operator()(const std::array<int, 3>& t) const;
   };

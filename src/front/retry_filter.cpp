@@ -2,15 +2,9 @@
 
 #include <algorithm>
 
+#include "front/front.h"
+
 namespace tetfront::front {
-namespace {
-
-std::uint64_t edge_key(int a, int b) {
-  if (a > b) std::swap(a, b);
-  return (std::uint64_t(std::uint32_t(a)) << 32) | std::uint32_t(b);
-}
-
-}  // namespace
 
 void RetryFilter::rejected(int face, const std::array<int, 3>& base,
                            const CGAL::Bbox_3& sphere_box, const std::vector<int>& tried,
@@ -26,7 +20,7 @@ void RetryFilter::rejected(int face, const std::array<int, 3>& base,
   spheres_.insert(face, sphere_box);
   for (int b : blockers) by_blocker_[b].push_back({face, ticket});
   for (int q : tried)
-    for (int v : base) by_edge_[edge_key(v, q)].push_back({face, ticket});
+    for (int v : base) by_edge_[Front::edge_key(v, q)].push_back({face, ticket});
 }
 
 void RetryFilter::wake(int face) {
@@ -48,7 +42,7 @@ void RetryFilter::face_removed(int face) {
 
 void RetryFilter::face_added(const std::array<int, 3>& vertices) {
   for (int i = 0; i < 3; ++i) {
-    const auto it = by_edge_.find(edge_key(vertices[i], vertices[(i + 1) % 3]));
+    const auto it = by_edge_.find(Front::edge_key(vertices[i], vertices[(i + 1) % 3]));
     if (it == by_edge_.end()) continue;
     wake_all(it->second);
     by_edge_.erase(it);

@@ -191,6 +191,16 @@ std::string table_row(const std::string& label, const Stats& s) {
 
 }  // namespace
 
+std::vector<std::pair<int, int>> unique_edge_list(const TetMesh& mesh) {
+  const GroupedKeys<int> edges = unique_edges(mesh);
+  std::vector<std::pair<int, int>> list;
+  list.reserve(edges.rest.size());
+  for (std::size_t u = 0; u + 1 < edges.offsets.size(); ++u)
+    for (std::size_t k = edges.offsets[u]; k < edges.offsets[u + 1]; ++k)
+      list.emplace_back(int(u), edges.rest[k]);
+  return list;
+}
+
 QualityReport measure_quality(const TetMesh& mesh) {
   check_indices(mesh);
   QualityReport report;

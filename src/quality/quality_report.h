@@ -38,6 +38,9 @@ struct QualityReport {
   std::size_t tets_with_dihedral_below_10_deg = 0;  // tets with at least one
 };
 
+// The mesh's distinct edges (u, w), u < w, in order of u then w.
+std::vector<std::pair<int, int>> unique_edge_list(const TetMesh& mesh);
+
 // Measures every tet of the mesh. Throws std::invalid_argument when a tet
 // refers to a vertex that does not exist.
 QualityReport measure_quality(const TetMesh& mesh);

@@ -77,9 +77,10 @@ bool sizes_vary(const std::vector<double>& sizes) {
 
 SizeField SizeField::uniform(double h) { return SizeField(h, nullptr, 1.0); }
 
-SizeField SizeField::graded(const SurfaceMesh& surface, double gradation, double cap) {
+SizeField SizeField::graded(const SurfaceMesh& surface, std::vector<double> vertex_sizes,
+                            double gradation, double cap) {
   auto g = std::make_shared<Graded>();
-  g->raw = vertex_edge_sizes(surface);
+  g->raw = std::move(vertex_sizes);
   g->slope = std::max(gradation - 1.0, 0.0);
   g->cap = cap;
   std::vector<std::size_t> used;
@@ -106,7 +107,7 @@ double SizeField::at_vertex(int v) const {
   return is_uniform() ? uniform_h_ * scale_ : graded_->at_vertex[v] * scale_;
 }
 
-double SizeField::cap() const { return is_uniform() ? at(Point(0, 0, 0)) : graded_->cap * scale_; }
+double SizeField::cap() const { return (is_uniform() ? uniform_h_ : graded_->cap) * scale_; }
 
 SizeField SizeField::scaled(double factor) const {
   return SizeField(uniform_h_, graded_, scale_ * factor);

@@ -20,8 +20,10 @@ class SizeField {
  public:
   // The paper's constant h_E.
   static SizeField uniform(double h);
-  // Graded from the surface, capped at `cap` (> 0).
-  static SizeField graded(const SurfaceMesh& surface, double gradation, double cap);
+  // Graded from the surface, whose vertex_edge_sizes are `vertex_sizes`,
+  // capped at `cap` (> 0).
+  static SizeField graded(const SurfaceMesh& surface, std::vector<double> vertex_sizes,
+                          double gradation, double cap);
 
   bool is_uniform() const { return graded_ == nullptr; }
   // h(x).

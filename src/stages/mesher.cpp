@@ -50,7 +50,7 @@ size::SizeField make_size_field(const SurfaceMesh& surface, const Options& o) {
                       (o.size_mode == SizeMode::automatic && size::sizes_vary(h_v));
   if (!graded) return size::SizeField::uniform(o.size > 0 ? o.size : mean_edge_length(surface));
   const double cap = o.size > 0 ? o.size : *std::max_element(h_v.begin(), h_v.end());
-  return size::SizeField::graded(surface, o.gradation, cap);
+  return size::SizeField::graded(surface, h_v, o.gradation, cap);
 }
 
 // h over the mesh vertices and ℓ/h over its edges, h the mean at the ends.
@@ -65,12 +65,7 @@ SizeFieldReport measure_size_field(const TetMesh& mesh, const size::SizeField& f
   if (h.empty()) return r;
   r.h_min = *std::min_element(h.begin(), h.end());
   r.h_max = *std::max_element(h.begin(), h.end());
-  std::vector<std::pair<int, int>> edges;
-  for (const Tet& t : mesh.tets)
-    for (int i = 0; i < 4; ++i)
-      for (int j = i + 1; j < 4; ++j) edges.emplace_back(std::minmax(t[i], t[j]));
-  std::sort(edges.begin(), edges.end());
-  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  const std::vector<std::pair<int, int>> edges = quality::unique_edge_list(mesh);
   double sum = 0, sum_sq = 0, within = 0;
   for (const auto& [a, b] : edges) {
     const Point3& p = mesh.points[a];

@@ -52,7 +52,7 @@ TEST_CASE("size field: graded is the cone minimum, exactly", "[size]") {
   const std::vector<double> h_v = tetfront::size::vertex_edge_sizes(s);
   REQUIRE(tetfront::size::sizes_vary(h_v));
   const double gradation = 1.3, cap = 0.25;  // below the outer sphere's h_v
-  const SizeField f = SizeField::graded(s, gradation, cap);
+  const SizeField f = SizeField::graded(s, h_v, gradation, cap);
   REQUIRE_FALSE(f.is_uniform());
   CHECK(f.cap() == cap);
   for (std::size_t v = 0; v < s.points.size(); ++v) {
