@@ -62,6 +62,7 @@ TetComplex::TetComplex(const TetMesh& mesh, int fixed_vertices)
   for (const Point3& p : mesh.points) points_.emplace_back(p[0], p[1], p[2]);
   for (std::size_t t = 0; t < mesh.tets.size(); ++t)
     add_tet(mesh.tets[t], mesh.tet_stage.empty() ? 0 : mesh.tet_stage[t]);
+  for (const TetShape& s : shape_) eta_floor_ = std::min(eta_floor_, s.eta);
 }
 
 void TetComplex::add_tet(const Tet& t, std::uint8_t stage) {

@@ -26,6 +26,9 @@ class TetComplex {
   double objective(int t) const { return shape_[t].objective; }
   double eta(int t) const { return shape_[t].eta; }
   const std::vector<int>& tets_around(int v) const { return tets_of_vertex_[v]; }
+  // The worst η of the mesh as given. No move makes a tet below it, so the
+  // optimised mesh's minimum η is never worse than the generated one's.
+  double eta_floor() const { return eta_floor_; }
 
   // The alive tets containing both a and b.
   std::vector<int> tets_around_edge(int a, int b) const;
@@ -71,6 +74,7 @@ class TetComplex {
   std::vector<long> changed_at_;  // per vertex, changes_ at its star's last change
   long changes_ = 1;
   int fixed_vertices_;
+  double eta_floor_ = 1.0;
 };
 
 // The link of edge (a, b) whose tets are `ring`, ordered so that each

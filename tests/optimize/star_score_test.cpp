@@ -1,6 +1,7 @@
 // StarScore scores a vertex's star at other positions exactly as
 // score_with_vertex_at does on the same tets, and the change stamps of
 // TetComplex say which stars changed since a given moment.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <vector>
 
@@ -15,9 +16,9 @@ namespace {
 
 // A centre vertex 6 inside an octahedron, coned to its eight faces, with the
 // tets' vertex order varied so that the centre takes every position.
-TetMesh octahedron_star() {
+TetMesh octahedron_star(const Point3& centre = {0.1, 0.2, 0.1}) {
   TetMesh m;
-  m.points = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}, {0.1, 0.2, 0.1}};
+  m.points = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}, centre};
   const int faces[8][3] = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4},
                            {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
   auto pt = [&](int i) { return Point(m.points[i][0], m.points[i][1], m.points[i][2]); };
@@ -62,13 +63,28 @@ TEST_CASE("StarScore agrees with score_with_vertex_at", "[optimize]") {
 }
 
 TEST_CASE("StarScore stops below the floor", "[optimize]") {
-  const TetComplex m(octahedron_star(), 6);
+  // The mesh starts flatter, so its η floor admits the flat tet.
+  const TetComplex m(octahedron_star({0.3, 0.3, 0.39}), 6);
   const optimize::StarScore star(m, 6);
   const Point near_face(0.3, 0.3, 0.38);  // valid, with a flat tet
   const optimize::TetsScore s = star.at(near_face, -1.0);
   REQUIRE(s.valid);
   CHECK_FALSE(star.at(near_face, s.worst + 1e-6).valid);
   CHECK(star.at(near_face, s.worst - 1e-6).valid);
+}
+
+TEST_CASE("no move makes a tet below the mesh's starting worst η", "[optimize]") {
+  const TetComplex m(octahedron_star(), 6);
+  double worst_eta = 2;
+  for (int t = 0; t < m.tet_slots(); ++t) worst_eta = std::min(worst_eta, m.eta(t));
+  CHECK(m.eta_floor() == worst_eta);
+  const Point near_face(0.3, 0.3, 0.38);  // a tet flatter than any of the mesh's
+  const optimize::TetsScore flat = optimize::score_with_vertex_at(
+      TetComplex(octahedron_star({0.3, 0.3, 0.39}), 6), star_of(m, 6), 6, near_face);
+  REQUIRE(flat.valid);  // positive, and allowed where the mesh started that flat
+  CHECK_FALSE(optimize::StarScore(m, 6).at(near_face, -1.0).valid);
+  CHECK_FALSE(optimize::score_with_vertex_at(m, star_of(m, 6), 6, near_face).valid);
+  CHECK(optimize::StarScore(m, 6).at(Point(0, 0, 0), -1.0).valid);
 }
 
 TEST_CASE("change stamps: a noticed move changes its star, an unnoticed one not",
