@@ -38,6 +38,10 @@ std::array<std::array<int, 3>, 3> side_faces(const Candidate& c);
 bool is_valid(const std::vector<Point>& points, const front::Front& front,
               const Neighbourhood& near, const Candidate& c, int& blocker);
 
+// How far from E's box a front face can fail Q2-Q5: the largest distance
+// bound, x `length`.
+double criteria_reach(const LoopCriteria& criteria, double length);
+
 // Q2-Q7 with lengths x `length` (h_E); Q1 is checked by the caller.
 bool is_suitable(const std::vector<Point>& points, const front::Front& front,
                  const Neighbourhood& near, const Candidate& c, const LoopCriteria& criteria,

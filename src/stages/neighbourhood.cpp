@@ -4,9 +4,31 @@
 
 namespace tetfront::stages {
 
+namespace {
+
+bool contains(const CGAL::Bbox_3& outer, const CGAL::Bbox_3& inner) {
+  for (int i = 0; i < 3; ++i)
+    if (inner.min(i) < outer.min(i) || inner.max(i) > outer.max(i)) return false;
+  return true;
+}
+
+}  // namespace
+
+void fetch_faces(const front::Front& front, const CGAL::Bbox_3& box, Neighbourhood& near) {
+  near.fetched = false;
+  faces_meeting(front, near, box, near.fetched_faces);
+  near.fetched_box = box;
+  near.fetched = true;
+}
+
 void faces_meeting(const front::Front& front, const Neighbourhood& near,
                    const CGAL::Bbox_3& box, std::vector<int>& out) {
   out.clear();
+  if (near.fetched && contains(near.fetched_box, box)) {
+    for (int f : near.fetched_faces)
+      if (CGAL::do_overlap(front.face(f).box, box)) out.push_back(f);
+    return;
+  }
   front.faces_near(box, out);
   out.erase(std::remove(out.begin(), out.end(), near.base), out.end());
 }

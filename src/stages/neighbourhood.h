@@ -1,6 +1,6 @@
 // The front around one base face, as the tests of its candidates see it:
-// each test asks the front's R-tree for the faces near its own tet (a tet's
-// reach is about a third of the volume around the whole search sphere).
+// the faces whose boxes meet the union of the candidates' reaches, fetched
+// from the front's R-tree once; each test filters them by its own box.
 #pragma once
 #include <vector>
 
@@ -13,17 +13,35 @@ namespace tetfront::stages {
 struct Neighbourhood {
   int base = -1;  // the base face, never a neighbour of itself
 
+  // When `fetched`, the front faces whose boxes meet `fetched_box`, base
+  // left out, in the R-tree's order. The tree lists a smaller box's faces in
+  // the same relative order, so filtering this list answers a query inside
+  // fetched_box exactly as the tree would, verdicts and blockers alike.
+  bool fetched = false;
+  CGAL::Bbox_3 fetched_box;
+  std::vector<int> fetched_faces;
+
   // Scratch of the tests of one candidate, kept to spare allocations.
   struct Scratch {
-    std::vector<int> faces;
+    struct Node {
+      int id;
+      int face;  // a front face that has it
+    };
+    std::vector<int> reach_faces;   // Q2-Q7: the faces within the tests' reach
+    std::vector<Node> reach_nodes;  // and their nodes in it, E's own left out
+    std::vector<int> faces;         // V2: the faces whose boxes meet E's
     std::vector<int> node_stamp;  // per vertex: the last `stamp` that listed it
     int stamp = 0;
   };
   mutable Scratch scratch;
 };
 
+// Fetches the faces of `box` into near (see Neighbourhood::fetched).
+void fetch_faces(const front::Front& front, const CGAL::Bbox_3& box, Neighbourhood& near);
+
 // The alive front faces whose boxes meet `box`, the base face left out, in
-// no fixed order.
+// the R-tree's order: filtered from the fetched faces when box lies inside
+// the fetched box, else from the tree.
 void faces_meeting(const front::Front& front, const Neighbourhood& near,
                    const CGAL::Bbox_3& box, std::vector<int>& out);
 

@@ -43,6 +43,17 @@ void rank_ideal_points(const Point& a, const Point& b, const Point& c, const Ide
   }
 }
 
+// One R-tree query for all candidates: the faces within reach of any of
+// them (each test's box lies inside this one).
+void fetch_neighbourhood(const BuildState& s, const std::array<int, 3>& base,
+                         const LoopCriteria& k, double length, PlacementWorkspace& ws) {
+  CGAL::Bbox_3 box = s.points[base[0]].bbox() + s.points[base[1]].bbox() +
+                     s.points[base[2]].bbox();
+  for (const auto& ranked : ws.ranked) box += s.points[ranked.second].bbox();
+  for (const Point& p : ws.ideal_points) box += p.bbox();
+  fetch_faces(s.front, grown(box, criteria_reach(k, length)), ws.near);
+}
+
 // Q2-Q7 and V1-V2; a front face that fails the candidate joins `blockers`.
 bool passes(const BuildState& s, const PlacementWorkspace& ws, const Candidate& c,
             const LoopCriteria& k, double length, std::vector<int>& blockers) {
@@ -69,12 +80,14 @@ bool place_tet(BuildState& s, int base_face, const LoopCriteria& k, PlacementWor
   why.sphere_box = sphere_box;
   why.tried.clear();
   why.blockers.clear();
+  ws.near.fetched = false;
   rank_nodes(s, base, ideal.point, radius, sphere_box, k.min_quality, ws);  // Q1
   rank_ideal_points(a, b, c, ideal, k, ws);
   // Q1 depends on E alone: with no candidate left the front is not needed.
   if (ws.ranked.empty() && ws.ideal_points.empty()) return false;
 
   ws.near.base = base_face;
+  fetch_neighbourhood(s, base, k, size, ws);
   Candidate cand;
   for (const auto& [neg_quality, q] : ws.ranked) {
     why.tried.push_back(q);

@@ -20,9 +20,11 @@ class CriteriaCheck {
   CriteriaCheck(const std::vector<Point>& points, const front::Front& front,
                 const Neighbourhood& near, const Candidate& c, const LoopCriteria& k,
                 double length, int& blocker)
-      : points_(points), front_(front), near_(near), c_(c), k_(k), length_(length),
-        blocker_(blocker) {
+      : faces_(near.scratch.reach_faces), nodes_(near.scratch.reach_nodes), points_(points),
+        front_(front), near_(near), c_(c), k_(k), length_(length), blocker_(blocker) {
     blocker_ = -1;
+    faces_.clear();
+    nodes_.clear();
     const auto faces = side_faces(c);
     for (int i = 0; i < 3; ++i) {
       if (c.closes[i] >= 0) continue;  // closes: leaves the front
@@ -31,11 +33,10 @@ class CriteriaCheck {
       for (int j = 0; j < 3; ++j) s.p[j] = point(s.v[j]);
       const Vector n = CGAL::cross_product(s.p[1] - s.p[0], s.p[2] - s.p[0]);
       s.unit_normal = n / std::sqrt(n.squared_length());
-      open_sides_.push_back(s);
+      open_sides_[open_count_++] = s;
     }
     // Only front items within the largest bound of E's box can fail a test.
-    const double reach = std::max({k.min_face_point, k.min_edge_point, k.min_edge_edge,
-                                   k.min_point_face}) * length;
+    const double reach = criteria_reach(k, length);
     reach_box_ = grown(points[c.base[0]].bbox() + points[c.base[1]].bbox() +
                            points[c.base[2]].bbox() + c.apex_point.bbox(),
                        reach);
@@ -113,7 +114,7 @@ class CriteriaCheck {
     const double bound = k_.min_face_point * length_;
     if (bound <= 0) return true;
     for (const Node& q : nodes_) {
-      for (const SideFace& s : open_sides_)
+      for (const SideFace& s : open_sides())
         if (over_face_closer_than(s, points_[q.id], bound)) return blocked_by(q.face);
     }
     return true;
@@ -129,33 +130,48 @@ class CriteriaCheck {
     return true;
   }
 
-  // The edges a-p, b-p, c-p that are not front edges already.
-  std::vector<std::pair<int, int>> new_edges() const {
-    std::vector<std::pair<int, int>> edges;
-    for (int x : c_.base)
-      if (c_.apex < 0 || front_.edge_count(x, c_.apex) == 0) edges.emplace_back(x, c_.apex);
-    return edges;
+  // True if `inner` grown by `gap` misses `outer` on some axis: nothing in
+  // the one is closer than gap to anything in the other.
+  static bool apart(const CGAL::Bbox_3& inner, const CGAL::Bbox_3& outer, double gap) {
+    for (int i = 0; i < 3; ++i)
+      if (outer.min(i) - inner.max(i) >= gap || inner.min(i) - outer.max(i) >= gap) return true;
+    return false;
   }
 
   // Q3: min d_lp, new edges to front nodes; Q4: min d_ll, new edges to
   // front edges without a common vertex. E's own vertices and edges are
-  // left out: E's shape is Q1's business.
+  // left out: E's shape is Q1's business. The new edges are a-p, b-p, c-p
+  // but those on the front already.
   bool edge_point_and_edge_edge_ok() const {
+    for (int x : c_.base) {
+      if (c_.apex >= 0 && front_.edge_count(x, c_.apex) > 0) continue;
+      if (!new_edge_ok(x, c_.apex)) return false;
+    }
+    return true;
+  }
+
+  bool new_edge_ok(int x, int y) const {
     const double point_bound = k_.min_edge_point * length_;
     const double edge_bound = k_.min_edge_edge * length_;
-    for (const auto& [x, y] : new_edges()) {
-      const Point& px = point(x);
-      const Point& py = point(y);
-      if (point_bound > 0)
-        for (const Node& q : nodes_)
-          if (quality::point_segment_distance(points_[q.id], px, py) < point_bound)
-            return blocked_by(q.face);
-      const bool edges_ok = edge_bound <= 0 || all_edges([&](int u, int w) {
-        if (u == x || u == y || w == x || w == y || (in_tet(u) && in_tet(w))) return true;
-        if (boxes_apart(px, py, points_[u], points_[w], edge_bound)) return true;
-        return quality::segment_segment_distance(px, py, points_[u], points_[w]) >= edge_bound;
-      });
-      if (!edges_ok) return false;
+    const Point& px = point(x);
+    const Point& py = point(y);
+    const CGAL::Bbox_3 edge_box = px.bbox() + py.bbox();
+    if (point_bound > 0)
+      for (const Node& q : nodes_)
+        if (!apart(edge_box, points_[q.id].bbox(), point_bound) &&
+            quality::point_segment_distance(points_[q.id], px, py) < point_bound)
+          return blocked_by(q.face);
+    if (edge_bound <= 0) return true;
+    for (int f : faces_) {
+      const front::FrontFace& face = front_.face(f);
+      if (apart(edge_box, face.box, edge_bound)) continue;  // so are its edges
+      for (int i = 0; i < 3; ++i) {
+        const int u = face.v[i], w = face.v[(i + 1) % 3];
+        if (u == x || u == y || w == x || w == y || (in_tet(u) && in_tet(w))) continue;
+        if (boxes_apart(px, py, points_[u], points_[w], edge_bound)) continue;
+        if (quality::segment_segment_distance(px, py, points_[u], points_[w]) < edge_bound)
+          return blocked_by(f);
+      }
     }
     return true;
   }
@@ -180,7 +196,7 @@ class CriteriaCheck {
   bool face_edge_angle_ok() const {
     if (k_.min_face_edge_angle <= 0) return true;
     const double sin_bound = std::sin(k_.min_face_edge_angle);
-    for (const SideFace& s : open_sides_) {
+    for (const SideFace& s : open_sides()) {
       const bool ok = all_edges([&](int u, int w) {
         const bool hu = has(s.v, u), hw = has(s.v, w);
         return hu == hw || rises_steeply(s, hu ? u : w, hu ? w : u, sin_bound);
@@ -207,7 +223,7 @@ class CriteriaCheck {
   // sharing one of its edges, measured on the new face's outer side.
   bool face_face_angle_ok() const {
     if (k_.min_face_face_angle <= 0) return true;
-    for (const SideFace& s : open_sides_)
+    for (const SideFace& s : open_sides())
       for (int f : faces_) {
         if (closes(f)) continue;  // a closed face leaves with E
         const auto& v = front_.face(f).v;
@@ -237,12 +253,9 @@ class CriteriaCheck {
   }
 
   CGAL::Bbox_3 reach_box_;  // E's box grown by the largest distance bound
-  std::vector<int> faces_;  // the near front faces within reach_box_
-  struct Node {
-    int id;
-    int face;  // a front face that has it
-  };
-  std::vector<Node> nodes_;  // the front nodes within reach_box_, E's own left out
+  using Node = Neighbourhood::Scratch::Node;
+  std::vector<int>& faces_;  // the near front faces within reach_box_
+  std::vector<Node>& nodes_;  // the front nodes within reach_box_, E's own left out
   const std::vector<Point>& points_;
   const front::Front& front_;
   const Neighbourhood& near_;
@@ -250,10 +263,23 @@ class CriteriaCheck {
   const LoopCriteria& k_;
   const double length_;
   int& blocker_;
-  std::vector<SideFace> open_sides_;
+  // The faces of E that stay on the front (not closing), without allocation.
+  std::array<SideFace, 3> open_sides_;
+  int open_count_ = 0;
+  struct Sides {
+    const SideFace *b, *e;
+    const SideFace* begin() const { return b; }
+    const SideFace* end() const { return e; }
+  };
+  Sides open_sides() const { return {open_sides_.data(), open_sides_.data() + open_count_}; }
 };
 
 }  // namespace
+
+double criteria_reach(const LoopCriteria& k, double length) {
+  return std::max({k.min_face_point, k.min_edge_point, k.min_edge_edge, k.min_point_face}) *
+         length;
+}
 
 bool is_suitable(const std::vector<Point>& points, const front::Front& front,
                  const Neighbourhood& near, const Candidate& c, const LoopCriteria& criteria,
