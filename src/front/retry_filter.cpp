@@ -8,7 +8,8 @@ namespace tetfront::front {
 
 void RetryFilter::rejected(int face, const std::array<int, 3>& base,
                            const CGAL::Bbox_3& sphere_box, const std::vector<int>& tried,
-                           const std::vector<int>& blockers) {
+                           const std::vector<int>& blockers,
+                           const std::vector<CandidateVerdict>& verdicts) {
   if (face >= int(ticket_.size())) {
     ticket_.resize(2 * face + 16, 0);
     sphere_box_.resize(ticket_.size());
@@ -21,6 +22,12 @@ void RetryFilter::rejected(int face, const std::array<int, 3>& base,
   for (int b : blockers) by_blocker_[b].push_back({face, ticket});
   for (int q : tried)
     for (int v : base) by_edge_[Front::edge_key(v, q)].push_back({face, ticket});
+  verdicts_[face] = verdicts;
+}
+
+const std::vector<CandidateVerdict>& RetryFilter::verdicts(int face) const {
+  const auto it = verdicts_.find(face);
+  return it == verdicts_.end() ? none_ : it->second;
 }
 
 void RetryFilter::wake(int face) {
@@ -34,6 +41,7 @@ void RetryFilter::wake_all(std::vector<Waiter>& waiters) {
 }
 
 void RetryFilter::face_removed(int face) {
+  verdicts_.erase(face);
   const auto it = by_blocker_.find(face);
   if (it == by_blocker_.end()) return;
   wake_all(it->second);
@@ -60,6 +68,7 @@ void RetryFilter::clear() {
   std::fill(ticket_.begin(), ticket_.end(), 0);
   by_blocker_.clear();
   by_edge_.clear();
+  verdicts_.clear();
 }
 
 }  // namespace tetfront::front

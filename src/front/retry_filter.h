@@ -6,6 +6,9 @@
 //     could close a side of that candidate or make its edge a front edge).
 // New faces elsewhere only add obstacles. So a pass re-tries only the faces
 // one of these events woke, and the mesh is the same as without the filter.
+// A woken face keeps the verdicts of its candidates: on the retry, one whose
+// blocker is still on the front and whose sides close as before fails again
+// and is not tested (CandidateVerdict).
 #pragma once
 #include <array>
 #include <cstdint>
@@ -18,6 +21,16 @@
 
 namespace tetfront::front {
 
+// A failed candidate of a rejected base face. It fails again while
+// `blocker` stays on the front, its sides close on the same faces and the
+// same base-apex edges are front edges (a new front face there wakes it).
+struct CandidateVerdict {
+  int apex;     // the node tried, or -1 - i for the i-th height of P_ideal
+  int blocker;  // the front face that failed it; -1: tested again
+  std::array<int, 3> closes;  // as Candidate::closes
+  int front_edges;            // bit i: edge (base i, apex) was a front edge
+};
+
 class RetryFilter {
  public:
   // Face `face` with vertices `base` was rejected; `sphere_box` bounds its
@@ -25,7 +38,8 @@ class RetryFilter {
   // the front faces that failed its candidates (the others failed by their
   // own shape).
   void rejected(int face, const std::array<int, 3>& base, const CGAL::Bbox_3& sphere_box,
-                const std::vector<int>& tried, const std::vector<int>& blockers);
+                const std::vector<int>& tried, const std::vector<int>& blockers,
+                const std::vector<CandidateVerdict>& verdicts);
   // Events of the front: the faces a tet removed and added, a new node.
   void face_removed(int face);
   void face_added(const std::array<int, 3>& vertices);
@@ -33,6 +47,8 @@ class RetryFilter {
 
   // True when the face was rejected and no event woke it since.
   bool unchanged(int face) const { return face < int(ticket_.size()) && ticket_[face] != 0; }
+  // The verdicts of the face's last rejection at this level (empty if none).
+  const std::vector<CandidateVerdict>& verdicts(int face) const;
   // A new quality level: every face must be tried again.
   void clear();
 
@@ -48,6 +64,8 @@ class RetryFilter {
   std::vector<CGAL::Bbox_3> sphere_box_;  // per waiting face, as indexed
   std::unordered_map<int, std::vector<Waiter>> by_blocker_;
   std::unordered_map<std::uint64_t, std::vector<Waiter>> by_edge_;
+  std::unordered_map<int, std::vector<CandidateVerdict>> verdicts_;
+  const std::vector<CandidateVerdict> none_;
   search::BoxIndex spheres_;
   std::vector<int> hits_;
   int next_ticket_ = 1;

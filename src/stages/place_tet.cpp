@@ -54,20 +54,49 @@ void fetch_neighbourhood(const BuildState& s, const std::array<int, 3>& base,
   fetch_faces(s.front, grown(box, criteria_reach(k, length)), ws.near);
 }
 
-// Q2-Q7 and V1-V2; a front face that fails the candidate joins `blockers`.
-bool passes(const BuildState& s, const PlacementWorkspace& ws, const Candidate& c,
-            const LoopCriteria& k, double length, std::vector<int>& blockers) {
+front::CandidateVerdict verdict_of(const front::Front& front, const Candidate& c, int key,
+                                   int blocker) {
+  int front_edges = 0;
+  if (c.apex >= 0)
+    for (int i = 0; i < 3; ++i) front_edges |= (front.edge_count(c.base[i], c.apex) > 0) << i;
+  return {key, blocker, c.closes, front_edges};
+}
+
+// The candidate failed at the face's last rejection and must fail again: its
+// blocker is still on the front and nothing about its sides changed.
+const front::CandidateVerdict* fails_again(const front::Front& front,
+                                           const std::vector<front::CandidateVerdict>& before,
+                                           const Candidate& c, int key) {
+  for (const front::CandidateVerdict& v : before) {
+    if (v.apex != key) continue;
+    if (v.blocker < 0 || !front.alive(v.blocker)) return nullptr;
+    const front::CandidateVerdict now = verdict_of(front, c, key, v.blocker);
+    return now.closes == v.closes && now.front_edges == v.front_edges ? &v : nullptr;
+  }
+  return nullptr;
+}
+
+// Q2-Q7 and V1-V2, unless `before` says it fails again; a failure is
+// recorded in `why` under `key` (see CandidateVerdict::apex).
+bool passes(const BuildState& s, const PlacementWorkspace& ws, const Candidate& c, int key,
+            const LoopCriteria& k, double length,
+            const std::vector<front::CandidateVerdict>& before, Rejection& why) {
   int blocker = -1;
-  if (is_suitable(s.points, s.front, ws.near, c, k, length, blocker) &&
-      is_valid(s.points, s.front, ws.near, c, blocker))
+  if (const front::CandidateVerdict* old = fails_again(s.front, before, c, key)) {
+    blocker = old->blocker;
+  } else if (is_suitable(s.points, s.front, ws.near, c, k, length, blocker) &&
+             is_valid(s.points, s.front, ws.near, c, blocker)) {
     return true;
-  if (blocker >= 0) blockers.push_back(blocker);
+  }
+  if (blocker >= 0) why.blockers.push_back(blocker);
+  why.verdicts.push_back(verdict_of(s.front, c, key, blocker));
   return false;
 }
 
 }  // namespace
 
-bool place_tet(BuildState& s, int base_face, const LoopCriteria& k, PlacementWorkspace& ws,
+bool place_tet(BuildState& s, int base_face, const LoopCriteria& k,
+               const std::vector<front::CandidateVerdict>& before, PlacementWorkspace& ws,
                std::array<int, 3>& new_faces, Rejection& why) {
   const std::array<int, 3> base = s.front.face(base_face).v;
   const Point& a = s.points[base[0]];
@@ -80,6 +109,7 @@ bool place_tet(BuildState& s, int base_face, const LoopCriteria& k, PlacementWor
   why.sphere_box = sphere_box;
   why.tried.clear();
   why.blockers.clear();
+  why.verdicts.clear();
   ws.near.fetched = false;
   rank_nodes(s, base, ideal.point, radius, sphere_box, k.min_quality, ws);  // Q1
   rank_ideal_points(a, b, c, ideal, k, ws);
@@ -96,14 +126,15 @@ bool place_tet(BuildState& s, int base_face, const LoopCriteria& k, PlacementWor
       why.blockers.push_back(blocker);
       continue;
     }
-    if (!passes(s, ws, cand, k, size, why.blockers)) continue;
+    if (!passes(s, ws, cand, q, k, size, before, why)) continue;
     new_faces = s.add_tet(base_face, q, k.stage);
     return true;
   }
-  for (const Point& p : ws.ideal_points) {
+  for (int i = 0; i < int(ws.ideal_points.size()); ++i) {
+    const Point& p = ws.ideal_points[i];
     int unused = -1;
     make_candidate(s.front, base, -1, p, cand, unused);  // a new node closes nothing
-    if (!passes(s, ws, cand, k, size, why.blockers)) continue;
+    if (!passes(s, ws, cand, -1 - i, k, size, before, why)) continue;
     new_faces = s.add_tet(base_face, s.add_point(p), k.stage);
     return true;
   }

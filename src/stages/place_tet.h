@@ -2,6 +2,7 @@
 #pragma once
 #include <vector>
 
+#include "front/retry_filter.h"
 #include "stages/build_state.h"
 #include "stages/neighbourhood.h"
 #include "stages/parameters.h"
@@ -14,6 +15,7 @@ struct Rejection {
   CGAL::Bbox_3 sphere_box;
   std::vector<int> tried;
   std::vector<int> blockers;
+  std::vector<front::CandidateVerdict> verdicts;  // of every failed candidate
 };
 
 // Scratch space reused from face to face.
@@ -29,8 +31,11 @@ struct PlacementWorkspace {
 // V1-V2; failing that, with P_ideal, lowered through criteria.ideal_heights.
 // Returns false when the face is rejected; otherwise new_faces holds the
 // ids of the tet's new front faces (-1 where a face closed).
-// On rejection, `why` says what the verdict depended on.
+// On rejection, `why` says what the verdict depended on. `before` holds the
+// verdicts of the face's last rejection at this level: the candidates that
+// must fail again are not tested.
 bool place_tet(BuildState& state, int base_face, const LoopCriteria& criteria,
-               PlacementWorkspace& ws, std::array<int, 3>& new_faces, Rejection& why);
+               const std::vector<front::CandidateVerdict>& before, PlacementWorkspace& ws,
+               std::array<int, 3>& new_faces, Rejection& why);
 
 }  // namespace tetfront::stages
