@@ -10,41 +10,42 @@ std::uint64_t Front::edge_key(int a, int b) {
   return (std::uint64_t(std::uint32_t(a)) << 32) | std::uint32_t(b);
 }
 
-std::size_t Front::TripleHash::operator()(const std::array<int, 3>& t) const {
-  std::uint64_t h = std::uint32_t(t[0]);
-  h = h * 0x9E3779B97F4A7C15ull ^ std::uint32_t(t[1]);
-  h = h * 0x9E3779B97F4A7C15ull ^ std::uint32_t(t[2]);
-  return std::size_t(h ^ (h >> 29));
-}
-
-std::array<int, 3> Front::sorted(int a, int b, int c) {
-  std::array<int, 3> t{a, b, c};
-  std::sort(t.begin(), t.end());
-  return t;
+Front::Star& Front::star(int v) {
+  if (v >= int(stars_.size())) stars_.resize(2 * v + 16);
+  return stars_[v];
 }
 
 void Front::count_edges(const std::array<int, 3>& v, int delta) {
   for (int i = 0; i < 3; ++i) {
-    int& count = edge_counts_[edge_key(v[i], v[(i + 1) % 3])];
-    count += delta;
+    const int lo = std::min(v[i], v[(i + 1) % 3]), hi = std::max(v[i], v[(i + 1) % 3]);
+    auto& edges = star(lo).edges;
+    auto it = std::find_if(edges.begin(), edges.end(), [&](const auto& e) { return e.first == hi; });
+    if (it == edges.end()) it = edges.insert(edges.end(), {hi, 0});
+    it->second += delta;
+    if (it->second == 0) {
+      *it = edges.back();
+      edges.pop_back();
+    }
   }
 }
 
-void Front::count_node_faces(const std::array<int, 3>& v, int delta) {
-  for (int x : v) {
-    if (x >= int(node_faces_.size())) node_faces_.resize(2 * x + 16, 0);
-    const int before = node_faces_[x];
-    node_faces_[x] += delta;
-    if (before == 0) node_index_.insert(x, points_[x].bbox());
-    if (node_faces_[x] == 0) node_index_.erase(x, points_[x].bbox());
+void Front::link_faces(int face, int delta) {
+  for (int x : faces_[face].v) {
+    std::vector<int>& around = star(x).faces;
+    if (delta > 0) {
+      if (around.empty()) node_index_.insert(x, points_[x].bbox());
+      around.push_back(face);
+    } else {
+      around.erase(std::find(around.begin(), around.end(), face));
+      if (around.empty()) node_index_.erase(x, points_[x].bbox());
+    }
   }
 }
 
 int Front::add_or_close(int a, int b, int c) {
-  const auto key = sorted(a, b, c);
-  const auto it = face_of_vertices_.find(key);
-  if (it != face_of_vertices_.end()) {
-    remove(it->second);
+  const int existing = find(a, b, c);
+  if (existing >= 0) {
+    remove(existing);
     return -1;
   }
   const Point& pa = points_[a];
@@ -53,9 +54,8 @@ int Front::add_or_close(int a, int b, int c) {
   const double area = 0.5 * std::sqrt(CGAL::cross_product(pb - pa, pc - pa).squared_length());
   const int id = int(faces_.size());
   faces_.push_back({{a, b, c}, area, pa.bbox() + pb.bbox() + pc.bbox(), true});
-  face_of_vertices_.emplace(key, id);
   count_edges(faces_[id].v, +1);
-  count_node_faces(faces_[id].v, +1);
+  link_faces(id, +1);
   index_.insert(id, faces_[id].box);
   ++alive_count_;
   added_log_.push_back(id);
@@ -66,22 +66,30 @@ void Front::remove(int face) {
   FrontFace& f = faces_[face];
   if (!f.alive) return;
   f.alive = false;
-  face_of_vertices_.erase(sorted(f.v[0], f.v[1], f.v[2]));
   count_edges(f.v, -1);
-  count_node_faces(f.v, -1);
+  link_faces(face, -1);
   index_.erase(face, f.box);
   --alive_count_;
   removed_log_.push_back(face);
 }
 
 int Front::find(int a, int b, int c) const {
-  const auto it = face_of_vertices_.find(sorted(a, b, c));
-  return it == face_of_vertices_.end() ? -1 : it->second;
+  if (a >= int(stars_.size())) return -1;
+  for (int f : stars_[a].faces) {
+    const auto& v = faces_[f].v;
+    const bool has_b = v[0] == b || v[1] == b || v[2] == b;
+    const bool has_c = v[0] == c || v[1] == c || v[2] == c;
+    if (has_b && has_c) return f;
+  }
+  return -1;
 }
 
 int Front::edge_count(int a, int b) const {
-  const auto it = edge_counts_.find(edge_key(a, b));
-  return it == edge_counts_.end() ? 0 : it->second;
+  const int lo = std::min(a, b), hi = std::max(a, b);
+  if (lo >= int(stars_.size())) return 0;
+  for (const auto& [end, count] : stars_[lo].edges)
+    if (end == hi) return count;
+  return 0;
 }
 
 std::vector<int> Front::alive_faces() const {

@@ -6,7 +6,6 @@
 #pragma once
 #include <array>
 #include <cstdint>
-#include <unordered_map>
 #include <vector>
 
 #include <CGAL/Bbox_3.h>
@@ -65,19 +64,21 @@ class Front {
   }
 
  private:
-  struct TripleHash {
-    std::size_t operator()(const std::array<int, 3>& t) const;
+  // Per vertex, its alive faces, and per lower end of an edge of them the
+  // other end with the edge's face count: a front vertex has a dozen or so,
+  // so a scan beats a hash lookup.
+  struct Star {
+    std::vector<int> faces;
+    std::vector<std::pair<int, int>> edges;  // (higher end, faces), higher ends only
   };
-  static std::array<int, 3> sorted(int a, int b, int c);
+  Star& star(int v);
   void count_edges(const std::array<int, 3>& v, int delta);
-  void count_node_faces(const std::array<int, 3>& v, int delta);
+  void link_faces(int face, int delta);
 
   const std::vector<Point>& points_;
   std::vector<FrontFace> faces_;
-  std::unordered_map<std::array<int, 3>, int, TripleHash> face_of_vertices_;
-  std::unordered_map<std::uint64_t, int> edge_counts_;
+  std::vector<Star> stars_;
   search::BoxIndex index_;
-  std::vector<int> node_faces_;  // per vertex: its alive faces
   search::BoxIndex node_index_;  // the vertices with alive faces
   std::size_t alive_count_ = 0;
   std::vector<int> added_log_, removed_log_;
