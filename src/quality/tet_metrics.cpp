@@ -33,10 +33,22 @@ std::array<double, 4> solid_angles(const Point& a, const Point& b, const Point& 
           solid_angle_at(a - c, b - c, d - c), solid_angle_at(a - d, b - d, c - d)};
 }
 
+// tan(Ω_i / 2) = 6V / D_i at each vertex i (Van Oosterom & Strackee) has the
+// same numerator at all four, so the smallest angle is at the largest D_i:
+// one atan2 and six edge lengths instead of four and twelve (Q1 ranks every
+// node of every search sphere with this).
 double sigma_min(const Point& a, const Point& b, const Point& c, const Point& d) {
-  if (signed_volume(a, b, c, d) <= 0) return 0.0;
-  const auto omega = solid_angles(a, b, c, d);
-  return *std::min_element(omega.begin(), omega.end()) / kRegularSolidAngle;
+  const double volume = signed_volume(a, b, c, d);
+  if (volume <= 0) return 0.0;
+  const Vector ab = b - a, ac = c - a, ad = d - a, bc = c - b, bd = d - b, cd = d - c;
+  const double lab = std::sqrt(ab * ab), lac = std::sqrt(ac * ac), lad = std::sqrt(ad * ad);
+  const double lbc = std::sqrt(bc * bc), lbd = std::sqrt(bd * bd), lcd = std::sqrt(cd * cd);
+  const double at_a = lab * lac * lad + (ab * ac) * lad + (ab * ad) * lac + (ac * ad) * lab;
+  const double at_b = lab * lbc * lbd - (ab * bc) * lbd - (ab * bd) * lbc + (bc * bd) * lab;
+  const double at_c = lac * lbc * lcd + (ac * bc) * lcd - (ac * cd) * lbc - (bc * cd) * lac;
+  const double at_d = lad * lbd * lcd + (ad * bd) * lcd + (ad * cd) * lbd + (bd * cd) * lad;
+  const double largest = std::max({at_a, at_b, at_c, at_d});
+  return 2.0 * std::atan2(6.0 * volume, largest) / kRegularSolidAngle;
 }
 
 double radius_ratio(const Point& a, const Point& b, const Point& c, const Point& d) {

@@ -4,6 +4,7 @@
 #include <array>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <random>
 
 using tetfront::Point;
 namespace q = tetfront::quality;
@@ -142,4 +143,29 @@ TEST_CASE("shape measures stay within [0, 1]", "[metrics]") {
       CHECK(m <= 1.0);
     }
   }
+}
+
+TEST_CASE("sigma_min is the smallest of the four solid angles", "[metrics]") {
+  // Random tets, slivers, needles and caps: the one-atan2 form agrees with
+  // the four angles of solid_angles.
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> coordinate(-1, 1);
+  int positive = 0;
+  for (int n = 0; n < 2000; ++n) {
+    Tet4 t;
+    for (Point& p : t) p = Point(coordinate(random), coordinate(random), coordinate(random));
+    if (n % 4 == 1) t[3] = Point(t[0].x() + 1e-3 * t[3].x(), t[0].y(), t[0].z());  // needle
+    if (n % 4 == 2) t[3] = CGAL::midpoint(t[1], t[2]) + 1e-4 * (t[3] - CGAL::ORIGIN);  // cap
+    if (volume(t) <= 0) std::swap(t[0], t[1]);
+    if (volume(t) <= 0) {
+      CHECK(sigma(t) == 0);
+      continue;
+    }
+    ++positive;
+    const auto omega = q::solid_angles(t[0], t[1], t[2], t[3]);
+    const double smallest = *std::min_element(omega.begin(), omega.end());
+    CHECK(sigma(t) == Approx(smallest / std::acos(23.0 / 27.0)).epsilon(1e-9).margin(1e-12));
+  }
+  CHECK(positive > 1900);
+  CHECK(sigma(sliver(0)) == 0);  // flat
 }
