@@ -43,6 +43,10 @@ class Front {
   int edge_count(int a, int b) const;
 
   bool alive(int face) const { return faces_[face].alive; }
+  // The alive faces that have vertex v.
+  const std::vector<int>& faces_around(int v) const {
+    return v < int(stars_.size()) ? stars_[v].faces : no_faces_;
+  }
   const FrontFace& face(int id) const { return faces_[id]; }
   std::size_t size() const { return alive_count_; }
   std::vector<int> alive_faces() const;
@@ -78,6 +82,7 @@ class Front {
   const std::vector<Point>& points_;
   std::vector<FrontFace> faces_;
   std::vector<Star> stars_;
+  const std::vector<int> no_faces_;
   search::BoxIndex index_;
   search::BoxIndex node_index_;  // the vertices with alive faces
   std::size_t alive_count_ = 0;

@@ -88,24 +88,30 @@ class CriteriaCheck {
       }
   }
 
+  // The front faces with a vertex of E, base left out: the only ones that
+  // share a vertex or an edge with a new face, which Q6 and Q7 need.
+  const std::vector<int>& incident_faces() const {
+    std::vector<int>& out = near_.scratch.incident;
+    if (incident_ready_) return out;
+    out.clear();
+    for (int x : c_.base) out.insert(out.end(), front_.faces_around(x).begin(),
+                                     front_.faces_around(x).end());
+    if (c_.apex >= 0)
+      out.insert(out.end(), front_.faces_around(c_.apex).begin(),
+                 front_.faces_around(c_.apex).end());
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    out.erase(std::remove(out.begin(), out.end(), near_.base), out.end());
+    incident_ready_ = true;
+    return out;
+  }
+
   // Records the front face that failed the test (a node's: one that has it).
   bool blocked_by(int face) const {
     blocker_ = face;
     return false;
   }
 
-
-  // Calls visit(u, w) for each edge of the near faces within reach (an edge
-  // of two such faces twice); stops and returns false when visit does.
-  template <class Visit>
-  bool all_edges(Visit visit) const {
-    for (int f : faces_) {
-      const auto& v = front_.face(f).v;
-      for (int i = 0; i < 3; ++i)
-        if (!visit(v[i], v[(i + 1) % 3])) return blocked_by(f);
-    }
-    return true;
-  }
 
   // Q2: min d_fp, new faces to the front nodes over them (E's own vertices
   // excluded). A node whose nearest point is on an edge of the face is left
@@ -196,13 +202,17 @@ class CriteriaCheck {
   bool face_edge_angle_ok() const {
     if (k_.min_face_edge_angle <= 0) return true;
     const double sin_bound = std::sin(k_.min_face_edge_angle);
-    for (const SideFace& s : open_sides()) {
-      const bool ok = all_edges([&](int u, int w) {
-        const bool hu = has(s.v, u), hw = has(s.v, w);
-        return hu == hw || rises_steeply(s, hu ? u : w, hu ? w : u, sin_bound);
-      });
-      if (!ok) return false;
-    }
+    const std::vector<int>& incident = incident_faces();
+    for (const SideFace& s : open_sides())
+      for (int f : incident) {
+        const auto& v = front_.face(f).v;
+        for (int i = 0; i < 3; ++i) {
+          const int u = v[i], w = v[(i + 1) % 3];
+          const bool hu = has(s.v, u), hw = has(s.v, w);
+          if (hu != hw && !rises_steeply(s, hu ? u : w, hu ? w : u, sin_bound))
+            return blocked_by(f);
+        }
+      }
     return true;
   }
 
@@ -223,8 +233,9 @@ class CriteriaCheck {
   // sharing one of its edges, measured on the new face's outer side.
   bool face_face_angle_ok() const {
     if (k_.min_face_face_angle <= 0) return true;
+    const std::vector<int>& incident = incident_faces();
     for (const SideFace& s : open_sides())
-      for (int f : faces_) {
+      for (int f : incident) {
         if (closes(f)) continue;  // a closed face leaves with E
         const auto& v = front_.face(f).v;
         for (int i = 0; i < 3; ++i) {
@@ -266,6 +277,7 @@ class CriteriaCheck {
   // The faces of E that stay on the front (not closing), without allocation.
   std::array<SideFace, 3> open_sides_;
   int open_count_ = 0;
+  mutable bool incident_ready_ = false;
   struct Sides {
     const SideFace *b, *e;
     const SideFace* begin() const { return b; }
