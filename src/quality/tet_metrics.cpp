@@ -21,6 +21,21 @@ double solid_angle_at(const Vector& a, const Vector& b, const Vector& c) {
   return omega;
 }
 
+// tan(Ω_i / 2) = 6V / D_i at each vertex i (Van Oosterom & Strackee) has the
+// same numerator at all four, so the smallest angle is at the largest D_i:
+// one atan2 and six edge lengths instead of four and twelve (Q1 ranks every
+// node of every search sphere with this).
+double largest_denominator(const Point& a, const Point& b, const Point& c, const Point& d) {
+  const Vector ab = b - a, ac = c - a, ad = d - a, bc = c - b, bd = d - b, cd = d - c;
+  const double lab = std::sqrt(ab * ab), lac = std::sqrt(ac * ac), lad = std::sqrt(ad * ad);
+  const double lbc = std::sqrt(bc * bc), lbd = std::sqrt(bd * bd), lcd = std::sqrt(cd * cd);
+  const double at_a = lab * lac * lad + (ab * ac) * lad + (ab * ad) * lac + (ac * ad) * lab;
+  const double at_b = lab * lbc * lbd - (ab * bc) * lbd - (ab * bd) * lbc + (bc * bd) * lab;
+  const double at_c = lac * lbc * lcd + (ac * bc) * lcd - (ac * cd) * lbc - (bc * cd) * lac;
+  const double at_d = lad * lbd * lcd + (ad * bd) * lcd + (ad * cd) * lbd + (bd * cd) * lad;
+  return std::max({at_a, at_b, at_c, at_d});
+}
+
 }  // namespace
 
 double signed_volume(const Point& a, const Point& b, const Point& c, const Point& d) {
@@ -33,22 +48,21 @@ std::array<double, 4> solid_angles(const Point& a, const Point& b, const Point& 
           solid_angle_at(a - c, b - c, d - c), solid_angle_at(a - d, b - d, c - d)};
 }
 
-// tan(Ω_i / 2) = 6V / D_i at each vertex i (Van Oosterom & Strackee) has the
-// same numerator at all four, so the smallest angle is at the largest D_i:
-// one atan2 and six edge lengths instead of four and twelve (Q1 ranks every
-// node of every search sphere with this).
 double sigma_min(const Point& a, const Point& b, const Point& c, const Point& d) {
   const double volume = signed_volume(a, b, c, d);
   if (volume <= 0) return 0.0;
-  const Vector ab = b - a, ac = c - a, ad = d - a, bc = c - b, bd = d - b, cd = d - c;
-  const double lab = std::sqrt(ab * ab), lac = std::sqrt(ac * ac), lad = std::sqrt(ad * ad);
-  const double lbc = std::sqrt(bc * bc), lbd = std::sqrt(bd * bd), lcd = std::sqrt(cd * cd);
-  const double at_a = lab * lac * lad + (ab * ac) * lad + (ab * ad) * lac + (ac * ad) * lab;
-  const double at_b = lab * lbc * lbd - (ab * bc) * lbd - (ab * bd) * lbc + (bc * bd) * lab;
-  const double at_c = lac * lbc * lcd + (ac * bc) * lcd - (ac * cd) * lbc - (bc * cd) * lac;
-  const double at_d = lad * lbd * lcd + (ad * bd) * lcd + (ad * cd) * lbd + (bd * cd) * lad;
-  const double largest = std::max({at_a, at_b, at_c, at_d});
-  return 2.0 * std::atan2(6.0 * volume, largest) / kRegularSolidAngle;
+  return 2.0 * std::atan2(6.0 * volume, largest_denominator(a, b, c, d)) / kRegularSolidAngle;
+}
+
+SigmaMinThreshold::SigmaMinThreshold(double q)
+    : q_(q), tan_half_(std::tan(std::clamp(q, 0.0, 1.0) * kRegularSolidAngle / 2)) {}
+
+bool SigmaMinThreshold::reached_by(const Point& a, const Point& b, const Point& c,
+                                   const Point& d) const {
+  const double volume = signed_volume(a, b, c, d);
+  if (volume <= 0) return q_ <= 0;  // as sigma_min: 0
+  const double largest = largest_denominator(a, b, c, d);
+  return largest <= 0 || 6.0 * volume >= largest * tan_half_;
 }
 
 double radius_ratio(const Point& a, const Point& b, const Point& c, const Point& d) {

@@ -19,6 +19,18 @@ std::array<double, 4> solid_angles(const Point& a, const Point& b, const Point& 
 // mesher's Q_E. 0 for a degenerate or inverted tet.
 double sigma_min(const Point& a, const Point& b, const Point& c, const Point& d);
 
+// Whether sigma_min(a, b, c, d) >= q, without its arctangent: Q1 tests every
+// node of a search sphere against one q, and most fail.
+class SigmaMinThreshold {
+ public:
+  explicit SigmaMinThreshold(double q);
+  bool reached_by(const Point& a, const Point& b, const Point& c, const Point& d) const;
+
+ private:
+  double q_;
+  double tan_half_;  // tan(q Ω_regular / 2)
+};
+
 // rho = 3 r / R, inradius over circumradius.
 double radius_ratio(const Point& a, const Point& b, const Point& c, const Point& d);
 

@@ -22,13 +22,14 @@ void rank_nodes(const BuildState& s, const std::array<int, 3>& base, const Point
   ws.ranked.clear();
   s.front.nodes_near(sphere_box, ws.nodes);
   const double radius_sq = radius * radius;
+  const quality::SigmaMinThreshold q1(min_quality);
   for (int q : ws.nodes) {
     if (q == base[0] || q == base[1] || q == base[2]) continue;
     const Point& p = s.points[q];
     if ((p - centre).squared_length() > radius_sq) continue;
     if (CGAL::orientation(a, b, c, p) != CGAL::POSITIVE) continue;
-    const double quality = quality::sigma_min(a, b, c, p);  // Q_E
-    if (quality >= min_quality) ws.ranked.emplace_back(-quality, q);
+    if (!q1.reached_by(a, b, c, p)) continue;
+    ws.ranked.emplace_back(-quality::sigma_min(a, b, c, p), q);  // Q_E
   }
   std::sort(ws.ranked.begin(), ws.ranked.end());
 }
@@ -37,9 +38,10 @@ void rank_nodes(const BuildState& s, const std::array<int, 3>& base, const Point
 void rank_ideal_points(const Point& a, const Point& b, const Point& c, const IdealNode& ideal,
                        const LoopCriteria& k, PlacementWorkspace& ws) {
   ws.ideal_points.clear();
+  const quality::SigmaMinThreshold q1(k.min_quality);
   for (double fraction : k.ideal_heights) {
     const Point p = ideal_point_at(ideal, fraction);
-    if (quality::sigma_min(a, b, c, p) >= k.min_quality) ws.ideal_points.push_back(p);
+    if (q1.reached_by(a, b, c, p)) ws.ideal_points.push_back(p);
   }
 }
 

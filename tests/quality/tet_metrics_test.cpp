@@ -169,3 +169,26 @@ TEST_CASE("sigma_min is the smallest of the four solid angles", "[metrics]") {
   CHECK(positive > 1900);
   CHECK(sigma(sliver(0)) == 0);  // flat
 }
+
+TEST_CASE("SigmaMinThreshold says whether sigma_min reaches q", "[metrics]") {
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> coordinate(-1, 1);
+  int reached = 0, missed = 0;
+  for (const double q : {0.0, 0.05, 0.2, 0.4, 0.6, 0.9, 1.0}) {
+    const q::SigmaMinThreshold threshold(q);
+    for (int n = 0; n < 500; ++n) {
+      Tet4 t;
+      for (Point& p : t) p = Point(coordinate(random), coordinate(random), coordinate(random));
+      const double s = sigma(t);
+      if (std::abs(s - q) < 1e-9) continue;  // a tie within rounding decides nothing
+      CHECK(threshold.reached_by(t[0], t[1], t[2], t[3]) == (s >= q));
+      (s >= q ? reached : missed)++;
+    }
+    const Tet4 regular = regular_tet();  // sigma 1, up to rounding
+    if (q < 1) CHECK(threshold.reached_by(regular[0], regular[1], regular[2], regular[3]));
+    const Tet4 flat = sliver(0);
+    CHECK(threshold.reached_by(flat[0], flat[1], flat[2], flat[3]) == (q <= 0));
+  }
+  CHECK(reached > 100);
+  CHECK(missed > 100);
+}
