@@ -21,15 +21,16 @@ struct TetsScore {
 
 // `tets` scored with vertex v placed at x (v = -1: as they are). Scoring
 // stops, returning an invalid score, at the first tet below `floor` or the
-// mesh's η floor: callers pass the level that no acceptable move may go
+// mesh's floor: callers pass the level that no acceptable move may go
 // below, so that most rejected candidates cost a few tets, not the whole set.
 TetsScore score_with_vertex_at(const TetComplex& mesh, const std::vector<Tet>& tets, int v,
                                const Point& x, double floor = -1.0);
 
 // A tet a move would make may serve it: its objective reaches `floor` and
-// its η the mesh's floor (TetComplex::eta_floor).
-inline bool reaches(const TetShape& shape, double floor, double eta_floor) {
-  return shape.objective >= floor && shape.eta >= eta_floor;
+// its η and dihedral sine the mesh's floor (TetComplex::floor).
+inline bool reaches(const TetShape& shape, double floor, const ShapeFloor& mesh_floor) {
+  return shape.objective >= floor && shape.eta >= mesh_floor.eta &&
+         shape.sine >= mesh_floor.sine;
 }
 
 // The lowest worst objective that a move from tets whose worst is

@@ -13,6 +13,10 @@ constexpr double kRegularDihedralSine2 = 8.0 / 9.0;
 
 }  // namespace
 
+double dihedral_sine_ratio(double angle) {
+  return std::sin(angle) / std::sqrt(kRegularDihedralSine2);
+}
+
 double positive_cbrt(double x) {
   // std::cbrt was a fifth of the optimiser's time. A bit-level first guess
   // (within about 4%) and two Halley steps, each cubing the relative error,
@@ -44,7 +48,8 @@ TetShape shape_of(double six_volume, const double area2[4], const double len2[6]
   const double min_sine2 = std::min(1.0, six_volume * six_volume * min_ratio);
   // η = 12 (3V)^(2/3) / Σ|e|² with 3V = six_volume / 2.
   const double eta = std::min(1.0, 12.0 * positive_cbrt(0.25 * six_volume * six_volume) / sum_len2);
-  return TetShape{eta, std::min(eta, std::sqrt(min_sine2 / kRegularDihedralSine2))};
+  const double sine = std::sqrt(min_sine2 / kRegularDihedralSine2);
+  return TetShape{eta, sine, std::min(eta, sine)};
 }
 
 TetShape tet_shape(const Point& a, const Point& b, const Point& c, const Point& d) {

@@ -10,8 +10,20 @@ namespace tetfront::optimize {
 
 struct TetShape {
   double eta = -1;        // mean ratio η; -1 when the volume is not positive
-  double objective = -1;  // min(η, min_i sin θ_i / sin θ_regular); -1 likewise
+  double sine = -1;       // min_i sin θ_i / sin θ_regular; -1 likewise
+  double objective = -1;  // min(η, sine); -1 likewise
 };
+
+// What no move may go below (TetComplex::floor): a tet at least this good in
+// η and in dihedral sine keeps the mesh's minimum η and minimum dihedral
+// angle no worse than they started.
+struct ShapeFloor {
+  double eta = -1;
+  double sine = -1;
+};
+
+// sin(angle) / sin θ_regular, for an angle in radians.
+double dihedral_sine_ratio(double angle);
 
 // The cube root of x > 0, as std::cbrt to within 1e-13 (relative), faster.
 double positive_cbrt(double x);

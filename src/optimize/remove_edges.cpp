@@ -22,9 +22,9 @@ TriangleShape triangle_shape(const TetComplex& m, int a, int b, const std::vecto
   const Point &pa = m.point(a), &pb = m.point(b);
   const Point &pi = m.point(r[i]), &pj = m.point(r[j]), &pk = m.point(r[k]);
   const TetShape below = tet_shape(pi, pj, pk, pb);
-  if (!reaches(below, floor, m.eta_floor()) || !positive(pi, pj, pk, pb)) return {};
+  if (!reaches(below, floor, m.floor()) || !positive(pi, pj, pk, pb)) return {};
   const TetShape above = tet_shape(pk, pj, pi, pa);
-  if (!reaches(above, floor, m.eta_floor()) || !positive(pk, pj, pi, pa)) return {};
+  if (!reaches(above, floor, m.floor()) || !positive(pk, pj, pi, pa)) return {};
   return {std::min(below.objective, above.objective), below.eta + above.eta};
 }
 

@@ -7,7 +7,7 @@
 
 namespace tetfront::optimize {
 
-StarScore::StarScore(const TetComplex& m, int v) : eta_floor_(m.eta_floor()) {
+StarScore::StarScore(const TetComplex& m, int v) : floor_(m.floor()) {
   faces_.reserve(m.tets_around(v).size());
   for (int t : m.tets_around(v)) {
     const Tet& tet = m.tet(t);
@@ -38,7 +38,7 @@ TetsScore StarScore::at(const Point& x, double floor) const {
                              CGAL::cross_product(f.pq, px).squared_length(), f.normal2};
     const double len2[6] = {f.pq2, f.pr2, px * px, f.qr2, qx * qx, rx * rx};
     const TetShape shape = shape_of(f.normal * px, area2, len2);
-    if (!reaches(shape, floor, eta_floor_) || !positive(f.p, f.q, f.r, x)) return TetsScore{};
+    if (!reaches(shape, floor, floor_) || !positive(f.p, f.q, f.r, x)) return TetsScore{};
     s.worst = std::min(s.worst, shape.objective);
     s.eta_sum += shape.eta;
   }

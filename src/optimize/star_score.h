@@ -15,7 +15,7 @@ class StarScore {
   StarScore(const TetComplex& mesh, int v);
 
   // The star with v at x, as score_with_vertex_at(mesh, star of v, v, x, floor):
-  // invalid at the first tet below `floor` (or the η floor) or not positively oriented (exact).
+  // invalid at the first tet below `floor` (or the mesh's floor) or not positively oriented (exact).
   TetsScore at(const Point& x, double floor) const;
 
  private:
@@ -27,7 +27,7 @@ class StarScore {
     double normal2, pq2, pr2, qr2;
   };
   std::vector<Face> faces_;
-  double eta_floor_;  // the mesh's η floor
+  ShapeFloor floor_;  // the mesh's
 };
 
 }  // namespace tetfront::optimize

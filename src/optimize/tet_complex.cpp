@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
+
+#include "quality/tet_metrics.h"
 
 namespace tetfront::optimize {
 namespace {
@@ -62,7 +65,16 @@ TetComplex::TetComplex(const TetMesh& mesh, int fixed_vertices)
   for (const Point3& p : mesh.points) points_.emplace_back(p[0], p[1], p[2]);
   for (std::size_t t = 0; t < mesh.tets.size(); ++t)
     add_tet(mesh.tets[t], mesh.tet_stage.empty() ? 0 : mesh.tet_stage[t]);
-  for (const TetShape& s : shape_) eta_floor_ = std::min(eta_floor_, s.eta);
+  floor_ = {1.0, 1.0};
+  double smallest_angle = M_PI;
+  for (std::size_t t = 0; t < tets_.size(); ++t) {
+    floor_.eta = std::min(floor_.eta, shape_[t].eta);
+    const Tet& v = tets_[t];
+    for (double deg : quality::dihedral_angles_deg(points_[v[0]], points_[v[1]], points_[v[2]],
+                                                   points_[v[3]]))
+      smallest_angle = std::min(smallest_angle, deg * M_PI / 180.0);
+  }
+  floor_.sine = std::min(1.0, dihedral_sine_ratio(smallest_angle));
 }
 
 void TetComplex::add_tet(const Tet& t, std::uint8_t stage) {

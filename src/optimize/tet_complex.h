@@ -26,9 +26,11 @@ class TetComplex {
   double objective(int t) const { return shape_[t].objective; }
   double eta(int t) const { return shape_[t].eta; }
   const std::vector<int>& tets_around(int v) const { return tets_of_vertex_[v]; }
-  // The worst η of the mesh as given. No move makes a tet below it, so the
-  // optimised mesh's minimum η is never worse than the generated one's.
-  double eta_floor() const { return eta_floor_; }
+  // The worst η of the mesh as given, and the sine ratio of its smallest
+  // dihedral angle θ_min. No move makes a tet below either, so the optimised
+  // mesh's minimum η is never worse than the generated one's, nor its minimum
+  // dihedral (every angle of a new tet lies in [θ_min, π - θ_min]).
+  const ShapeFloor& floor() const { return floor_; }
 
   // The alive tets containing both a and b.
   std::vector<int> tets_around_edge(int a, int b) const;
@@ -74,7 +76,7 @@ class TetComplex {
   std::vector<long> changed_at_;  // per vertex, changes_ at its star's last change
   long changes_ = 1;
   int fixed_vertices_;
-  double eta_floor_ = 1.0;
+  ShapeFloor floor_;
 };
 
 // The link of edge (a, b) whose tets are `ring`, ordered so that each

@@ -3,11 +3,13 @@
 // TetComplex say which stars changed since a given moment.
 #include <algorithm>
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <vector>
 
 #include "optimize/move_score.h"
 #include "optimize/star_score.h"
 #include "optimize/tet_complex.h"
+#include "quality/tet_metrics.h"
 
 using namespace tetfront;
 using optimize::TetComplex;
@@ -77,7 +79,17 @@ TEST_CASE("no move makes a tet below the mesh's starting worst η", "[optimize]"
   const TetComplex m(octahedron_star(), 6);
   double worst_eta = 2;
   for (int t = 0; t < m.tet_slots(); ++t) worst_eta = std::min(worst_eta, m.eta(t));
-  CHECK(m.eta_floor() == worst_eta);
+  CHECK(m.floor().eta == worst_eta);
+  // The sine floor is that of the mesh's smallest dihedral angle.
+  double smallest = 180;
+  for (int t = 0; t < m.tet_slots(); ++t) {
+    const Tet& v = m.tet(t);
+    for (double a : quality::dihedral_angles_deg(m.point(v[0]), m.point(v[1]), m.point(v[2]),
+                                                 m.point(v[3])))
+      smallest = std::min(smallest, a);
+  }
+  CHECK(m.floor().sine ==
+        Approx(std::sin(smallest * M_PI / 180) / std::sin(std::acos(1.0 / 3))).epsilon(1e-12));
   const Point near_face(0.3, 0.3, 0.38);  // a tet flatter than any of the mesh's
   const optimize::TetsScore flat = optimize::score_with_vertex_at(
       TetComplex(octahedron_star({0.3, 0.3, 0.39}), 6), star_of(m, 6), 6, near_face);
