@@ -86,7 +86,7 @@ bool passes(const BuildState& s, const PlacementWorkspace& ws, const Candidate& 
   int blocker = -1;
   if (const front::CandidateVerdict* old = fails_again(s.front, before, c, key)) {
     blocker = old->blocker;
-  } else if (is_suitable(s.points, s.front, ws.near, c, k, length, blocker) &&
+  } else if (is_suitable(s.points, s.front, ws.near, c, k, length, ws.nodes, blocker) &&
              is_valid(s.points, s.front, ws.near, c, blocker)) {
     return true;
   }

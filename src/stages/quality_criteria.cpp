@@ -19,9 +19,10 @@ class CriteriaCheck {
  public:
   CriteriaCheck(const std::vector<Point>& points, const front::Front& front,
                 const Neighbourhood& near, const Candidate& c, const LoopCriteria& k,
-                double length, int& blocker)
+                double length, const std::vector<int>& sphere_nodes, int& blocker)
       : faces_(near.scratch.reach_faces), nodes_(near.scratch.reach_nodes), points_(points),
-        front_(front), near_(near), c_(c), k_(k), length_(length), blocker_(blocker) {
+        front_(front), near_(near), c_(c), k_(k), length_(length),
+        sphere_nodes_(sphere_nodes), blocker_(blocker) {
     blocker_ = -1;
     faces_.clear();
     nodes_.clear();
@@ -40,11 +41,15 @@ class CriteriaCheck {
     reach_box_ = grown(points[c.base[0]].bbox() + points[c.base[1]].bbox() +
                            points[c.base[2]].bbox() + c.apex_point.bbox(),
                        reach);
-    if (reach > 0 || k.min_face_face_angle > 0 || k.min_face_edge_angle > 0)
-      gather_in_reach();
   }
 
-  bool all() const {
+  bool all() {
+    // Q3 on the search sphere's nodes alone rejects a third of the
+    // candidates before their reach is gathered; those nodes are in it.
+    if (!sphere_nodes_edge_point_ok()) return false;
+    if (criteria_reach(k_, length_) > 0 || k_.min_face_face_angle > 0 ||
+        k_.min_face_edge_angle > 0)
+      gather_in_reach();
     // Q3-Q4 reject most often, so they go first; the verdict is the same.
     return edge_point_and_edge_edge_ok() && face_point_ok() && point_face_ok() &&
            face_edge_angle_ok() && face_face_angle_ok();
@@ -142,6 +147,29 @@ class CriteriaCheck {
     for (int i = 0; i < 3; ++i)
       if (outer.min(i) - inner.max(i) >= gap || inner.min(i) - outer.max(i) >= gap) return true;
     return false;
+  }
+
+  // The new edges are a-p, b-p, c-p but those on the front already.
+  bool is_new_edge(int x) const { return c_.apex < 0 || front_.edge_count(x, c_.apex) == 0; }
+
+  // A node closer than min d_lp to a new edge (a node that has it).
+  bool edge_point_ok(int x, int y, const std::vector<int>& ids) const {
+    const double point_bound = k_.min_edge_point * length_;
+    if (point_bound <= 0) return true;
+    const Point& px = point(x);
+    const Point& py = point(y);
+    const CGAL::Bbox_3 edge_box = px.bbox() + py.bbox();
+    for (int q : ids)
+      if (!in_tet(q) && !apart(edge_box, points_[q].bbox(), point_bound) &&
+          quality::point_segment_distance(points_[q], px, py) < point_bound)
+        return blocked_by(front_.faces_around(q).front());
+    return true;
+  }
+
+  bool sphere_nodes_edge_point_ok() const {
+    for (int x : c_.base)
+      if (is_new_edge(x) && !edge_point_ok(x, c_.apex, sphere_nodes_)) return false;
+    return true;
   }
 
   // Q3: min d_lp, new edges to front nodes; Q4: min d_ll, new edges to
@@ -273,6 +301,7 @@ class CriteriaCheck {
   const Candidate& c_;
   const LoopCriteria& k_;
   const double length_;
+  const std::vector<int>& sphere_nodes_;  // the front nodes in the search sphere's box
   int& blocker_;
   // The faces of E that stay on the front (not closing), without allocation.
   std::array<SideFace, 3> open_sides_;
@@ -295,8 +324,8 @@ double criteria_reach(const LoopCriteria& k, double length) {
 
 bool is_suitable(const std::vector<Point>& points, const front::Front& front,
                  const Neighbourhood& near, const Candidate& c, const LoopCriteria& criteria,
-                 double length, int& blocker) {
-  return CriteriaCheck(points, front, near, c, criteria, length, blocker).all();
+                 double length, const std::vector<int>& sphere_nodes, int& blocker) {
+  return CriteriaCheck(points, front, near, c, criteria, length, sphere_nodes, blocker).all();
 }
 
 }  // namespace tetfront::stages
