@@ -70,6 +70,12 @@ struct Options {
   // star-filling closed cavities from a kernel point, then retreating one
   // layer of tets behind the stuck faces and running Stage 2 again.
   int fallback_rounds = 8;
+  // Within a round, before retreating: at most this many Steiner fills
+  // (a point where a non-star-shaped component is narrow, joined to the
+  // faces that see it), each followed by star fills, in components of at
+  // most steiner_fill_max_faces faces.
+  int steiner_fills_per_round = 200;
+  int steiner_fill_max_faces = 400;
 
   // Optimisation after generation (beyond the paper): sweeps of
   // quality-driven smoothing of interior vertices and topological moves on

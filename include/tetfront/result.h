@@ -69,6 +69,7 @@ struct MeshResult {
   int restarts = 0;                  // size perturbations used
   int star_fills = 0;                // fallback: cavities filled from a kernel point
   int retreats = 0;                  // fallback: tets removed behind stuck faces
+  int steiner_fills = 0;             // fallback: Steiner points joined to a non-star cavity
   double size_used = 0;              // h_E (uniform) or the cap (graded) of the last try
   SizeFieldReport size_field;
   int front_faces_left = 0;          // 0 when converged

@@ -101,7 +101,8 @@ std::string format_mesh_report(const std::string& input, const SurfaceMesh& surf
                 generated > 0 ? 100.0 * r.stage1_tets / generated : 0.0, r.seconds.stage1);
   out += format("stage 2: %.0f tets (%.1f%%) in %.3f s\n", r.stage2_tets,
                 generated > 0 ? 100.0 * r.stage2_tets / generated : 0.0, r.seconds.stage2);
-  out += format("fallbacks: %.0f star fills, %.0f tets retreated\n", r.star_fills, r.retreats);
+  out += format("fallbacks: %.0f star fills, %.0f Steiner fills, %.0f tets retreated\n",
+                r.star_fills, r.steiner_fills, r.retreats);
   if (r.converged) out += format_optimization(r.optimization, r.seconds.optimize);
   out += format("total: %.3f s, %.0f tets/s\n", r.seconds.total,
                 r.seconds.total > 0 ? tets / r.seconds.total : 0.0);
@@ -139,6 +140,7 @@ std::string mesh_report_json(const MeshResult& r, const quality::QualityReport& 
       .add("size_field", size_field_json(r.size_field))
       .add("star_fills", r.star_fills)
       .add("retreats", r.retreats)
+      .add("steiner_fills", r.steiner_fills)
       .add("front_faces_left", r.front_faces_left)
       .add("certificate_failures", failures)
       .add("seconds", seconds);

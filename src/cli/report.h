@@ -13,7 +13,7 @@ std::string format_mesh_report(const std::string& input, const SurfaceMesh& surf
                                const MeshResult& result, const quality::QualityReport& quality);
 
 // Keys: converged, certified, status, vertices, tets, stage1_tets,
-// stage2_tets, restarts, size, star_fills, retreats, front_faces_left,
+// stage2_tets, restarts, size, star_fills, retreats, steiner_fills, front_faces_left,
 // seconds {stage1, stage2, certify, total}, and the quality report's keys
 // (edge_length, volume, sigma_min, rho, eta, dihedral, ...).
 std::string mesh_report_json(const MeshResult& result, const quality::QualityReport& quality);

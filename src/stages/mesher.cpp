@@ -13,6 +13,7 @@
 #include "stages/retreat.h"
 #include "stages/stages.h"
 #include "stages/star_fill.h"
+#include "stages/steiner_fill.h"
 #include "tetfront/tetfront.h"
 
 namespace tetfront {
@@ -108,12 +109,25 @@ TetMesh to_tet_mesh(const stages::BuildState& s, const SurfaceMesh& surface) {
   return mesh;
 }
 
-// After Stage 2: star-fill cavities, else retreat and run Stage 2 again.
+// Steiner fills, each followed by star fills, while they make tets.
+void run_steiner_fills(stages::BuildState& s, const Options& o, MeshResult& result) {
+  for (int i = 0; i < o.steiner_fills_per_round && s.front.size() > 0; ++i) {
+    const int used = stages::fill_from_steiner_points(s, o.steiner_fill_max_faces);
+    if (used == 0) break;
+    result.steiner_fills += used;
+    result.star_fills += stages::fill_star_shaped_cavities(s);
+  }
+}
+
+// After Stage 2: star-fill cavities, then Steiner-fill the rest, else
+// retreat and run Stage 2 again.
 void run_fallbacks(stages::BuildState& s, const Options& o, stages::Progress& progress,
                    MeshResult& result) {
   for (int round = 0; round < o.fallback_rounds && s.front.size() > 0 && !progress.poll();
        ++round) {
     result.star_fills += stages::fill_star_shaped_cavities(s);
+    if (s.front.size() == 0) break;
+    run_steiner_fills(s, o, result);
     if (s.front.size() == 0) break;
     // Round r removes r + 1 layers, so that a cavity that Stage 2 refills
     // the same way grows until it can be filled otherwise.
