@@ -16,6 +16,10 @@ namespace {
 // Candidate positions are constructions in doubles: only the tets built on
 // them are decided, exactly, by V1-V2.
 
+// A candidate is scored on this many nearest faces, so that scoring costs
+// O(faces) validity tests per candidate at most, not O(faces²) in all.
+constexpr std::size_t kFacesScored = 48;
+
 Vector unit_normal(const BuildState& s, const std::array<int, 3>& v) {
   const Point& a = s.points[v[0]];
   const Vector n = CGAL::cross_product(s.points[v[1]] - a, s.points[v[2]] - a);
@@ -117,22 +121,32 @@ bool tet_is_valid(const BuildState& s, int f, int apex, const Point& p) {
   return is_valid(s.points, s.front, near, c, blocker);
 }
 
+// The component's faces nearest to p (by centroid, ties by id), at most
+// `limit` of them: a point where the cavity is narrow serves its neighbours.
+std::vector<int> nearest_faces(const BuildState& s, const std::vector<int>& faces,
+                               const Point& p, std::size_t limit) {
+  std::vector<std::pair<double, int>> order;
+  for (int f : faces)
+    order.emplace_back(CGAL::squared_distance(p, centroid(s, s.front.face(f).v)), f);
+  const std::size_t n = std::min(limit, order.size());
+  std::partial_sort(order.begin(), order.begin() + n, order.end());
+  std::vector<int> out;
+  for (std::size_t i = 0; i < n; ++i) out.push_back(order[i].second);
+  return out;
+}
+
 int faces_seeing(const BuildState& s, const std::vector<int>& faces, const Point& p) {
   int n = 0;
-  for (int f : faces) n += tet_is_valid(s, f, -1, p);
+  for (int f : nearest_faces(s, faces, p, kFacesScored)) n += tet_is_valid(s, f, -1, p);
   return n;
 }
 
 // Joins the new point to the component's faces, nearest first, each tet
 // checked against the front as it is then.
 int fill_from(BuildState& s, const std::vector<int>& faces, const Point& p) {
-  std::vector<std::pair<double, int>> order;
-  for (int f : faces)
-    order.emplace_back(CGAL::squared_distance(p, centroid(s, s.front.face(f).v)), f);
-  std::sort(order.begin(), order.end());
   const int apex = s.add_point(p);
   int made = 0;
-  for (const auto& [d, f] : order) {
+  for (int f : nearest_faces(s, faces, p, faces.size())) {
     if (!s.front.alive(f) || !tet_is_valid(s, f, apex, p)) continue;
     s.add_tet(f, apex, 2);
     ++made;
