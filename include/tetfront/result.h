@@ -27,6 +27,7 @@ class InputError : public std::runtime_error {
 
 struct StageTimes {
   double stage1 = 0, stage2 = 0, optimize = 0, certify = 0, total = 0;  // seconds
+  double fallbacks = 0;  // the part of stage2 spent in the convergence fallbacks
 };
 
 // The shape of a mesh in a few figures, to compare before and after the

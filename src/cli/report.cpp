@@ -101,8 +101,9 @@ std::string format_mesh_report(const std::string& input, const SurfaceMesh& surf
                 generated > 0 ? 100.0 * r.stage1_tets / generated : 0.0, r.seconds.stage1);
   out += format("stage 2: %.0f tets (%.1f%%) in %.3f s\n", r.stage2_tets,
                 generated > 0 ? 100.0 * r.stage2_tets / generated : 0.0, r.seconds.stage2);
-  out += format("fallbacks: %.0f star fills, %.0f Steiner fills, %.0f tets retreated\n",
-                r.star_fills, r.steiner_fills, r.retreats);
+  out += format("fallbacks: %.0f star fills, %.0f Steiner fills, %.0f tets retreated",
+                r.star_fills, r.steiner_fills, r.retreats) +
+         format(" (%.3f s)\n", r.seconds.fallbacks);
   if (r.converged) out += format_optimization(r.optimization, r.seconds.optimize);
   out += format("total: %.3f s, %.0f tets/s\n", r.seconds.total,
                 r.seconds.total > 0 ? tets / r.seconds.total : 0.0);
@@ -122,6 +123,7 @@ std::string mesh_report_json(const MeshResult& r, const quality::QualityReport& 
   io::JsonObject seconds;
   seconds.add("stage1", r.seconds.stage1)
       .add("stage2", r.seconds.stage2)
+      .add("fallbacks", r.seconds.fallbacks)
       .add("optimize", r.seconds.optimize)
       .add("certify", r.seconds.certify)
       .add("total", r.seconds.total);

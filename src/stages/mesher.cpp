@@ -193,7 +193,9 @@ MeshResult mesh_surface(const SurfaceMesh& surface, const Options& options) {
     if (progress.stopped()) break;
     t = Clock::now();
     stages::run_stage(*state, state->params.stage2, progress);
+    const Clock::time_point fallbacks = Clock::now();
     run_fallbacks(*state, options, progress, result);
+    result.seconds.fallbacks += seconds_since(fallbacks);
     result.seconds.stage2 += seconds_since(t);
     if (state->front.size() == 0 || progress.stopped()) break;
   }
