@@ -4,6 +4,7 @@
 #include <cmath>
 #include <optional>
 #include <set>
+#include <unordered_set>
 #include <utility>
 
 #include "stages/candidate.h"
@@ -16,9 +17,35 @@ namespace {
 // Candidate positions are constructions in doubles: only the tets built on
 // them are decided, exactly, by V1-V2.
 
-// A candidate is scored on this many nearest faces, so that scoring costs
-// O(faces) validity tests per candidate at most, not O(faces²) in all.
+// A candidate is scored on at most this many nearest faces.
 constexpr std::size_t kFacesScored = 48;
+// Everything a candidate looks at lies within this many x the local target
+// size of the face it came from: a Steiner point serves its neighbours, and
+// the cost stays linear in the component's size.
+constexpr double kReach = 2.0;
+
+// One component and what its candidates may look at.
+struct Component {
+  const std::vector<int>& faces;
+  std::unordered_set<int> members;
+  // The component's faces whose boxes meet `box`, sorted by id.
+  std::vector<int> near(const BuildState& s, const CGAL::Bbox_3& box) const {
+    std::vector<int> out;
+    s.front.faces_near(box, out);
+    out.erase(std::remove_if(out.begin(), out.end(), [&](int f) { return !members.count(f); }),
+              out.end());
+    std::sort(out.begin(), out.end());
+    return out;
+  }
+};
+
+struct SteinerCandidate {
+  Point p;
+  double reach = 0;
+  std::vector<int> sees;  // the faces with a valid tet to p when scored
+};
+
+CGAL::Bbox_3 box_around(const Point& p, double r) { return grown(p.bbox(), r); }
 
 Vector unit_normal(const BuildState& s, const std::array<int, 3>& v) {
   const Point& a = s.points[v[0]];
@@ -50,13 +77,13 @@ std::optional<double> ray_hit(const BuildState& s, const Point& o, const Vector&
 }
 
 // Halfway between the face's centroid and the first other face its normal
-// ray meets: the middle of the cavity's thickness there.
-std::optional<Point> across_face(const BuildState& s, const std::vector<int>& faces, int f) {
+// ray meets within the reach: the middle of the cavity's thickness there.
+std::optional<Point> across_face(const BuildState& s, const Component& c, int f, double reach) {
   const auto& v = s.front.face(f).v;
   const Point o = centroid(s, v);
   const Vector n = unit_normal(s, v);
   std::optional<double> best;
-  for (int g : faces) {
+  for (int g : c.near(s, grown(s.front.face(f).box, reach))) {
     if (g == f) continue;
     const std::optional<double> t = ray_hit(s, o, n, s.front.face(g).v);
     if (t && (!best || *t < *best)) best = t;
@@ -81,34 +108,32 @@ std::pair<Point, double> closest_midpoint(const Point& p, const Point& q, const 
   return {CGAL::midpoint(x, y), std::sqrt(CGAL::squared_distance(x, y))};
 }
 
-// For each edge of the component, the midpoint to its closest edge with no
-// shared vertex: where two reflex edges pass each other, as in Chazelle's
-// polyhedron, the cavity is thinnest.
-void between_edges(const BuildState& s, const std::vector<int>& faces, std::vector<Point>& out) {
-  std::set<std::pair<int, int>> unique;
+using Edge = std::pair<int, int>;
+
+std::vector<Edge> edges_of(const BuildState& s, const std::vector<int>& faces) {
+  std::set<Edge> unique;
   for (int f : faces) {
     const auto& v = s.front.face(f).v;
     for (int k = 0; k < 3; ++k)
       unique.emplace(std::min(v[k], v[(k + 1) % 3]), std::max(v[k], v[(k + 1) % 3]));
   }
-  const std::vector<std::pair<int, int>> edges(unique.begin(), unique.end());
-  for (const auto& [a, b] : edges) {
-    std::optional<std::pair<Point, double>> best;
-    for (const auto& [c, d] : edges) {
-      if (a == c || a == d || b == c || b == d) continue;
-      const auto m = closest_midpoint(s.points[a], s.points[b], s.points[c], s.points[d]);
-      if (!best || m.second < best->second) best = m;
-    }
-    if (best) out.push_back(best->first);
-  }
+  return {unique.begin(), unique.end()};
 }
 
-std::vector<Point> candidate_points(const BuildState& s, const std::vector<int>& faces) {
-  std::vector<Point> out;
-  for (int f : faces)
-    if (const std::optional<Point> p = across_face(s, faces, f)) out.push_back(*p);
-  between_edges(s, faces, out);
-  return out;
+// The midpoint of the edge's closest approach to a nearby front edge with no
+// shared vertex: where two reflex edges pass each other, as in Chazelle's
+// polyhedron, the cavity is thinnest.
+std::optional<Point> between_edges(const BuildState& s, const Component& c, const Edge& e,
+                                   double reach) {
+  const Point &a = s.points[e.first], &b = s.points[e.second];
+  std::optional<std::pair<Point, double>> best;
+  for (const auto& [x, y] : edges_of(s, c.near(s, grown(a.bbox() + b.bbox(), reach)))) {
+    if (x == e.first || x == e.second || y == e.first || y == e.second) continue;
+    const auto m = closest_midpoint(a, b, s.points[x], s.points[y]);
+    if (!best || m.second < best->second) best = m;
+  }
+  if (!best) return std::nullopt;
+  return best->first;
 }
 
 // V1-V2 of the tet joining face f to the point (index `apex`, or -1 if new).
@@ -121,12 +146,12 @@ bool tet_is_valid(const BuildState& s, int f, int apex, const Point& p) {
   return is_valid(s.points, s.front, near, c, blocker);
 }
 
-// The component's faces nearest to p (by centroid, ties by id), at most
-// `limit` of them: a point where the cavity is narrow serves its neighbours.
-std::vector<int> nearest_faces(const BuildState& s, const std::vector<int>& faces,
-                               const Point& p, std::size_t limit) {
+// The component's faces within the reach of p, nearest first (by centroid,
+// ties by id), at most `limit` of them.
+std::vector<int> nearest_faces(const BuildState& s, const Component& c, const Point& p,
+                               double reach, std::size_t limit) {
   std::vector<std::pair<double, int>> order;
-  for (int f : faces)
+  for (int f : c.near(s, box_around(p, reach)))
     order.emplace_back(CGAL::squared_distance(p, centroid(s, s.front.face(f).v)), f);
   const std::size_t n = std::min(limit, order.size());
   std::partial_sort(order.begin(), order.begin() + n, order.end());
@@ -135,23 +160,61 @@ std::vector<int> nearest_faces(const BuildState& s, const std::vector<int>& face
   return out;
 }
 
-int faces_seeing(const BuildState& s, const std::vector<int>& faces, const Point& p) {
-  int n = 0;
-  for (int f : nearest_faces(s, faces, p, kFacesScored)) n += tet_is_valid(s, f, -1, p);
-  return n;
+void add_scored(const BuildState& s, const Component& c, const Point& p, double reach,
+                std::vector<SteinerCandidate>& out) {
+  SteinerCandidate k{p, reach, {}};
+  for (int f : nearest_faces(s, c, p, reach, kFacesScored))
+    if (tet_is_valid(s, f, -1, p)) k.sees.push_back(f);
+  if (!k.sees.empty()) out.push_back(std::move(k));
 }
 
-// Joins the new point to the component's faces, nearest first, each tet
-// checked against the front as it is then.
-int fill_from(BuildState& s, const std::vector<int>& faces, const Point& p) {
-  const int apex = s.add_point(p);
-  int made = 0;
-  for (int f : nearest_faces(s, faces, p, faces.size())) {
-    if (!s.front.alive(f) || !tet_is_valid(s, f, apex, p)) continue;
+// Every candidate of the component that some face sees, best first.
+std::vector<SteinerCandidate> candidates(const BuildState& s, const Component& c) {
+  std::vector<SteinerCandidate> out;
+  for (int f : c.faces) {
+    const double reach = kReach * s.face_size(f);
+    if (const std::optional<Point> p = across_face(s, c, f, reach)) add_scored(s, c, *p, reach, out);
+  }
+  for (const Edge& e : edges_of(s, c.faces)) {
+    const double reach = kReach * s.field.at(CGAL::midpoint(s.points[e.first], s.points[e.second]));
+    if (const std::optional<Point> p = between_edges(s, c, e, reach)) add_scored(s, c, *p, reach, out);
+  }
+  std::stable_sort(out.begin(), out.end(), [](const SteinerCandidate& a, const SteinerCandidate& b) {
+    return a.sees.size() > b.sees.size();
+  });
+  return out;
+}
+
+// Joins the candidate's point to the faces within its reach, nearest first,
+// each tet checked against the front as it is then. The point is added only
+// once a tet to it is valid. Returns the number of tets made.
+int fill_from(BuildState& s, const Component& c, const SteinerCandidate& k) {
+  int apex = -1, made = 0;
+  for (int f : nearest_faces(s, c, k.p, k.reach, c.faces.size())) {
+    if (!s.front.alive(f) || !tet_is_valid(s, f, apex, k.p)) continue;
+    if (apex < 0) apex = s.add_point(k.p);
     s.add_tet(f, apex, 2);
     ++made;
   }
   return made;
+}
+
+// Uses the candidates best first, each only while every face that saw it is
+// still on the front and no point used here is nearer than the local size
+// (reach / kReach), so that the points are not crowded together.
+int fill_component(BuildState& s, const Component& c) {
+  std::vector<Point> used;
+  for (const SteinerCandidate& k : candidates(s, c)) {
+    if (!std::all_of(k.sees.begin(), k.sees.end(), [&](int f) { return s.front.alive(f); }))
+      continue;
+    const double spacing = k.reach / kReach;
+    if (std::any_of(used.begin(), used.end(), [&](const Point& q) {
+          return CGAL::squared_distance(q, k.p) < spacing * spacing;
+        }))
+      continue;
+    if (fill_from(s, c, k) > 0) used.push_back(k.p);
+  }
+  return int(used.size());
 }
 
 }  // namespace
@@ -160,13 +223,8 @@ int fill_from_steiner_points(BuildState& s, int max_faces) {
   int used = 0;
   for (const std::vector<int>& faces : front_components(s.front)) {
     if (int(faces.size()) > max_faces) continue;
-    std::optional<Point> best;
-    int best_seen = 0;
-    for (const Point& p : candidate_points(s, faces)) {
-      const int seen = faces_seeing(s, faces, p);
-      if (seen > best_seen) best = p, best_seen = seen;
-    }
-    if (best && fill_from(s, faces, *best) > 0) ++used;
+    const Component c{faces, std::unordered_set<int>(faces.begin(), faces.end())};
+    used += fill_component(s, c);
   }
   return used;
 }

@@ -11,8 +11,10 @@
 
 namespace tetfront::stages {
 
-// One Steiner fill in each front component of at most `max_faces` faces
-// (the candidates cost O(faces²) validity tests). Returns the number of
+// Steiner fills in each front component of at most `max_faces` faces:
+// the candidates, best first, each while the faces that saw it are still
+// on the front and no point used is nearer than the local size. A candidate
+// looks only at faces within twice the local size. Returns the number of
 // Steiner points used (0 when no candidate makes a tet).
 int fill_from_steiner_points(BuildState& state, int max_faces);
 
