@@ -75,7 +75,7 @@ struct Options {
   // faces that see it), each followed by star fills, in components of at
   // most steiner_fill_max_faces faces.
   int steiner_fills_per_round = 200;
-  int steiner_fill_max_faces = 400;
+  int steiner_fill_max_faces = 5000;
 
   // Optimisation after generation (beyond the paper): sweeps of
   // quality-driven smoothing of interior vertices and topological moves on
