@@ -1,0 +1,37 @@
+// The convergence fallbacks on the corpus inputs that needed them: the
+// Chazelle polyhedron of nasty/ and the reoriented casting of dirty/ mesh
+// with the default options and are certified.
+#include <catch2/catch.hpp>
+
+#include <string>
+
+#include "test_paths.h"
+#include "tetfront/tetfront.h"
+
+namespace {
+
+void check_converges(const std::string& relative, bool orient) {
+  const std::string data = tetfront_test::shared_data_dir();
+  if (data.empty()) {
+    WARN("../shared/data absent: skipped");
+    SUCCEED();
+    return;
+  }
+  INFO(relative);
+  const tetfront::SurfaceMesh surface = tetfront::read_surface(data + "/" + relative, orient);
+  const tetfront::MeshResult r = tetfront::mesh_surface(surface);
+  INFO("front faces left " << r.front_faces_left << ", restarts " << r.restarts);
+  REQUIRE(r.converged);
+  CHECK(r.certified);
+  CHECK(r.steiner_fills > 0);
+}
+
+}  // namespace
+
+TEST_CASE("corpus fallback: nasty/10_chazelle", "[stages][corpus]") {
+  check_converges("nasty/10_chazelle.off", false);
+}
+
+TEST_CASE("corpus fallback: dirty/casting_inward with --orient", "[stages][corpus]") {
+  check_converges("dirty/casting_inward.off", true);
+}
