@@ -98,7 +98,8 @@ bool set_option(Options& o, const std::string& key, const py::handle& v) {
 
 const char* mesh_keyword_names() {
   return "orient, certify, progress, optimize, optimize_passes, size_mode, gradation, max_restarts, "
-         "fallback_rounds, steiner_fills_per_round, steiner_fill_max_faces, max_passes_per_level, "
+         "fallback_rounds, steiner_fills_per_round, steiner_fill_max_faces, "
+         "max_passes_per_level, "
          "restart_deltas, stage1_min_quality, stage2_min_quality, min_face_point_distance, "
          "min_edge_point_distance, min_edge_edge_distance, min_face_edge_angle_deg, "
          "min_face_face_angle_deg, criteria_decay, min_point_face_distance, "

@@ -173,15 +173,19 @@ std::vector<SteinerCandidate> candidates(const BuildState& s, const Component& c
   std::vector<SteinerCandidate> out;
   for (int f : c.faces) {
     const double reach = kReach * s.face_size(f);
-    if (const std::optional<Point> p = across_face(s, c, f, reach)) add_scored(s, c, *p, reach, out);
+    if (const std::optional<Point> p = across_face(s, c, f, reach))
+      add_scored(s, c, *p, reach, out);
   }
   for (const Edge& e : edges_of(s, c.faces)) {
-    const double reach = kReach * s.field.at(CGAL::midpoint(s.points[e.first], s.points[e.second]));
-    if (const std::optional<Point> p = between_edges(s, c, e, reach)) add_scored(s, c, *p, reach, out);
+    const Point mid = CGAL::midpoint(s.points[e.first], s.points[e.second]);
+    const double reach = kReach * s.field.at(mid);
+    if (const std::optional<Point> p = between_edges(s, c, e, reach))
+      add_scored(s, c, *p, reach, out);
   }
-  std::stable_sort(out.begin(), out.end(), [](const SteinerCandidate& a, const SteinerCandidate& b) {
-    return a.sees.size() > b.sees.size();
-  });
+  std::stable_sort(out.begin(), out.end(),
+                   [](const SteinerCandidate& a, const SteinerCandidate& b) {
+                     return a.sees.size() > b.sees.size();
+                   });
   return out;
 }
 
