@@ -27,6 +27,7 @@ class InputError : public std::runtime_error {
 
 struct StageTimes {
   double stage1 = 0, stage2 = 0, optimize = 0, certify = 0, total = 0;  // seconds
+  double fallbacks = 0;  // the part of stage2 spent in the convergence fallbacks
 };
 
 // The shape of a mesh in a few figures, to compare before and after the
@@ -69,6 +70,7 @@ struct MeshResult {
   int restarts = 0;                  // size perturbations used
   int star_fills = 0;                // fallback: cavities filled from a kernel point
   int retreats = 0;                  // fallback: tets removed behind stuck faces
+  int steiner_fills = 0;             // fallback: Steiner points joined to a non-star cavity
   double size_used = 0;              // h_E (uniform) or the cap (graded) of the last try
   SizeFieldReport size_field;
   int front_faces_left = 0;          // 0 when converged
