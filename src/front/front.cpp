@@ -19,7 +19,8 @@ void Front::count_edges(const std::array<int, 3>& v, int delta) {
   for (int i = 0; i < 3; ++i) {
     const int lo = std::min(v[i], v[(i + 1) % 3]), hi = std::max(v[i], v[(i + 1) % 3]);
     auto& edges = star(lo).edges;
-    auto it = std::find_if(edges.begin(), edges.end(), [&](const auto& e) { return e.first == hi; });
+    auto it = std::find_if(edges.begin(), edges.end(),
+                           [&](const std::pair<int, int>& e) { return e.first == hi; });
     if (it == edges.end()) it = edges.insert(edges.end(), {hi, 0});
     it->second += delta;
     if (it->second == 0) {

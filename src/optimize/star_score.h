@@ -15,7 +15,8 @@ class StarScore {
   StarScore(const TetComplex& mesh, int v);
 
   // The star with v at x, as score_with_vertex_at(mesh, star of v, v, x, floor):
-  // invalid at the first tet below `floor` (or the mesh's floor) or not positively oriented (exact).
+  // invalid at the first tet below `floor` (or the mesh's floor) or not
+  // positively oriented (exact).
   TetsScore at(const Point& x, double floor) const;
 
  private:

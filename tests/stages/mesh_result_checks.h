@@ -34,7 +34,9 @@ inline Exact six_enclosed_volume(const SurfaceMesh& s) {
   return sum;
 }
 
-inline bool same_bits(const Point3& a, const Point3& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+inline bool same_bits(const Point3& a, const Point3& b) {
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
 
 inline bool identical(const TetMesh& a, const TetMesh& b) {
   if (a.points.size() != b.points.size() || a.tets != b.tets || a.boundary != b.boundary ||
@@ -86,7 +88,8 @@ inline MeshResult check_mesh_of(const std::string& name, const SurfaceMesh& surf
   // The input vertices come first, bit-exact, in input order.
   REQUIRE(m.points.size() >= surface.points.size());
   std::size_t moved = 0;
-  for (std::size_t i = 0; i < surface.points.size(); ++i) moved += !same_bits(m.points[i], surface.points[i]);
+  for (std::size_t i = 0; i < surface.points.size(); ++i)
+    moved += !same_bits(m.points[i], surface.points[i]);
   CHECK(moved == 0);
 
   // Every tet positively oriented (exactly), vertex indices in range.
