@@ -54,7 +54,7 @@ int Front::add_or_close(int a, int b, int c) {
   const Point& pc = points_[c];
   const double area = 0.5 * std::sqrt(CGAL::cross_product(pb - pa, pc - pa).squared_length());
   const int id = int(faces_.size());
-  faces_.push_back({{a, b, c}, area, pa.bbox() + pb.bbox() + pc.bbox(), true});
+  faces_.push_back({{a, b, c}, true, area, pa.bbox() + pb.bbox() + pc.bbox()});
   count_edges(faces_[id].v, +1);
   link_faces(id, +1);
   index_.insert(id, faces_[id].box);

@@ -6,6 +6,7 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include <CGAL/Bbox_3.h>
@@ -17,9 +18,9 @@ namespace tetfront::front {
 
 struct FrontFace {
   std::array<int, 3> v;
+  bool alive;  // here, not last: 72 bytes, not 80
   double area;
   CGAL::Bbox_3 box;
-  bool alive;
 };
 
 class Front {
@@ -80,7 +81,24 @@ class Front {
   void link_faces(int face, int delta);
 
   const std::vector<Point>& points_;
-  std::vector<FrontFace> faces_;
+  // Faces by id in fixed chunks: the store grows without a reallocation's
+  // copy, whose old and new blocks together were the mesher's memory peak.
+  class FaceStore {
+   public:
+    int size() const { return size_; }
+    FrontFace& operator[](int id) { return chunks_[id >> kShift][id & kMask]; }
+    const FrontFace& operator[](int id) const { return chunks_[id >> kShift][id & kMask]; }
+    void push_back(const FrontFace& f) {
+      if ((size_ & kMask) == 0) chunks_.emplace_back(new FrontFace[kChunk]);
+      (*this)[size_++] = f;
+    }
+
+   private:
+    static constexpr int kShift = 14, kChunk = 1 << kShift, kMask = kChunk - 1;
+    std::vector<std::unique_ptr<FrontFace[]>> chunks_;
+    int size_ = 0;
+  };
+  FaceStore faces_;
   std::vector<Star> stars_;
   const std::vector<int> no_faces_;
   search::BoxIndex index_;

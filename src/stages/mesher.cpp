@@ -204,12 +204,14 @@ MeshResult mesh_surface(const SurfaceMesh& surface, const Options& options) {
   result.stage1_tets = state->stage1_tets;  // alive tets only
   result.stage2_tets = state->stage2_tets;
   result.mesh = to_tet_mesh(*state, surface);
+  const size::SizeField field = state->field;
+  state.reset();  // the front and its indexes: freed before the optimiser's copy
   result.status = result.converged ? Status::ok : Status::not_converged;
   if (result.converged && options.optimize && options.optimize_passes > 0 && !progress.stopped())
     run_optimization(options, surface, progress, result);
   if (progress.stopped()) result.status = Status::cancelled;
-  result.size_field = measure_size_field(result.mesh, state->field, int(surface.points.size()));
-  result.size_field.graded = !state->field.is_uniform();
+  result.size_field = measure_size_field(result.mesh, field, int(surface.points.size()));
+  result.size_field.graded = !field.is_uniform();
   if (result.size_field.graded) result.size_field.gradation = options.gradation;
   if (result.converged && options.certify && !progress.stopped()) {
     const Clock::time_point t = Clock::now();

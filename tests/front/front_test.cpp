@@ -1,0 +1,67 @@
+// The front's bookkeeping: faces by id across its storage chunks, closing a
+// face on its reverse, the per-vertex face lists and edge counts.
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <vector>
+
+#include "front/front.h"
+
+using tetfront::Point;
+using tetfront::front::Front;
+
+namespace {
+
+// A strip of 2n triangles over a 2 x (n+1) grid of points in the plane z = 0.
+std::vector<Point> grid_points(int n) {
+  std::vector<Point> points;
+  for (int i = 0; i <= n; ++i) {
+    points.emplace_back(i, 0, 0);
+    points.emplace_back(i, 1, 0);
+  }
+  return points;
+}
+
+}  // namespace
+
+TEST_CASE("front: faces keep their ids and data across storage chunks", "[front]") {
+  const int n = 20000;  // 40000 faces: more than two chunks of 16384
+  const std::vector<Point> points = grid_points(n);
+  Front front(points);
+  for (int i = 0; i < n; ++i) {
+    const int a = 2 * i, b = 2 * i + 1, c = 2 * i + 2, d = 2 * i + 3;
+    REQUIRE(front.add_or_close(a, c, b) == 2 * i);
+    REQUIRE(front.add_or_close(b, c, d) == 2 * i + 1);
+  }
+  CHECK(front.size() == std::size_t(2 * n));
+  for (int id : {0, 16383, 16384, 16385, 32768, 2 * n - 1}) {
+    INFO("face " << id);
+    const int i = id / 2;
+    const std::array<int, 3> expected =
+        id % 2 == 0 ? std::array<int, 3>{2 * i, 2 * i + 2, 2 * i + 1}
+                    : std::array<int, 3>{2 * i + 1, 2 * i + 2, 2 * i + 3};
+    CHECK(front.face(id).v == expected);
+    CHECK(front.face(id).alive);
+    CHECK(front.face(id).area == Approx(0.5));
+    CHECK(front.find(expected[2], expected[0], expected[1]) == id);
+  }
+  // A diagonal (2i+1, 2i+2) and an inner rung (2i, 2i+1) are in two faces,
+  // the end rung in one.
+  CHECK(front.edge_count(16385, 16386) == 2);
+  CHECK(front.edge_count(16385, 16384) == 2);
+  CHECK(front.edge_count(0, 1) == 1);
+  CHECK(front.edge_count(0, 3) == 0);
+  CHECK(front.faces_around(16386).size() == 3);
+
+  // A reverse face closes the face: it leaves, with its edges and vertex lists.
+  const int id = 16384;  // the first face of the second chunk
+  const auto v = front.face(id).v;
+  CHECK(front.add_or_close(v[0], v[2], v[1]) == -1);
+  CHECK_FALSE(front.alive(id));
+  CHECK(front.find(v[0], v[1], v[2]) == -1);
+  CHECK(front.size() == std::size_t(2 * n - 1));
+  CHECK(front.edge_count(v[1], v[2]) == 1);  // the diagonal, now in one face
+  CHECK(front.faces_around(v[0]).size() == 2);
+  const std::vector<int> alive = front.alive_faces();
+  CHECK(alive.size() == std::size_t(2 * n - 1));
+  CHECK(std::find(alive.begin(), alive.end(), id) == alive.end());
+}
