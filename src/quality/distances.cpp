@@ -43,13 +43,12 @@ double point_triangle_distance(const Point& p, const Point& a, const Point& b, c
   return std::sqrt((p - closest_on_triangle(p, a, b, c)).squared_length());
 }
 
-// Closest points of two segments (Ericson, §5.1.9).
-double segment_segment_distance(const Point& p0, const Point& p1, const Point& q0,
-                                const Point& q1) {
+std::pair<Point, Point> segment_segment_closest_points(const Point& p0, const Point& p1,
+                                                       const Point& q0, const Point& q1) {
   const Vector d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
   const double a = d1 * d1, e = d2 * d2, f = d2 * r;
   double s = 0, t = 0;
-  if (a <= 0 && e <= 0) return std::sqrt(r.squared_length());
+  if (a <= 0 && e <= 0) return {p0, q0};
   if (a <= 0) {
     t = clamp01(f / e);
   } else {
@@ -69,7 +68,13 @@ double segment_segment_distance(const Point& p0, const Point& p1, const Point& q
       }
     }
   }
-  return std::sqrt(((p0 + s * d1) - (q0 + t * d2)).squared_length());
+  return {p0 + s * d1, q0 + t * d2};
+}
+
+double segment_segment_distance(const Point& p0, const Point& p1, const Point& q0,
+                                const Point& q1) {
+  const auto [x, y] = segment_segment_closest_points(p0, p1, q0, q1);
+  return std::sqrt((x - y).squared_length());
 }
 
 }  // namespace tetfront::quality

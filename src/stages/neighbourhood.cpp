@@ -15,7 +15,7 @@ bool contains(const CGAL::Bbox_3& outer, const CGAL::Bbox_3& inner) {
 }  // namespace
 
 void fetch_faces(const front::Front& front, const CGAL::Bbox_3& box, Neighbourhood& near) {
-  near.fetched = false;
+  near.fetched = false;  // so that faces_meeting asks the tree
   faces_meeting(front, near, box, near.fetched_faces);
   near.fetched_box = box;
   near.fetched = true;

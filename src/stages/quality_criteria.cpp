@@ -41,15 +41,14 @@ class CriteriaCheck {
     reach_box_ = grown(points[c.base[0]].bbox() + points[c.base[1]].bbox() +
                            points[c.base[2]].bbox() + c.apex_point.bbox(),
                        reach);
+    needs_reach_ = reach > 0 || k.min_face_face_angle > 0 || k.min_face_edge_angle > 0;
   }
 
   bool all() {
     // Q3 on the search sphere's nodes alone rejects a third of the
     // candidates before their reach is gathered; those nodes are in it.
     if (!sphere_nodes_edge_point_ok()) return false;
-    if (criteria_reach(k_, length_) > 0 || k_.min_face_face_angle > 0 ||
-        k_.min_face_edge_angle > 0)
-      gather_in_reach();
+    if (needs_reach_) gather_in_reach();
     // Q3-Q4 reject most often, so they go first; the verdict is the same.
     return edge_point_and_edge_edge_ok() && face_point_ok() && point_face_ok() &&
            face_edge_angle_ok() && face_face_angle_ok();
@@ -152,35 +151,32 @@ class CriteriaCheck {
   // The new edges are a-p, b-p, c-p but those on the front already.
   bool is_new_edge(int x) const { return c_.apex < 0 || front_.edge_count(x, c_.apex) == 0; }
 
-  // A node closer than min d_lp to a new edge (a node that has it).
-  bool edge_point_ok(int x, int y, const std::vector<int>& ids) const {
-    const double point_bound = k_.min_edge_point * length_;
-    if (point_bound <= 0) return true;
-    const Point& px = point(x);
-    const Point& py = point(y);
-    const CGAL::Bbox_3 edge_box = px.bbox() + py.bbox();
-    for (int q : ids)
-      if (!in_tet(q) && !apart(edge_box, points_[q].bbox(), point_bound) &&
-          quality::point_segment_distance(points_[q], px, py) < point_bound)
-        return blocked_by(front_.faces_around(q).front());
-    return true;
+  // Q3's test of one node against new edge xy (whose box is edge_box).
+  bool closer_than(int q, int x, int y, const CGAL::Bbox_3& edge_box, double bound) const {
+    return !apart(edge_box, points_[q].bbox(), bound) &&
+           quality::point_segment_distance(points_[q], point(x), point(y)) < bound;
   }
 
+  // Q3 on the search sphere's nodes (blocker: a face that has the node).
   bool sphere_nodes_edge_point_ok() const {
-    for (int x : c_.base)
-      if (is_new_edge(x) && !edge_point_ok(x, c_.apex, sphere_nodes_)) return false;
+    const double bound = k_.min_edge_point * length_;
+    if (bound <= 0) return true;
+    for (int x : c_.base) {
+      if (!is_new_edge(x)) continue;
+      const CGAL::Bbox_3 edge_box = point(x).bbox() + c_.apex_point.bbox();
+      for (int q : sphere_nodes_)
+        if (!in_tet(q) && closer_than(q, x, c_.apex, edge_box, bound))
+          return blocked_by(front_.faces_around(q).front());
+    }
     return true;
   }
 
   // Q3: min d_lp, new edges to front nodes; Q4: min d_ll, new edges to
   // front edges without a common vertex. E's own vertices and edges are
-  // left out: E's shape is Q1's business. The new edges are a-p, b-p, c-p
-  // but those on the front already.
+  // left out: E's shape is Q1's business.
   bool edge_point_and_edge_edge_ok() const {
-    for (int x : c_.base) {
-      if (c_.apex >= 0 && front_.edge_count(x, c_.apex) > 0) continue;
-      if (!new_edge_ok(x, c_.apex)) return false;
-    }
+    for (int x : c_.base)
+      if (is_new_edge(x) && !new_edge_ok(x, c_.apex)) return false;
     return true;
   }
 
@@ -192,9 +188,7 @@ class CriteriaCheck {
     const CGAL::Bbox_3 edge_box = px.bbox() + py.bbox();
     if (point_bound > 0)
       for (const Node& q : nodes_)
-        if (!apart(edge_box, points_[q.id].bbox(), point_bound) &&
-            quality::point_segment_distance(points_[q.id], px, py) < point_bound)
-          return blocked_by(q.face);
+        if (closer_than(q.id, x, y, edge_box, point_bound)) return blocked_by(q.face);
     if (edge_bound <= 0) return true;
     for (int f : faces_) {
       const front::FrontFace& face = front_.face(f);
@@ -306,6 +300,7 @@ class CriteriaCheck {
   // The faces of E that stay on the front (not closing), without allocation.
   std::array<SideFace, 3> open_sides_;
   int open_count_ = 0;
+  bool needs_reach_;  // some bound or angle needs the front within reach
   mutable bool incident_ready_ = false;
   struct Sides {
     const SideFace *b, *e;

@@ -60,21 +60,24 @@ bool sees_every_face(const BuildState& s, const std::vector<int>& faces, const P
 // that fails (none should: the centre sees every face).
 bool fill_star(BuildState& s, const std::vector<int>& faces, const Point& centre) {
   const int apex = s.add_point(centre);
-  Neighbourhood near;
   for (int f : faces) {
     if (!s.front.alive(f)) continue;
-    const auto base = s.front.face(f).v;
-    Candidate c;
-    int blocker = -1;  // no retry here: the first failure ends the fill
-    if (!make_candidate(s.front, base, apex, centre, c, blocker)) return false;
-    near.base = f;
-    if (!is_valid(s.points, s.front, near, c, blocker)) return false;
+    if (!tet_to_point_is_valid(s, f, apex, centre)) return false;
     s.add_tet(f, apex, 2);
   }
   return true;
 }
 
 }  // namespace
+
+bool tet_to_point_is_valid(const BuildState& s, int face, int apex, const Point& p) {
+  Candidate c;
+  int blocker = -1;  // no retry here: a fallback reads only the verdict
+  if (!make_candidate(s.front, s.front.face(face).v, apex, p, c, blocker)) return false;
+  Neighbourhood near;
+  near.base = face;
+  return is_valid(s.points, s.front, near, c, blocker);
+}
 
 std::vector<std::vector<int>> front_components(const front::Front& front) {
   const std::vector<int> alive = front.alive_faces();

@@ -8,6 +8,10 @@
 
 namespace tetfront::stages {
 
+// V1-V2, exactly, of the tet joining front face `face` to p (node `apex`,
+// or -1 for a new node), as the front is now.
+bool tet_to_point_is_valid(const BuildState& state, int face, int apex, const Point& p);
+
 // The front's faces grouped into edge-connected components, each sorted.
 std::vector<std::vector<int>> front_components(const front::Front& front);
 

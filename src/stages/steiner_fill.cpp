@@ -7,7 +7,7 @@
 #include <unordered_set>
 #include <utility>
 
-#include "stages/candidate.h"
+#include "quality/distances.h"
 #include "stages/neighbourhood.h"
 #include "stages/star_fill.h"
 
@@ -95,16 +95,7 @@ std::optional<Point> across_face(const BuildState& s, const Component& c, int f,
 // The midpoint of the closest points of segments pq and rs, and their distance.
 std::pair<Point, double> closest_midpoint(const Point& p, const Point& q, const Point& r,
                                           const Point& s) {
-  const Vector d1 = q - p, d2 = s - r, w = p - r;
-  const double a = d1 * d1, e = d2 * d2, b = d1 * d2, c = d1 * w, f = d2 * w;
-  const double denom = a * e - b * b;
-  double t1 = denom > 1e-300 ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
-  double t2 = (b * t1 + f) / e;
-  if (t2 < 0 || t2 > 1) {
-    t2 = std::clamp(t2, 0.0, 1.0);
-    t1 = std::clamp((b * t2 - c) / a, 0.0, 1.0);
-  }
-  const Point x = p + d1 * t1, y = r + d2 * t2;
+  const auto [x, y] = quality::segment_segment_closest_points(p, q, r, s);
   return {CGAL::midpoint(x, y), std::sqrt(CGAL::squared_distance(x, y))};
 }
 
@@ -136,16 +127,6 @@ std::optional<Point> between_edges(const BuildState& s, const Component& c, cons
   return best->first;
 }
 
-// V1-V2 of the tet joining face f to the point (index `apex`, or -1 if new).
-bool tet_is_valid(const BuildState& s, int f, int apex, const Point& p) {
-  Candidate c;
-  int blocker = -1;
-  if (!make_candidate(s.front, s.front.face(f).v, apex, p, c, blocker)) return false;
-  Neighbourhood near;
-  near.base = f;
-  return is_valid(s.points, s.front, near, c, blocker);
-}
-
 // The component's faces within the reach of p, nearest first (by centroid,
 // ties by id), at most `limit` of them.
 std::vector<int> nearest_faces(const BuildState& s, const Component& c, const Point& p,
@@ -164,7 +145,7 @@ void add_scored(const BuildState& s, const Component& c, const Point& p, double 
                 std::vector<SteinerCandidate>& out) {
   SteinerCandidate k{p, reach, {}};
   for (int f : nearest_faces(s, c, p, reach, kFacesScored))
-    if (tet_is_valid(s, f, -1, p)) k.sees.push_back(f);
+    if (tet_to_point_is_valid(s, f, -1, p)) k.sees.push_back(f);
   if (!k.sees.empty()) out.push_back(std::move(k));
 }
 
@@ -195,7 +176,7 @@ std::vector<SteinerCandidate> candidates(const BuildState& s, const Component& c
 int fill_from(BuildState& s, const Component& c, const SteinerCandidate& k) {
   int apex = -1, made = 0;
   for (int f : nearest_faces(s, c, k.p, k.reach, c.faces.size())) {
-    if (!s.front.alive(f) || !tet_is_valid(s, f, apex, k.p)) continue;
+    if (!s.front.alive(f) || !tet_to_point_is_valid(s, f, apex, k.p)) continue;
     if (apex < 0) apex = s.add_point(k.p);
     s.add_tet(f, apex, 2);
     ++made;
