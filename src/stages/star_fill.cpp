@@ -1,6 +1,7 @@
 #include "stages/star_fill.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <optional>
 #include <unordered_map>
@@ -20,31 +21,11 @@ int find_root(std::vector<int>& parent, int x) {
   return x;
 }
 
-// The point that maximises its distance to the faces' planes while on their
-// positive sides; nullopt if the kernel has no interior point.
-std::optional<Point> kernel_centre(const BuildState& s, const std::vector<int>& faces) {
-  CGAL::Quadratic_program<double> lp(CGAL::SMALLER, false, 0, false, 0);
-  CGAL::Bbox_3 box;
-  for (int i = 0; i < int(faces.size()); ++i) {
-    const auto& v = s.front.face(faces[i]).v;
-    const Point& a = s.points[v[0]];
-    Vector n = CGAL::cross_product(s.points[v[1]] - a, s.points[v[2]] - a);
-    n = n / std::sqrt(n.squared_length());
-    // n·x - t >= n·a, written as -n·x + t <= -n·a.
-    for (int d = 0; d < 3; ++d) lp.set_a(d, i, -n[d]);
-    lp.set_a(3, i, 1.0);
-    lp.set_b(i, -(n * (a - CGAL::ORIGIN)));
-    box += s.front.face(faces[i]).box;
-  }
-  lp.set_u(3, true, box.xmax() - box.xmin() + box.ymax() - box.ymin() + box.zmax() - box.zmin());
-  lp.set_c(3, -1.0);  // maximise t
-  const auto solution = CGAL::solve_linear_program(lp, CGAL::Gmpzf());
-  if (!solution.is_optimal()) return std::nullopt;
-  double x[4];
-  auto it = solution.variable_values_begin();
-  for (int d = 0; d < 4; ++d, ++it) x[d] = CGAL::to_double(*it);
-  if (!(x[3] > 0)) return std::nullopt;
-  return Point(x[0], x[1], x[2]);
+// The kernel centre of front faces `faces`.
+std::optional<Point> front_kernel_centre(const BuildState& s, const std::vector<int>& faces) {
+  std::vector<std::array<int, 3>> triangles;
+  for (int f : faces) triangles.push_back(s.front.face(f).v);
+  return kernel_centre(s.points, triangles);
 }
 
 bool sees_every_face(const BuildState& s, const std::vector<int>& faces, const Point& p) {
@@ -69,6 +50,37 @@ bool fill_star(BuildState& s, const std::vector<int>& faces, const Point& centre
 }
 
 }  // namespace
+
+std::optional<Point> kernel_centre(const std::vector<Point>& points,
+                                   const std::vector<std::array<int, 3>>& triangles) {
+  CGAL::Quadratic_program<double> lp(CGAL::SMALLER, false, 0, false, 0);
+  CGAL::Bbox_3 box;
+  for (int i = 0; i < int(triangles.size()); ++i) {
+    const std::array<int, 3>& v = triangles[i];
+    const Point& a = points[v[0]];
+    const Vector n = CGAL::cross_product(points[v[1]] - a, points[v[2]] - a);
+    const double length = std::sqrt(n.squared_length());
+    // A face so thin that its normal rounds to zero (or overflows) has no
+    // plane to write: the LP's exact numbers cannot take a NaN or inf.
+    if (!(length > 0) || !std::isfinite(length)) return std::nullopt;
+    const Vector unit = n / length;
+    // n·x - t >= n·a, written as -n·x + t <= -n·a.
+    for (int d = 0; d < 3; ++d) lp.set_a(d, i, -unit[d]);
+    lp.set_a(3, i, 1.0);
+    lp.set_b(i, -(unit * (a - CGAL::ORIGIN)));
+    box += a.bbox() + points[v[1]].bbox() + points[v[2]].bbox();
+  }
+  if (triangles.empty()) return std::nullopt;
+  lp.set_u(3, true, box.xmax() - box.xmin() + box.ymax() - box.ymin() + box.zmax() - box.zmin());
+  lp.set_c(3, -1.0);  // maximise t
+  const auto solution = CGAL::solve_linear_program(lp, CGAL::Gmpzf());
+  if (!solution.is_optimal()) return std::nullopt;
+  double x[4];
+  auto it = solution.variable_values_begin();
+  for (int d = 0; d < 4; ++d, ++it) x[d] = CGAL::to_double(*it);
+  if (!(x[3] > 0)) return std::nullopt;
+  return Point(x[0], x[1], x[2]);
+}
 
 bool tet_to_point_is_valid(const BuildState& s, int face, int apex, const Point& p) {
   Candidate c;
@@ -104,7 +116,7 @@ std::vector<std::vector<int>> front_components(const front::Front& front) {
 int fill_star_shaped_cavities(BuildState& s) {
   int filled = 0;
   for (const std::vector<int>& faces : front_components(s.front)) {
-    const std::optional<Point> centre = kernel_centre(s, faces);
+    const std::optional<Point> centre = front_kernel_centre(s, faces);
     if (!centre || !sees_every_face(s, faces, *centre)) continue;
     if (fill_star(s, faces, *centre)) ++filled;
   }

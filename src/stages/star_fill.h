@@ -2,6 +2,8 @@
 // of the front whose kernel has an interior point is filled with the star of
 // tets joining that Steiner point to each of its faces.
 #pragma once
+#include <array>
+#include <optional>
 #include <vector>
 
 #include "stages/build_state.h"
@@ -11,6 +13,14 @@ namespace tetfront::stages {
 // V1-V2, exactly, of the tet joining front face `face` to p (node `apex`,
 // or -1 for a new node), as the front is now.
 bool tet_to_point_is_valid(const BuildState& state, int face, int apex, const Point& p);
+
+// The Chebyshev centre of the kernel of `triangles` (each facing its
+// interior, counter-clockwise seen from it): the point farthest from their
+// planes on all their positive sides, by a small exact LP. nullopt when the
+// kernel has no interior point, or a triangle's normal is zero or not finite
+// in floating point. Inexact: callers check the point exactly.
+std::optional<Point> kernel_centre(const std::vector<Point>& points,
+                                   const std::vector<std::array<int, 3>>& triangles);
 
 // The front's faces grouped into edge-connected components, each sorted.
 std::vector<std::vector<int>> front_components(const front::Front& front);
