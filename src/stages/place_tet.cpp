@@ -41,7 +41,7 @@ void rank_ideal_points(const Point& a, const Point& b, const Point& c, const Ide
   const quality::SigmaMinThreshold q1(k.min_quality);
   for (double fraction : k.ideal_heights) {
     const Point p = ideal_point_at(ideal, fraction);
-    if (q1.reached_by(a, b, c, p)) ws.ideal_points.push_back(p);
+    if (is_finite(p) && q1.reached_by(a, b, c, p)) ws.ideal_points.push_back(p);
   }
 }
 

@@ -143,6 +143,7 @@ std::vector<int> nearest_faces(const BuildState& s, const Component& c, const Po
 
 void add_scored(const BuildState& s, const Component& c, const Point& p, double reach,
                 std::vector<SteinerCandidate>& out) {
+  if (!is_finite(p)) return;
   SteinerCandidate k{p, reach, {}};
   for (int f : nearest_faces(s, c, p, reach, kFacesScored))
     if (tet_to_point_is_valid(s, f, -1, p)) k.sees.push_back(f);
