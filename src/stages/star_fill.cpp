@@ -99,8 +99,7 @@ std::vector<std::vector<int>> front_components(const front::Front& front) {
   for (int i = 0; i < int(alive.size()); ++i) {
     const auto& v = front.face(alive[i]).v;
     for (int k = 0; k < 3; ++k) {
-      const int a = std::min(v[k], v[(k + 1) % 3]), b = std::max(v[k], v[(k + 1) % 3]);
-      const std::uint64_t key = (std::uint64_t(a) << 32) | std::uint32_t(b);
+      const std::uint64_t key = front::Front::edge_key(v[k], v[(k + 1) % 3]);
       const auto [it, inserted] = first_face_of_edge.emplace(key, i);
       if (!inserted) parent[find_root(parent, i)] = find_root(parent, it->second);
     }
