@@ -10,10 +10,7 @@ void RetryFilter::rejected(int face, const std::array<int, 3>& base,
                            const CGAL::Bbox_3& sphere_box, const std::vector<int>& tried,
                            const std::vector<int>& blockers,
                            const std::vector<CandidateVerdict>& verdicts) {
-  if (face >= int(ticket_.size())) {
-    ticket_.resize(2 * face + 16, 0);
-    sphere_box_.resize(ticket_.size());
-  }
+  if (face >= int(ticket_.size())) ticket_.resize(2 * face + 16, 0);
   if (ticket_[face] != 0) return;
   const int ticket = next_ticket_++;
   ticket_[face] = ticket;
@@ -32,7 +29,9 @@ const std::vector<CandidateVerdict>& RetryFilter::verdicts(int face) const {
 
 void RetryFilter::wake(int face) {
   ticket_[face] = 0;
-  spheres_.erase(face, sphere_box_[face]);
+  const auto box = sphere_box_.find(face);
+  spheres_.erase(face, box->second);
+  sphere_box_.erase(box);
 }
 
 void RetryFilter::wake_all(std::vector<Waiter>& waiters) {
@@ -65,6 +64,7 @@ void RetryFilter::node_added(const CGAL::Bbox_3& node_box) {
 
 void RetryFilter::clear() {
   spheres_.clear();
+  sphere_box_.clear();
   std::fill(ticket_.begin(), ticket_.end(), 0);
   by_blocker_.clear();
   by_edge_.clear();

@@ -61,7 +61,10 @@ class RetryFilter {
   void wake_all(std::vector<Waiter>& waiters);
 
   std::vector<int> ticket_;  // per face: 0, or the ticket of its current rejection
-  std::vector<CGAL::Bbox_3> sphere_box_;  // per waiting face, as indexed
+  // Per waiting face, its box as indexed (to erase it): a map, since only
+  // rejected faces wait and a vector over all face ids ever made was a
+  // third of the peak heap.
+  std::unordered_map<int, CGAL::Bbox_3> sphere_box_;
   std::unordered_map<int, std::vector<Waiter>> by_blocker_;
   std::unordered_map<std::uint64_t, std::vector<Waiter>> by_edge_;
   std::unordered_map<int, std::vector<CandidateVerdict>> verdicts_;
