@@ -6,6 +6,39 @@
 
 namespace tetfront::front {
 
+void RetryFilter::WaiterLists::add(std::uint64_t key, int face, int ticket) {
+  int link = free_;
+  if (link >= 0) {
+    free_ = links_[link].next;
+    links_[link] = {face, ticket, -1};
+  } else {
+    link = int(links_.size());
+    links_.push_back({face, ticket, -1});
+  }
+  const auto [it, inserted] = lists_.try_emplace(key, Ends{link, link});
+  if (inserted) return;
+  links_[it->second.last].next = link;
+  it->second.last = link;
+}
+
+template <class Wake>
+void RetryFilter::WaiterLists::fire(std::uint64_t key, Wake wake) {
+  const auto it = lists_.find(key);
+  if (it == lists_.end()) return;
+  const Ends ends = it->second;
+  lists_.erase(it);
+  for (int link = ends.first; link >= 0; link = links_[link].next)
+    wake(links_[link].face, links_[link].ticket);
+  links_[ends.last].next = free_;  // the whole list joins the free list
+  free_ = ends.first;
+}
+
+void RetryFilter::WaiterLists::clear() {
+  lists_.clear();
+  links_.clear();
+  free_ = -1;
+}
+
 void RetryFilter::rejected(int face, const std::array<int, 3>& base,
                            const CGAL::Bbox_3& sphere_box, const std::vector<int>& tried,
                            const std::vector<int>& blockers,
@@ -16,9 +49,9 @@ void RetryFilter::rejected(int face, const std::array<int, 3>& base,
   ticket_[face] = ticket;
   sphere_box_[face] = sphere_box;
   spheres_.insert(face, sphere_box);
-  for (int b : blockers) by_blocker_[b].push_back({face, ticket});
+  for (int b : blockers) by_blocker_.add(std::uint64_t(b), face, ticket);
   for (int q : tried)
-    for (int v : base) by_edge_[Front::edge_key(v, q)].push_back({face, ticket});
+    for (int v : base) by_edge_.add(Front::edge_key(v, q), face, ticket);
   verdicts_[face] = verdicts;
 }
 
@@ -34,26 +67,16 @@ void RetryFilter::wake(int face) {
   sphere_box_.erase(box);
 }
 
-void RetryFilter::wake_all(std::vector<Waiter>& waiters) {
-  for (const Waiter& w : waiters)
-    if (ticket_[w.face] == w.ticket) wake(w.face);
-}
-
 void RetryFilter::face_removed(int face) {
   verdicts_.erase(face);
-  const auto it = by_blocker_.find(face);
-  if (it == by_blocker_.end()) return;
-  wake_all(it->second);
-  by_blocker_.erase(it);  // face ids are never reused
+  // Face ids are never reused: its waiters are forgotten once woken.
+  by_blocker_.fire(std::uint64_t(face), [this](int f, int t) { wake_if_current(f, t); });
 }
 
 void RetryFilter::face_added(const std::array<int, 3>& vertices) {
-  for (int i = 0; i < 3; ++i) {
-    const auto it = by_edge_.find(Front::edge_key(vertices[i], vertices[(i + 1) % 3]));
-    if (it == by_edge_.end()) continue;
-    wake_all(it->second);
-    by_edge_.erase(it);
-  }
+  for (int i = 0; i < 3; ++i)
+    by_edge_.fire(Front::edge_key(vertices[i], vertices[(i + 1) % 3]),
+                  [this](int f, int t) { wake_if_current(f, t); });
 }
 
 void RetryFilter::node_added(const CGAL::Bbox_3& node_box) {

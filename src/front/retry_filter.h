@@ -53,20 +53,44 @@ class RetryFilter {
   void clear();
 
  private:
-  struct Waiter {
-    int face;
-    int ticket;  // the rejection it waits on; a newer one makes it stale
+  // The faces waiting on each event key (a blocker face, or a base-apex
+  // edge), in the order they began to wait: lists in one pool of links, so
+  // that a key costs one small hash node and a waiter 12 bytes (a vector per
+  // key was most of the filter's memory, itself a third of the mesher's peak).
+  class WaiterLists {
+   public:
+    void add(std::uint64_t key, int face, int ticket);
+    // Calls wake(face, ticket) for each waiter of `key`, then forgets them.
+    template <class Wake>
+    void fire(std::uint64_t key, Wake wake);
+    void clear();
+
+   private:
+    struct Link {
+      int face;
+      int ticket;  // the rejection it waits on; a newer one makes it stale
+      int next;    // the next link of its list, or of the free list; -1 ends
+    };
+    struct Ends {
+      int first, last;
+    };
+    std::unordered_map<std::uint64_t, Ends> lists_;
+    std::vector<Link> links_;
+    int free_ = -1;
   };
+
   void wake(int face);
-  void wake_all(std::vector<Waiter>& waiters);
+  void wake_if_current(int face, int ticket) {
+    if (ticket_[face] == ticket) wake(face);
+  }
 
   std::vector<int> ticket_;  // per face: 0, or the ticket of its current rejection
   // Per waiting face, its box as indexed (to erase it): a map, since only
   // rejected faces wait and a vector over all face ids ever made was a
   // third of the peak heap.
   std::unordered_map<int, CGAL::Bbox_3> sphere_box_;
-  std::unordered_map<int, std::vector<Waiter>> by_blocker_;
-  std::unordered_map<std::uint64_t, std::vector<Waiter>> by_edge_;
+  WaiterLists by_blocker_;
+  WaiterLists by_edge_;
   std::unordered_map<int, std::vector<CandidateVerdict>> verdicts_;
   const std::vector<CandidateVerdict> none_;
   search::BoxIndex spheres_;
