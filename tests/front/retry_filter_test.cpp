@@ -1,0 +1,88 @@
+// The retry filter: a rejected face waits until one of its events (its
+// blocker leaving the front, a front edge from its base to a tried node, a
+// node in its search sphere) wakes it, and a stale wait never wakes a newer
+// rejection.
+#include <catch2/catch.hpp>
+#include <vector>
+
+#include "front/retry_filter.h"
+
+using tetfront::front::CandidateVerdict;
+using tetfront::front::RetryFilter;
+
+namespace {
+
+const CGAL::Bbox_3 kSphere(0, 0, 0, 1, 1, 1);
+const std::vector<CandidateVerdict> kNoVerdicts;
+
+}  // namespace
+
+TEST_CASE("retry filter: a rejected face waits for its blocker", "[front][retry_filter]") {
+  RetryFilter filter;
+  filter.rejected(5, {0, 1, 2}, kSphere, {7}, {10}, kNoVerdicts);
+  CHECK(filter.unchanged(5));
+  CHECK_FALSE(filter.unchanged(4));
+  filter.face_removed(11);  // not its blocker
+  CHECK(filter.unchanged(5));
+  filter.face_removed(10);
+  CHECK_FALSE(filter.unchanged(5));
+}
+
+TEST_CASE("retry filter: a front edge from the base to a tried node wakes it",
+          "[front][retry_filter]") {
+  RetryFilter filter;
+  filter.rejected(5, {0, 1, 2}, kSphere, {7}, {}, kNoVerdicts);
+  filter.face_added({0, 1, 8});  // its edges meet no tried node
+  CHECK(filter.unchanged(5));
+  filter.face_added({3, 7, 2});  // edge (7, 2), either way round
+  CHECK_FALSE(filter.unchanged(5));
+}
+
+TEST_CASE("retry filter: a node inside the search sphere wakes it", "[front][retry_filter]") {
+  RetryFilter filter;
+  filter.rejected(5, {0, 1, 2}, kSphere, {}, {}, kNoVerdicts);
+  filter.node_added(CGAL::Bbox_3(2, 2, 2, 2, 2, 2));
+  CHECK(filter.unchanged(5));
+  filter.node_added(CGAL::Bbox_3(0.5, 0.5, 0.5, 0.5, 0.5, 0.5));
+  CHECK_FALSE(filter.unchanged(5));
+}
+
+TEST_CASE("retry filter: a stale wait does not wake a newer rejection",
+          "[front][retry_filter]") {
+  RetryFilter filter;
+  filter.rejected(5, {0, 1, 2}, kSphere, {7}, {10}, kNoVerdicts);
+  filter.face_removed(10);  // woken
+  filter.rejected(5, {0, 1, 2}, kSphere, {8}, {11}, kNoVerdicts);
+  filter.face_added({0, 7, 9});  // the first rejection's edge (0, 7)
+  CHECK(filter.unchanged(5));
+  filter.face_added({1, 8, 9});  // the second's edge (1, 8)
+  CHECK_FALSE(filter.unchanged(5));
+}
+
+TEST_CASE("retry filter: every face waiting on one event wakes, and waits reuse storage",
+          "[front][retry_filter]") {
+  RetryFilter filter;
+  for (int round = 0; round < 3; ++round) {
+    for (int face = 0; face < 100; ++face)
+      filter.rejected(face, {0, 1, 2}, kSphere, {}, {1000}, kNoVerdicts);
+    for (int face = 0; face < 100; ++face) REQUIRE(filter.unchanged(face));
+    filter.face_removed(1000);
+    int still = 0;
+    for (int face = 0; face < 100; ++face) still += filter.unchanged(face);
+    CHECK(still == 0);
+    filter.clear();  // a new level
+  }
+}
+
+TEST_CASE("retry filter: a new level wakes every face and keeps no verdict",
+          "[front][retry_filter]") {
+  RetryFilter filter;
+  const std::vector<CandidateVerdict> verdicts{{7, 10, {-1, -1, -1}, 0}};
+  filter.rejected(5, {0, 1, 2}, kSphere, {7}, {10}, verdicts);
+  REQUIRE(filter.verdicts(5).size() == 1);
+  filter.clear();
+  CHECK_FALSE(filter.unchanged(5));
+  CHECK(filter.verdicts(5).empty());
+  filter.face_removed(10);  // its old waits are gone: nothing to wake, no crash
+  CHECK_FALSE(filter.unchanged(5));
+}
