@@ -39,7 +39,7 @@ void RetryFilter::WaiterLists::clear() {
   free_ = -1;
 }
 
-void RetryFilter::rejected(int face, const std::array<int, 3>& base,
+void RetryFilter::rejected(int face, const std::array<int, 3>& base, const SearchSphere& sphere,
                            const CGAL::Bbox_3& sphere_box, const std::vector<int>& tried,
                            const std::vector<int>& blockers,
                            const std::vector<CandidateVerdict>& verdicts) {
@@ -47,7 +47,7 @@ void RetryFilter::rejected(int face, const std::array<int, 3>& base,
   if (ticket_[face] != 0) return;
   const int ticket = next_ticket_++;
   ticket_[face] = ticket;
-  sphere_box_[face] = sphere_box;
+  waiting_[face] = Waiting{base, sphere, sphere_box};
   spheres_.insert(face, sphere_box);
   for (int b : blockers) by_blocker_.add(std::uint64_t(b), face, ticket);
   for (int q : tried)
@@ -62,9 +62,9 @@ const std::vector<CandidateVerdict>& RetryFilter::verdicts(int face) const {
 
 void RetryFilter::wake(int face) {
   ticket_[face] = 0;
-  const auto box = sphere_box_.find(face);
-  spheres_.erase(face, box->second);
-  sphere_box_.erase(box);
+  const auto it = waiting_.find(face);
+  spheres_.erase(face, it->second.box);
+  waiting_.erase(it);
 }
 
 void RetryFilter::face_removed(int face) {
@@ -79,15 +79,18 @@ void RetryFilter::face_added(const std::array<int, 3>& vertices) {
                   [this](int f, int t) { wake_if_current(f, t); });
 }
 
-void RetryFilter::node_added(const CGAL::Bbox_3& node_box) {
+void RetryFilter::node_added(const CGAL::Bbox_3& node_box, const CouldUse& could_use) {
   hits_.clear();
   spheres_.query(node_box, hits_);
-  for (int face : hits_) wake(face);
+  for (int face : hits_) {
+    const Waiting& w = waiting_.find(face)->second;
+    if (could_use(w.base, w.sphere)) wake(face);
+  }
 }
 
 void RetryFilter::clear() {
   spheres_.clear();
-  sphere_box_.clear();
+  waiting_.clear();
   std::fill(ticket_.begin(), ticket_.end(), 0);
   by_blocker_.clear();
   by_edge_.clear();

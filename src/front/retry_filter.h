@@ -1,7 +1,8 @@
 // Skips base faces whose rejection cannot have changed. A face rejected at a
 // quality level stays rejected at that level while
 //   - every front face that blocked one of its candidates stays on the front,
-//   - no new node appears inside its search sphere, and
+//   - no new node appears that could be one of its candidates (inside its
+//     search sphere, on its unmeshed side and passing Q1), and
 //   - no new front face has an edge from a base vertex to a tried node (it
 //     could close a side of that candidate or make its edge a front edge).
 // New faces elsewhere only add obstacles. So a pass re-tries only the faces
@@ -12,11 +13,13 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <unordered_map>
 #include <vector>
 
 #include <CGAL/Bbox_3.h>
 
+#include "kernel.h"
 #include "search/box_index.h"
 
 namespace tetfront::front {
@@ -31,19 +34,33 @@ struct CandidateVerdict {
   int front_edges;            // bit i: edge (base i, apex) was a front edge
 };
 
+// The search sphere of a rejected face at its level, for telling whether
+// a new node could have been one of its candidates.
+struct SearchSphere {
+  Point centre;        // P_ideal
+  double radius_sq;    // r_S², as the level scales it
+  double min_quality;  // the level's min Q_E (Q1)
+};
+
 class RetryFilter {
  public:
-  // Face `face` with vertices `base` was rejected; `sphere_box` bounds its
-  // search sphere, `tried` the front nodes it tried as apex, and `blockers`
-  // the front faces that failed its candidates (the others failed by their
-  // own shape).
-  void rejected(int face, const std::array<int, 3>& base, const CGAL::Bbox_3& sphere_box,
-                const std::vector<int>& tried, const std::vector<int>& blockers,
-                const std::vector<CandidateVerdict>& verdicts);
-  // Events of the front: the faces a tet removed and added, a new node.
+  // Whether a new node could be a candidate of the face with vertices
+  // `base` and search sphere `sphere` (the mesher's own Q1 ranking test).
+  using CouldUse =
+      std::function<bool(const std::array<int, 3>& base, const SearchSphere& sphere)>;
+
+  // Face `face` with vertices `base` was rejected; `sphere` is its search
+  // sphere and `sphere_box` bounds it, `tried` the front nodes it tried as
+  // apex, and `blockers` the front faces that failed its candidates (the
+  // others failed by their own shape).
+  void rejected(int face, const std::array<int, 3>& base, const SearchSphere& sphere,
+                const CGAL::Bbox_3& sphere_box, const std::vector<int>& tried,
+                const std::vector<int>& blockers, const std::vector<CandidateVerdict>& verdicts);
+  // Events of the front: the faces a tet removed and added, a new node (it
+  // wakes the faces whose sphere box holds it and which `could_use` it).
   void face_removed(int face);
   void face_added(const std::array<int, 3>& vertices);
-  void node_added(const CGAL::Bbox_3& node_box);
+  void node_added(const CGAL::Bbox_3& node_box, const CouldUse& could_use);
 
   // True when the face was rejected and no event woke it since.
   bool unchanged(int face) const { return face < int(ticket_.size()) && ticket_[face] != 0; }
@@ -85,10 +102,15 @@ class RetryFilter {
   }
 
   std::vector<int> ticket_;  // per face: 0, or the ticket of its current rejection
-  // Per waiting face, its box as indexed (to erase it): a map, since only
-  // rejected faces wait and a vector over all face ids ever made was a
-  // third of the peak heap.
-  std::unordered_map<int, CGAL::Bbox_3> sphere_box_;
+  // Per waiting face, its search sphere and the box it is indexed by (to
+  // erase it): a map, since only rejected faces wait and a vector over all
+  // face ids ever made was a third of the peak heap.
+  struct Waiting {
+    std::array<int, 3> base;
+    SearchSphere sphere;
+    CGAL::Bbox_3 box;
+  };
+  std::unordered_map<int, Waiting> waiting_;
   WaiterLists by_blocker_;
   WaiterLists by_edge_;
   std::unordered_map<int, std::vector<CandidateVerdict>> verdicts_;

@@ -12,8 +12,8 @@ namespace {
 
 // Front nodes in the search sphere on the unmeshed side that pass Q1, best
 // Q_E first (ties by index, so the order is deterministic).
-void rank_nodes(const BuildState& s, const std::array<int, 3>& base, const Point& centre,
-                double radius, const CGAL::Bbox_3& sphere_box, double min_quality,
+void rank_nodes(const BuildState& s, const std::array<int, 3>& base,
+                const front::SearchSphere& sphere, const CGAL::Bbox_3& sphere_box,
                 PlacementWorkspace& ws) {
   const Point& a = s.points[base[0]];
   const Point& b = s.points[base[1]];
@@ -21,14 +21,11 @@ void rank_nodes(const BuildState& s, const std::array<int, 3>& base, const Point
   ws.nodes.clear();
   ws.ranked.clear();
   s.front.nodes_near(sphere_box, ws.nodes);
-  const double radius_sq = radius * radius;
-  const quality::SigmaMinThreshold q1(min_quality);
+  const quality::SigmaMinThreshold q1(sphere.min_quality);
   for (int q : ws.nodes) {
     if (q == base[0] || q == base[1] || q == base[2]) continue;
     const Point& p = s.points[q];
-    if ((p - centre).squared_length() > radius_sq) continue;
-    if (CGAL::orientation(a, b, c, p) != CGAL::POSITIVE) continue;
-    if (!q1.reached_by(a, b, c, p)) continue;
+    if (!could_be_candidate(a, b, c, sphere, q1, p)) continue;
     ws.ranked.emplace_back(-quality::sigma_min(a, b, c, p), q);  // Q_E
   }
   std::sort(ws.ranked.begin(), ws.ranked.end());
@@ -97,6 +94,13 @@ bool passes(const BuildState& s, const PlacementWorkspace& ws, const Candidate& 
 
 }  // namespace
 
+bool could_be_candidate(const Point& a, const Point& b, const Point& c,
+                        const front::SearchSphere& sphere, const quality::SigmaMinThreshold& q1,
+                        const Point& p) {
+  return (p - sphere.centre).squared_length() <= sphere.radius_sq &&
+         CGAL::orientation(a, b, c, p) == CGAL::POSITIVE && q1.reached_by(a, b, c, p);
+}
+
 bool place_tet(BuildState& s, int base_face, const LoopCriteria& k,
                const std::vector<front::CandidateVerdict>& before, PlacementWorkspace& ws,
                std::array<int, 3>& new_faces, Rejection& why) {
@@ -108,12 +112,13 @@ bool place_tet(BuildState& s, int base_face, const LoopCriteria& k,
   const IdealNode ideal = ideal_node(a, b, c, size);
   const double radius = ideal.search_radius * k.search_radius_factor;
   const CGAL::Bbox_3 sphere_box = grown(ideal.point.bbox(), radius);
+  why.sphere = {ideal.point, radius * radius, k.min_quality};
   why.sphere_box = sphere_box;
   why.tried.clear();
   why.blockers.clear();
   why.verdicts.clear();
   ws.near.fetched = false;
-  rank_nodes(s, base, ideal.point, radius, sphere_box, k.min_quality, ws);  // Q1
+  rank_nodes(s, base, why.sphere, sphere_box, ws);  // Q1
   rank_ideal_points(a, b, c, ideal, k, ws);
   // Q1 depends on E alone: with no candidate left the front is not needed.
   if (ws.ranked.empty() && ws.ideal_points.empty()) return false;

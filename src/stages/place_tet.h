@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "front/retry_filter.h"
+#include "quality/tet_metrics.h"
 #include "stages/build_state.h"
 #include "stages/neighbourhood.h"
 #include "stages/parameters.h"
@@ -12,6 +13,7 @@ namespace tetfront::stages {
 // Why a base face was rejected: what its search sphere covered, the nodes
 // it tried and the front faces that blocked its candidates (see RetryFilter).
 struct Rejection {
+  front::SearchSphere sphere;
   CGAL::Bbox_3 sphere_box;
   std::vector<int> tried;
   std::vector<int> blockers;
@@ -25,6 +27,14 @@ struct PlacementWorkspace {
   std::vector<std::pair<double, int>> ranked;  // (-Q_E, node) of candidate nodes
   std::vector<Point> ideal_points;             // P_ideal at the heights that pass Q1
 };
+
+// Whether front node p could be a candidate of base face (a, b, c) with
+// search sphere `sphere`: inside it, on the unmeshed side (exact) and
+// passing Q1. The ranking of a face's nodes and the retry filter's wake
+// test both ask this.
+bool could_be_candidate(const Point& a, const Point& b, const Point& c,
+                        const front::SearchSphere& sphere, const quality::SigmaMinThreshold& q1,
+                        const Point& p);
 
 // Steps 3-8: computes P_ideal and the search sphere, ranks the front nodes
 // in it by Q_E, and builds the tet with the best node that passes Q1-Q7 and

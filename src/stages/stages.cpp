@@ -11,7 +11,14 @@ namespace {
 void report_changes(BuildState& s, std::size_t points_before, front::RetryFilter& retry) {
   for (int f : s.front.removed_since_clear()) retry.face_removed(f);
   for (int f : s.front.added_since_clear()) retry.face_added(s.front.face(f).v);
-  if (s.points.size() > points_before) retry.node_added(s.points.back().bbox());
+  if (s.points.size() > points_before) {
+    const Point& p = s.points.back();
+    retry.node_added(p.bbox(), [&](const std::array<int, 3>& base,
+                                   const front::SearchSphere& sphere) {
+      return could_be_candidate(s.points[base[0]], s.points[base[1]], s.points[base[2]], sphere,
+                                quality::SigmaMinThreshold(sphere.min_quality), p);
+    });
+  }
   s.front.clear_changes();
 }
 
@@ -33,8 +40,8 @@ int run_pass(BuildState& s, const LoopCriteria& k, front::FaceHeap& active,
     }
     const std::size_t points_before = s.points.size();
     if (!place_tet(s, face, k, retry.verdicts(face), ws, new_faces, why)) {
-      retry.rejected(face, s.front.face(face).v, why.sphere_box, why.tried, why.blockers,
-                     why.verdicts);
+      retry.rejected(face, s.front.face(face).v, why.sphere, why.sphere_box, why.tried,
+                     why.blockers, why.verdicts);
       rejected.push(0.0, face);
       continue;
     }
