@@ -40,15 +40,15 @@ void RetryFilter::WaiterLists::clear() {
 }
 
 void RetryFilter::rejected(int face, const std::array<int, 3>& base, const SearchSphere& sphere,
-                           const CGAL::Bbox_3& sphere_box, const std::vector<int>& tried,
+                           const std::vector<int>& tried,
                            const std::vector<int>& blockers,
                            const std::vector<CandidateVerdict>& verdicts) {
   if (face >= int(ticket_.size())) ticket_.resize(2 * face + 16, 0);
   if (ticket_[face] != 0) return;
   const int ticket = next_ticket_++;
   ticket_[face] = ticket;
-  waiting_[face] = Waiting{base, sphere, sphere_box};
-  spheres_.insert(face, sphere_box);
+  waiting_[face] = Waiting{base, sphere};
+  spheres_.insert(face, sphere.box());
   for (int b : blockers) by_blocker_.add(std::uint64_t(b), face, ticket);
   for (int q : tried)
     for (int v : base) by_edge_.add(Front::edge_key(v, q), face, ticket);
@@ -63,7 +63,7 @@ const std::vector<CandidateVerdict>& RetryFilter::verdicts(int face) const {
 void RetryFilter::wake(int face) {
   ticket_[face] = 0;
   const auto it = waiting_.find(face);
-  spheres_.erase(face, it->second.box);
+  spheres_.erase(face, it->second.sphere.box());
   waiting_.erase(it);
 }
 

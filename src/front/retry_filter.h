@@ -38,8 +38,15 @@ struct CandidateVerdict {
 // a new node could have been one of its candidates.
 struct SearchSphere {
   Point centre;        // P_ideal
-  double radius_sq;    // r_S², as the level scales it
+  double radius;       // r_S, as the level scales it
   double min_quality;  // the level's min Q_E (Q1)
+
+  double radius_sq() const { return radius * radius; }
+  // The sphere's bounding box.
+  CGAL::Bbox_3 box() const {
+    return CGAL::Bbox_3(centre.x() - radius, centre.y() - radius, centre.z() - radius,
+                        centre.x() + radius, centre.y() + radius, centre.z() + radius);
+  }
 };
 
 class RetryFilter {
@@ -50,12 +57,12 @@ class RetryFilter {
       std::function<bool(const std::array<int, 3>& base, const SearchSphere& sphere)>;
 
   // Face `face` with vertices `base` was rejected; `sphere` is its search
-  // sphere and `sphere_box` bounds it, `tried` the front nodes it tried as
-  // apex, and `blockers` the front faces that failed its candidates (the
-  // others failed by their own shape).
+  // sphere, `tried` the front nodes it tried as apex, and `blockers` the
+  // front faces that failed its candidates (the others failed by their own
+  // shape).
   void rejected(int face, const std::array<int, 3>& base, const SearchSphere& sphere,
-                const CGAL::Bbox_3& sphere_box, const std::vector<int>& tried,
-                const std::vector<int>& blockers, const std::vector<CandidateVerdict>& verdicts);
+                const std::vector<int>& tried, const std::vector<int>& blockers,
+                const std::vector<CandidateVerdict>& verdicts);
   // Events of the front: the faces a tet removed and added, a new node (it
   // wakes the faces whose sphere box holds it and which `could_use` it).
   void face_removed(int face);
@@ -102,13 +109,12 @@ class RetryFilter {
   }
 
   std::vector<int> ticket_;  // per face: 0, or the ticket of its current rejection
-  // Per waiting face, its search sphere and the box it is indexed by (to
-  // erase it): a map, since only rejected faces wait and a vector over all
-  // face ids ever made was a third of the peak heap.
+  // Per waiting face, its search sphere (whose box it is indexed by): a
+  // map, since only rejected faces wait and a vector over all face ids ever
+  // made was a third of the peak heap.
   struct Waiting {
     std::array<int, 3> base;
     SearchSphere sphere;
-    CGAL::Bbox_3 box;
   };
   std::unordered_map<int, Waiting> waiting_;
   WaiterLists by_blocker_;

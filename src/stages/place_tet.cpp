@@ -97,7 +97,7 @@ bool passes(const BuildState& s, const PlacementWorkspace& ws, const Candidate& 
 bool could_be_candidate(const Point& a, const Point& b, const Point& c,
                         const front::SearchSphere& sphere, const quality::SigmaMinThreshold& q1,
                         const Point& p) {
-  return (p - sphere.centre).squared_length() <= sphere.radius_sq &&
+  return (p - sphere.centre).squared_length() <= sphere.radius_sq() &&
          CGAL::orientation(a, b, c, p) == CGAL::POSITIVE && q1.reached_by(a, b, c, p);
 }
 
@@ -111,9 +111,8 @@ bool place_tet(BuildState& s, int base_face, const LoopCriteria& k,
   const double size = s.face_size(base_face);  // ℓ*
   const IdealNode ideal = ideal_node(a, b, c, size);
   const double radius = ideal.search_radius * k.search_radius_factor;
-  const CGAL::Bbox_3 sphere_box = grown(ideal.point.bbox(), radius);
-  why.sphere = {ideal.point, radius * radius, k.min_quality};
-  why.sphere_box = sphere_box;
+  why.sphere = {ideal.point, radius, k.min_quality};
+  const CGAL::Bbox_3 sphere_box = why.sphere.box();
   why.tried.clear();
   why.blockers.clear();
   why.verdicts.clear();

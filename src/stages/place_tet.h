@@ -14,7 +14,6 @@ namespace tetfront::stages {
 // it tried and the front faces that blocked its candidates (see RetryFilter).
 struct Rejection {
   front::SearchSphere sphere;
-  CGAL::Bbox_3 sphere_box;
   std::vector<int> tried;
   std::vector<int> blockers;
   std::vector<front::CandidateVerdict> verdicts;  // of every failed candidate

@@ -40,8 +40,8 @@ int run_pass(BuildState& s, const LoopCriteria& k, front::FaceHeap& active,
     }
     const std::size_t points_before = s.points.size();
     if (!place_tet(s, face, k, retry.verdicts(face), ws, new_faces, why)) {
-      retry.rejected(face, s.front.face(face).v, why.sphere, why.sphere_box, why.tried,
-                     why.blockers, why.verdicts);
+      retry.rejected(face, s.front.face(face).v, why.sphere, why.tried, why.blockers,
+                     why.verdicts);
       rejected.push(0.0, face);
       continue;
     }

@@ -13,8 +13,7 @@ using tetfront::front::SearchSphere;
 
 namespace {
 
-const SearchSphere kSearch{tetfront::Point(0.5, 0.5, 0.5), 0.75, 0.4};
-const CGAL::Bbox_3 kSphere(0, 0, 0, 1, 1, 1);
+const SearchSphere kSearch{tetfront::Point(0.5, 0.5, 0.5), 0.5, 0.4};  // box [0, 1]³
 const std::vector<CandidateVerdict> kNoVerdicts;
 const RetryFilter::CouldUse kAnyNode = [](const std::array<int, 3>&, const SearchSphere&) {
   return true;
@@ -24,7 +23,7 @@ const RetryFilter::CouldUse kAnyNode = [](const std::array<int, 3>&, const Searc
 
 TEST_CASE("retry filter: a rejected face waits for its blocker", "[front][retry_filter]") {
   RetryFilter filter;
-  filter.rejected(5, {0, 1, 2}, kSearch, kSphere, {7}, {10}, kNoVerdicts);
+  filter.rejected(5, {0, 1, 2}, kSearch, {7}, {10}, kNoVerdicts);
   CHECK(filter.unchanged(5));
   CHECK_FALSE(filter.unchanged(4));
   filter.face_removed(11);  // not its blocker
@@ -36,7 +35,7 @@ TEST_CASE("retry filter: a rejected face waits for its blocker", "[front][retry_
 TEST_CASE("retry filter: a front edge from the base to a tried node wakes it",
           "[front][retry_filter]") {
   RetryFilter filter;
-  filter.rejected(5, {0, 1, 2}, kSearch, kSphere, {7}, {}, kNoVerdicts);
+  filter.rejected(5, {0, 1, 2}, kSearch, {7}, {}, kNoVerdicts);
   filter.face_added({0, 1, 8});  // its edges meet no tried node
   CHECK(filter.unchanged(5));
   filter.face_added({3, 7, 2});  // edge (7, 2), either way round
@@ -46,13 +45,13 @@ TEST_CASE("retry filter: a front edge from the base to a tried node wakes it",
 TEST_CASE("retry filter: a node in the sphere's box that could be a candidate wakes it",
           "[front][retry_filter]") {
   RetryFilter filter;
-  filter.rejected(5, {0, 1, 2}, kSearch, kSphere, {}, {}, kNoVerdicts);
+  filter.rejected(5, {0, 1, 2}, kSearch, {}, {}, kNoVerdicts);
   int asked = 0;
   const RetryFilter::CouldUse never = [&](const std::array<int, 3>& base,
                                           const SearchSphere& sphere) {
     ++asked;
     CHECK(base == std::array<int, 3>{0, 1, 2});
-    CHECK(sphere.radius_sq == kSearch.radius_sq);
+    CHECK(sphere.radius == kSearch.radius);
     CHECK(sphere.min_quality == kSearch.min_quality);
     return false;
   };
@@ -68,9 +67,9 @@ TEST_CASE("retry filter: a node in the sphere's box that could be a candidate wa
 TEST_CASE("retry filter: a stale wait does not wake a newer rejection",
           "[front][retry_filter]") {
   RetryFilter filter;
-  filter.rejected(5, {0, 1, 2}, kSearch, kSphere, {7}, {10}, kNoVerdicts);
+  filter.rejected(5, {0, 1, 2}, kSearch, {7}, {10}, kNoVerdicts);
   filter.face_removed(10);  // woken
-  filter.rejected(5, {0, 1, 2}, kSearch, kSphere, {8}, {11}, kNoVerdicts);
+  filter.rejected(5, {0, 1, 2}, kSearch, {8}, {11}, kNoVerdicts);
   filter.face_added({0, 7, 9});  // the first rejection's edge (0, 7)
   CHECK(filter.unchanged(5));
   filter.face_added({1, 8, 9});  // the second's edge (1, 8)
@@ -82,7 +81,7 @@ TEST_CASE("retry filter: every face waiting on one event wakes, and waits reuse 
   RetryFilter filter;
   for (int round = 0; round < 3; ++round) {
     for (int face = 0; face < 100; ++face)
-      filter.rejected(face, {0, 1, 2}, kSearch, kSphere, {}, {1000}, kNoVerdicts);
+      filter.rejected(face, {0, 1, 2}, kSearch, {}, {1000}, kNoVerdicts);
     for (int face = 0; face < 100; ++face) REQUIRE(filter.unchanged(face));
     filter.face_removed(1000);
     int still = 0;
@@ -96,7 +95,7 @@ TEST_CASE("retry filter: a new level wakes every face and keeps no verdict",
           "[front][retry_filter]") {
   RetryFilter filter;
   const std::vector<CandidateVerdict> verdicts{{7, 10, {-1, -1, -1}, 0}};
-  filter.rejected(5, {0, 1, 2}, kSearch, kSphere, {7}, {10}, verdicts);
+  filter.rejected(5, {0, 1, 2}, kSearch, {7}, {10}, verdicts);
   REQUIRE(filter.verdicts(5).size() == 1);
   filter.clear();
   CHECK_FALSE(filter.unchanged(5));

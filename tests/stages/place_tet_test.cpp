@@ -26,7 +26,7 @@ TEST_CASE("could_be_candidate: sphere, side and Q1", "[stages][place_tet]") {
   }
   SECTION("inside and above, but a flat tet that fails Q1") {
     const Point flat(0.7, 0.7, 0.01);
-    REQUIRE((flat - sphere.centre).squared_length() <= sphere.radius_sq);
+    REQUIRE((flat - sphere.centre).squared_length() <= sphere.radius_sq());
     CHECK_FALSE(could_be_candidate(a, b, c, sphere, q1, flat));
     CHECK(could_be_candidate(a, b, c, sphere, SigmaMinThreshold(1e-6), flat));
   }
