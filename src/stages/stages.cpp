@@ -1,5 +1,7 @@
 #include "stages/stages.h"
 
+#include <optional>
+
 #include "front/face_heap.h"
 #include "front/retry_filter.h"
 #include "stages/place_tet.h"
@@ -13,10 +15,17 @@ void report_changes(BuildState& s, std::size_t points_before, front::RetryFilter
   for (int f : s.front.added_since_clear()) retry.face_added(s.front.face(f).v);
   if (s.points.size() > points_before) {
     const Point& p = s.points.back();
+    // The faces waiting at one level share their Q1 threshold: one tan, not one per face.
+    std::optional<quality::SigmaMinThreshold> q1;
+    double q1_level = -1;
     retry.node_added(p.bbox(), [&](const std::array<int, 3>& base,
                                    const front::SearchSphere& sphere) {
+      if (!q1 || q1_level != sphere.min_quality) {
+        q1.emplace(sphere.min_quality);
+        q1_level = sphere.min_quality;
+      }
       return could_be_candidate(s.points[base[0]], s.points[base[1]], s.points[base[2]], sphere,
-                                quality::SigmaMinThreshold(sphere.min_quality), p);
+                                *q1, p);
     });
   }
   s.front.clear_changes();

@@ -53,6 +53,7 @@ bool fill_star(BuildState& s, const std::vector<int>& faces, const Point& centre
 
 std::optional<Point> kernel_centre(const std::vector<Point>& points,
                                    const std::vector<std::array<int, 3>>& triangles) {
+  if (triangles.empty()) return std::nullopt;
   CGAL::Quadratic_program<double> lp(CGAL::SMALLER, false, 0, false, 0);
   CGAL::Bbox_3 box;
   for (int i = 0; i < int(triangles.size()); ++i) {
@@ -70,7 +71,6 @@ std::optional<Point> kernel_centre(const std::vector<Point>& points,
     lp.set_b(i, -(unit * (a - CGAL::ORIGIN)));
     box += a.bbox() + points[v[1]].bbox() + points[v[2]].bbox();
   }
-  if (triangles.empty()) return std::nullopt;
   lp.set_u(3, true, box.xmax() - box.xmin() + box.ymax() - box.ymin() + box.zmax() - box.zmin());
   lp.set_c(3, -1.0);  // maximise t
   const auto solution = CGAL::solve_linear_program(lp, CGAL::Gmpzf());

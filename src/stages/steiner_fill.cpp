@@ -45,8 +45,6 @@ struct SteinerCandidate {
   std::vector<int> sees;  // the faces with a valid tet to p when scored
 };
 
-CGAL::Bbox_3 box_around(const Point& p, double r) { return grown(p.bbox(), r); }
-
 Vector unit_normal(const BuildState& s, const std::array<int, 3>& v) {
   const Point& a = s.points[v[0]];
   const Vector n = CGAL::cross_product(s.points[v[1]] - a, s.points[v[2]] - a);
@@ -132,7 +130,7 @@ std::optional<Point> between_edges(const BuildState& s, const Component& c, cons
 std::vector<int> nearest_faces(const BuildState& s, const Component& c, const Point& p,
                                double reach, std::size_t limit) {
   std::vector<std::pair<double, int>> order;
-  for (int f : c.near(s, box_around(p, reach)))
+  for (int f : c.near(s, grown(p.bbox(), reach)))
     order.emplace_back(CGAL::squared_distance(p, centroid(s, s.front.face(f).v)), f);
   const std::size_t n = std::min(limit, order.size());
   std::partial_sort(order.begin(), order.begin() + n, order.end());
