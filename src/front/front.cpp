@@ -34,11 +34,11 @@ void Front::link_faces(int face, int delta) {
   for (int x : faces_[face].v) {
     std::vector<int>& around = star(x).faces;
     if (delta > 0) {
-      if (around.empty()) node_index_.insert(x, points_[x].bbox());
+      if (around.empty()) node_index_.insert(x, points_[x]);
       around.push_back(face);
     } else {
       around.erase(std::find(around.begin(), around.end(), face));
-      if (around.empty()) node_index_.erase(x, points_[x].bbox());
+      if (around.empty()) node_index_.erase(x, points_[x]);
     }
   }
 }

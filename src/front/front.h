@@ -102,7 +102,7 @@ class Front {
   std::vector<Star> stars_;
   const std::vector<int> no_faces_;
   search::BoxIndex index_;
-  search::BoxIndex node_index_;  // the vertices with alive faces
+  search::PointIndex node_index_;  // the vertices with alive faces
   std::size_t alive_count_ = 0;
   std::vector<int> added_log_, removed_log_;
 };

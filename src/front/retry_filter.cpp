@@ -1,10 +1,17 @@
 #include "front/retry_filter.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 #include "front/front.h"
 
 namespace tetfront::front {
+
+float rounded_up(double value) {
+  const float f = float(value);
+  return double(f) < value ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
+}
 
 void RetryFilter::WaiterLists::add(std::uint64_t key, int face, int ticket) {
   int link = free_;
@@ -94,7 +101,6 @@ void RetryFilter::clear() {
   std::fill(ticket_.begin(), ticket_.end(), 0);
   by_blocker_.clear();
   by_edge_.clear();
-  verdicts_.clear();
 }
 
 }  // namespace tetfront::front

@@ -24,15 +24,35 @@
 
 namespace tetfront::front {
 
+// The test that failed a candidate: validity V1-V2, or one of Q2-Q7.
+enum class FailedTest : std::uint8_t {
+  validity,         // V1-V2: fails at every level
+  face_point,       // Q2, measure: d_fp
+  edge_point,       // Q3, measure: d_lp
+  edge_edge,        // Q4, measure: d_ll
+  point_face,       // Q5, measure: d_pf
+  face_edge_angle,  // Q6, measure: sin θ_fl
+  face_face_angle,  // Q7, measure: θ_ff
+};
+
 // A failed candidate of a rejected base face. It fails again while
-// `blocker` stays on the front, its sides close on the same faces and the
-// same base-apex edges are front edges (a new front face there wakes it).
+// `blocker` stays on the front, its sides close on the same faces, the
+// same base-apex edges are front edges (a new front face there wakes it)
+// and, for Q2-Q7, the level's bound still exceeds `measure`: the blocker's
+// geometry is fixed, so the value measured on it is too.
 struct CandidateVerdict {
   int apex;     // the node tried, or -1 - i for the i-th height of P_ideal
   int blocker;  // the front face that failed it; -1: tested again
   std::array<int, 3> closes;  // as Candidate::closes
-  int front_edges;            // bit i: edge (base i, apex) was a front edge
+  std::uint8_t front_edges;   // bit i: edge (base i, apex) was a front edge
+  FailedTest test = FailedTest::validity;
+  // The value the failed test found below its bound, rounded up to a float
+  // (28 bytes a verdict, not 40): "below a bound" stays true of the value.
+  float measure = 0;
 };
+
+// `value` as a float no smaller than it.
+float rounded_up(double value);
 
 // The search sphere of a rejected face at its level, for telling whether
 // a new node could have been one of its candidates.
@@ -71,7 +91,8 @@ class RetryFilter {
 
   // True when the face was rejected and no event woke it since.
   bool unchanged(int face) const { return face < int(ticket_.size()) && ticket_[face] != 0; }
-  // The verdicts of the face's last rejection at this level (empty if none).
+  // The verdicts of the face's last rejection in this stage (empty if
+  // none). They outlive a level: a verdict says at which levels it holds.
   const std::vector<CandidateVerdict>& verdicts(int face) const;
   // A new quality level: every face must be tried again.
   void clear();

@@ -10,6 +10,8 @@
 #include <boost/geometry.hpp>
 #include <boost/geometry/index/rtree.hpp>
 
+#include "kernel.h"
+
 namespace tetfront::search {
 
 class BoxIndex {
@@ -33,7 +35,28 @@ class BoxIndex {
   }
 
   boost::geometry::index::rtree<Value, boost::geometry::index::quadratic<16>> tree_;
-  mutable std::vector<Value> scratch_;  // reused by query()
+};
+
+// The same for points: a point is half a box's size and meeting a box is
+// three interval tests, not six.
+class PointIndex {
+ public:
+  void insert(int id, const Point& p) { tree_.insert({to_point(p), id}); }
+  void erase(int id, const Point& p) { tree_.remove(Value{to_point(p), id}); }
+  std::size_t size() const { return tree_.size(); }
+  void clear() { tree_.clear(); }
+
+  // Appends the ids of the points in the closed box (exact).
+  void query(const CGAL::Bbox_3& box, std::vector<int>& ids) const;
+
+ private:
+  using BPoint = boost::geometry::model::point<double, 3, boost::geometry::cs::cartesian>;
+  using BBox = boost::geometry::model::box<BPoint>;
+  using Value = std::pair<BPoint, int>;
+
+  static BPoint to_point(const Point& p) { return BPoint(p.x(), p.y(), p.z()); }
+
+  boost::geometry::index::rtree<Value, boost::geometry::index::rstar<16>> tree_;
 };
 
 }  // namespace tetfront::search

@@ -4,6 +4,7 @@
 #include <array>
 
 #include "front/front.h"
+#include "front/retry_filter.h"
 #include "kernel.h"
 #include "stages/neighbourhood.h"
 #include "stages/parameters.h"
@@ -23,6 +24,13 @@ struct Candidate {
 // that failed it, or -1 when E's own shape did. While that face stays on the
 // front the same candidate fails again, unless a new front face uses a base
 // vertex (which changes which faces close). The retry filter relies on this.
+
+// What failed a candidate: the blocker, the test and the value it measured.
+struct Failure {
+  int blocker = -1;
+  front::FailedTest test = front::FailedTest::validity;
+  double measure = 0;
+};
 
 // Builds the candidate and finds which of its faces close on front faces.
 // Returns false if a face would meet a front face of the same orientation
@@ -46,8 +54,15 @@ double criteria_reach(const LoopCriteria& criteria, double length);
 // `sphere_nodes` (any front nodes) are tested for Q3 first, before the
 // reach is gathered: one within min d_lp of a new edge is in the reach, so
 // the verdict is the same.
+// On failure, `failure` says which test failed and what it measured.
 bool is_suitable(const std::vector<Point>& points, const front::Front& front,
                  const Neighbourhood& near, const Candidate& c, const LoopCriteria& criteria,
-                 double length, const std::vector<int>& sphere_nodes, int& blocker);
+                 double length, const std::vector<int>& sphere_nodes, Failure& failure);
+
+// Whether a candidate that failed `test` with `measure` (lengths x
+// `length`, as for is_suitable) fails it under `criteria` too; a validity
+// failure fails at every level.
+bool still_fails(const LoopCriteria& criteria, double length, front::FailedTest test,
+                 double measure);
 
 }  // namespace tetfront::stages

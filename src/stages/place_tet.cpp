@@ -35,10 +35,13 @@ void rank_nodes(const BuildState& s, const std::array<int, 3>& base,
 void rank_ideal_points(const Point& a, const Point& b, const Point& c, const IdealNode& ideal,
                        const LoopCriteria& k, PlacementWorkspace& ws) {
   ws.ideal_points.clear();
+  ws.ideal_keys.clear();
   const quality::SigmaMinThreshold q1(k.min_quality);
-  for (double fraction : k.ideal_heights) {
-    const Point p = ideal_point_at(ideal, fraction);
-    if (is_finite(p) && q1.reached_by(a, b, c, p)) ws.ideal_points.push_back(p);
+  for (int i = 0; i < int(k.ideal_heights.size()); ++i) {
+    const Point p = ideal_point_at(ideal, k.ideal_heights[i]);
+    if (!is_finite(p) || !q1.reached_by(a, b, c, p)) continue;
+    ws.ideal_points.push_back(p);
+    ws.ideal_keys.push_back(-1 - i);
   }
 }
 
@@ -54,41 +57,48 @@ void fetch_neighbourhood(const BuildState& s, const std::array<int, 3>& base,
 }
 
 front::CandidateVerdict verdict_of(const front::Front& front, const Candidate& c, int key,
-                                   int blocker) {
-  int front_edges = 0;
+                                   const Failure& failure) {
+  std::uint8_t front_edges = 0;
   if (c.apex >= 0)
     for (int i = 0; i < 3; ++i) front_edges |= (front.edge_count(c.base[i], c.apex) > 0) << i;
-  return {key, blocker, c.closes, front_edges};
+  return {key, failure.blocker, c.closes, front_edges, failure.test,
+          front::rounded_up(failure.measure)};
 }
 
 // The candidate failed at the face's last rejection and must fail again: its
-// blocker is still on the front and nothing about its sides changed.
+// blocker is still on the front, nothing about its sides changed and this
+// level's bound on the failed test still exceeds what it measured.
 const front::CandidateVerdict* fails_again(const front::Front& front,
                                            const std::vector<front::CandidateVerdict>& before,
-                                           const Candidate& c, int key) {
+                                           const Candidate& c, int key, const LoopCriteria& k,
+                                           double length) {
   for (const front::CandidateVerdict& v : before) {
     if (v.apex != key) continue;
     if (v.blocker < 0 || !front.alive(v.blocker)) return nullptr;
-    const front::CandidateVerdict now = verdict_of(front, c, key, v.blocker);
+    if (!still_fails(k, length, v.test, v.measure)) return nullptr;
+    const front::CandidateVerdict now = verdict_of(front, c, key, {v.blocker});
     return now.closes == v.closes && now.front_edges == v.front_edges ? &v : nullptr;
   }
   return nullptr;
 }
 
 // Q2-Q7 and V1-V2, unless `before` says it fails again; a failure is
-// recorded in `why` under `key` (see CandidateVerdict::apex).
-bool passes(const BuildState& s, const PlacementWorkspace& ws, const Candidate& c, int key,
-            const LoopCriteria& k, double length,
+// recorded in `why` under `key` (see CandidateVerdict::apex). The front
+// around the base face is fetched for the first candidate tested.
+bool passes(const BuildState& s, PlacementWorkspace& ws, const std::array<int, 3>& base,
+            const Candidate& c, int key, const LoopCriteria& k, double length,
             const std::vector<front::CandidateVerdict>& before, Rejection& why) {
-  int blocker = -1;
-  if (const front::CandidateVerdict* old = fails_again(s.front, before, c, key)) {
-    blocker = old->blocker;
-  } else if (is_suitable(s.points, s.front, ws.near, c, k, length, ws.nodes, blocker) &&
-             is_valid(s.points, s.front, ws.near, c, blocker)) {
-    return true;
+  Failure failure;
+  if (const front::CandidateVerdict* old = fails_again(s.front, before, c, key, k, length)) {
+    failure = {old->blocker, old->test, old->measure};
+  } else {
+    if (!ws.near.fetched) fetch_neighbourhood(s, base, k, length, ws);
+    if (is_suitable(s.points, s.front, ws.near, c, k, length, ws.nodes, failure) &&
+        is_valid(s.points, s.front, ws.near, c, failure.blocker))
+      return true;
   }
-  if (blocker >= 0) why.blockers.push_back(blocker);
-  why.verdicts.push_back(verdict_of(s.front, c, key, blocker));
+  if (failure.blocker >= 0) why.blockers.push_back(failure.blocker);
+  why.verdicts.push_back(verdict_of(s.front, c, key, failure));
   return false;
 }
 
@@ -123,7 +133,6 @@ bool place_tet(BuildState& s, int base_face, const LoopCriteria& k,
   if (ws.ranked.empty() && ws.ideal_points.empty()) return false;
 
   ws.near.base = base_face;
-  fetch_neighbourhood(s, base, k, size, ws);
   Candidate cand;
   for (const auto& [neg_quality, q] : ws.ranked) {
     why.tried.push_back(q);
@@ -132,7 +141,7 @@ bool place_tet(BuildState& s, int base_face, const LoopCriteria& k,
       why.blockers.push_back(blocker);
       continue;
     }
-    if (!passes(s, ws, cand, q, k, size, before, why)) continue;
+    if (!passes(s, ws, base, cand, q, k, size, before, why)) continue;
     new_faces = s.add_tet(base_face, q, k.stage);
     return true;
   }
@@ -140,7 +149,7 @@ bool place_tet(BuildState& s, int base_face, const LoopCriteria& k,
     const Point& p = ws.ideal_points[i];
     int unused = -1;
     make_candidate(s.front, base, -1, p, cand, unused);  // a new node closes nothing
-    if (!passes(s, ws, cand, -1 - i, k, size, before, why)) continue;
+    if (!passes(s, ws, base, cand, ws.ideal_keys[i], k, size, before, why)) continue;
     new_faces = s.add_tet(base_face, s.add_point(p), k.stage);
     return true;
   }

@@ -19,11 +19,11 @@ class CriteriaCheck {
  public:
   CriteriaCheck(const std::vector<Point>& points, const front::Front& front,
                 const Neighbourhood& near, const Candidate& c, const LoopCriteria& k,
-                double length, const std::vector<int>& sphere_nodes, int& blocker)
+                double length, const std::vector<int>& sphere_nodes, Failure& failure)
       : faces_(near.scratch.reach_faces), nodes_(near.scratch.reach_nodes), points_(points),
         front_(front), near_(near), c_(c), k_(k), length_(length),
-        sphere_nodes_(sphere_nodes), blocker_(blocker) {
-    blocker_ = -1;
+        sphere_nodes_(sphere_nodes), failure_(failure) {
+    failure_ = Failure{};
     faces_.clear();
     nodes_.clear();
     const auto faces = side_faces(c);
@@ -110,9 +110,10 @@ class CriteriaCheck {
     return out;
   }
 
-  // Records the front face that failed the test (a node's: one that has it).
-  bool blocked_by(int face) const {
-    blocker_ = face;
+  // Records the front face that failed the test (a node's: one that has it)
+  // and the value it measured.
+  bool blocked_by(int face, front::FailedTest test, double measure) const {
+    failure_ = {face, test, measure};
     return false;
   }
 
@@ -123,16 +124,19 @@ class CriteriaCheck {
   bool face_point_ok() const {
     const double bound = k_.min_face_point * length_;
     if (bound <= 0) return true;
+    double distance = 0;
     for (const Node& q : nodes_) {
       for (const SideFace& s : open_sides())
-        if (over_face_closer_than(s, points_[q.id], bound)) return blocked_by(q.face);
+        if (over_face_closer_than(s, points_[q.id], bound, distance))
+          return blocked_by(q.face, front::FailedTest::face_point, distance);
     }
     return true;
   }
 
-  static bool over_face_closer_than(const SideFace& s, const Point& q, double bound) {
-    const double height = (q - s.p[0]) * s.unit_normal;
-    if (std::abs(height) >= bound) return false;
+  static bool over_face_closer_than(const SideFace& s, const Point& q, double bound,
+                                    double& distance) {
+    distance = std::abs((q - s.p[0]) * s.unit_normal);
+    if (distance >= bound) return false;
     for (int i = 0; i < 3; ++i) {
       const Vector edge = s.p[(i + 1) % 3] - s.p[i];
       if (CGAL::cross_product(edge, q - s.p[i]) * s.unit_normal < 0) return false;
@@ -152,9 +156,11 @@ class CriteriaCheck {
   bool is_new_edge(int x) const { return c_.apex < 0 || front_.edge_count(x, c_.apex) == 0; }
 
   // Q3's test of one node against new edge xy (whose box is edge_box).
-  bool closer_than(int q, int x, int y, const CGAL::Bbox_3& edge_box, double bound) const {
-    return !apart(edge_box, points_[q].bbox(), bound) &&
-           quality::point_segment_distance(points_[q], point(x), point(y)) < bound;
+  bool closer_than(int q, int x, int y, const CGAL::Bbox_3& edge_box, double bound,
+                   double& distance) const {
+    if (apart(edge_box, points_[q].bbox(), bound)) return false;
+    distance = quality::point_segment_distance(points_[q], point(x), point(y));
+    return distance < bound;
   }
 
   // Q3 on the search sphere's nodes (blocker: a face that has the node).
@@ -164,9 +170,11 @@ class CriteriaCheck {
     for (int x : c_.base) {
       if (!is_new_edge(x)) continue;
       const CGAL::Bbox_3 edge_box = point(x).bbox() + c_.apex_point.bbox();
+      double distance = 0;
       for (int q : sphere_nodes_)
-        if (!in_tet(q) && closer_than(q, x, c_.apex, edge_box, bound))
-          return blocked_by(front_.faces_around(q).front());
+        if (!in_tet(q) && closer_than(q, x, c_.apex, edge_box, bound, distance))
+          return blocked_by(front_.faces_around(q).front(), front::FailedTest::edge_point,
+                            distance);
     }
     return true;
   }
@@ -186,9 +194,11 @@ class CriteriaCheck {
     const Point& px = point(x);
     const Point& py = point(y);
     const CGAL::Bbox_3 edge_box = px.bbox() + py.bbox();
+    double distance = 0;
     if (point_bound > 0)
       for (const Node& q : nodes_)
-        if (closer_than(q.id, x, y, edge_box, point_bound)) return blocked_by(q.face);
+        if (closer_than(q.id, x, y, edge_box, point_bound, distance))
+          return blocked_by(q.face, front::FailedTest::edge_point, distance);
     if (edge_bound <= 0) return true;
     for (int f : faces_) {
       const front::FrontFace& face = front_.face(f);
@@ -197,8 +207,8 @@ class CriteriaCheck {
         const int u = face.v[i], w = face.v[(i + 1) % 3];
         if (u == x || u == y || w == x || w == y || (in_tet(u) && in_tet(w))) continue;
         if (boxes_apart(px, py, points_[u], points_[w], edge_bound)) continue;
-        if (quality::segment_segment_distance(px, py, points_[u], points_[w]) < edge_bound)
-          return blocked_by(f);
+        distance = quality::segment_segment_distance(px, py, points_[u], points_[w]);
+        if (distance < edge_bound) return blocked_by(f, front::FailedTest::edge_edge, distance);
       }
     }
     return true;
@@ -211,9 +221,9 @@ class CriteriaCheck {
     for (int f : faces_) {
       const auto& v = front_.face(f).v;
       if (has(v, c_.base[0]) || has(v, c_.base[1]) || has(v, c_.base[2])) continue;
-      if (quality::point_triangle_distance(c_.apex_point, points_[v[0]], points_[v[1]],
-                                           points_[v[2]]) < bound)
-        return blocked_by(f);
+      const double distance = quality::point_triangle_distance(
+          c_.apex_point, points_[v[0]], points_[v[1]], points_[v[2]]);
+      if (distance < bound) return blocked_by(f, front::FailedTest::point_face, distance);
     }
     return true;
   }
@@ -231,14 +241,17 @@ class CriteriaCheck {
         for (int i = 0; i < 3; ++i) {
           const int u = v[i], w = v[(i + 1) % 3];
           const bool hu = has(s.v, u), hw = has(s.v, w);
-          if (hu != hw && !rises_steeply(s, hu ? u : w, hu ? w : u, sin_bound))
-            return blocked_by(f);
+          double sine = 0;
+          if (hu != hw && !rises_steeply(s, hu ? u : w, hu ? w : u, sin_bound, sine))
+            return blocked_by(f, front::FailedTest::face_edge_angle, sine);
         }
       }
     return true;
   }
 
-  bool rises_steeply(const SideFace& s, int corner, int tip, double sin_bound) const {
+  // `sine`: of the edge's angle with the face, where it rises over the corner.
+  bool rises_steeply(const SideFace& s, int corner, int tip, double sin_bound,
+                     double& sine) const {
     const int i = s.v[0] == corner ? 0 : (s.v[1] == corner ? 1 : 2);
     const Vector d = points_[tip] - s.p[i];
     const double height = d * s.unit_normal;
@@ -248,7 +261,9 @@ class CriteriaCheck {
     const Vector e2 = s.p[(i + 2) % 3] - s.p[i];
     const bool over_corner = CGAL::cross_product(e1, in_plane) * s.unit_normal >= 0 &&
                              CGAL::cross_product(in_plane, e2) * s.unit_normal >= 0;
-    return !over_corner || height >= sin_bound * std::sqrt(d.squared_length());
+    if (!over_corner) return true;
+    sine = height / std::sqrt(d.squared_length());
+    return sine >= sin_bound;
   }
 
   // Q7: min θ_ff, the empty wedge between a new face and a front face
@@ -264,7 +279,9 @@ class CriteriaCheck {
           const int u = s.v[i], w = s.v[(i + 1) % 3];
           if (!has(v, u) || !has(v, w)) continue;
           const int apex = v[0] != u && v[0] != w ? v[0] : (v[1] != u && v[1] != w ? v[1] : v[2]);
-          if (wedge_angle(s, i, points_[apex]) < k_.min_face_face_angle) return blocked_by(f);
+          const double angle = wedge_angle(s, i, points_[apex]);
+          if (angle < k_.min_face_face_angle)
+            return blocked_by(f, front::FailedTest::face_face_angle, angle);
         }
       }
     return true;
@@ -296,7 +313,7 @@ class CriteriaCheck {
   const LoopCriteria& k_;
   const double length_;
   const std::vector<int>& sphere_nodes_;  // the front nodes in the search sphere's box
-  int& blocker_;
+  Failure& failure_;
   // The faces of E that stay on the front (not closing), without allocation.
   std::array<SideFace, 3> open_sides_;
   int open_count_ = 0;
@@ -319,8 +336,26 @@ double criteria_reach(const LoopCriteria& k, double length) {
 
 bool is_suitable(const std::vector<Point>& points, const front::Front& front,
                  const Neighbourhood& near, const Candidate& c, const LoopCriteria& criteria,
-                 double length, const std::vector<int>& sphere_nodes, int& blocker) {
-  return CriteriaCheck(points, front, near, c, criteria, length, sphere_nodes, blocker).all();
+                 double length, const std::vector<int>& sphere_nodes, Failure& failure) {
+  return CriteriaCheck(points, front, near, c, criteria, length, sphere_nodes, failure).all();
+}
+
+bool still_fails(const LoopCriteria& k, double length, front::FailedTest test,
+                 double measure) {
+  double bound = 0;
+  switch (test) {
+    case front::FailedTest::validity: return true;
+    case front::FailedTest::face_point: bound = k.min_face_point * length; break;
+    case front::FailedTest::edge_point: bound = k.min_edge_point * length; break;
+    case front::FailedTest::edge_edge: bound = k.min_edge_edge * length; break;
+    case front::FailedTest::point_face: bound = k.min_point_face * length; break;
+    case front::FailedTest::face_edge_angle:
+      if (k.min_face_edge_angle <= 0) return false;
+      bound = std::sin(k.min_face_edge_angle);
+      break;
+    case front::FailedTest::face_face_angle: bound = k.min_face_face_angle; break;
+  }
+  return bound > 0 && measure < bound;
 }
 
 }  // namespace tetfront::stages

@@ -3,6 +3,7 @@
 // node in its search sphere) wakes it, and a stale wait never wakes a newer
 // rejection.
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <vector>
 
 #include "front/retry_filter.h"
@@ -91,15 +92,34 @@ TEST_CASE("retry filter: every face waiting on one event wakes, and waits reuse 
   }
 }
 
-TEST_CASE("retry filter: a new level wakes every face and keeps no verdict",
+TEST_CASE("retry filter: a new level wakes every face but keeps its verdicts",
           "[front][retry_filter]") {
   RetryFilter filter;
-  const std::vector<CandidateVerdict> verdicts{{7, 10, {-1, -1, -1}, 0}};
+  const std::vector<CandidateVerdict> verdicts{
+      {7, 10, {-1, -1, -1}, 0, tetfront::front::FailedTest::edge_point, 0.25f}};
   filter.rejected(5, {0, 1, 2}, kSearch, {7}, {10}, verdicts);
   REQUIRE(filter.verdicts(5).size() == 1);
   filter.clear();
   CHECK_FALSE(filter.unchanged(5));
-  CHECK(filter.verdicts(5).empty());
+  // A verdict says at which levels it holds (stages::still_fails), so it
+  // outlives the level that made it...
+  REQUIRE(filter.verdicts(5).size() == 1);
+  CHECK(filter.verdicts(5)[0].measure == 0.25f);
   filter.face_removed(10);  // its old waits are gone: nothing to wake, no crash
   CHECK_FALSE(filter.unchanged(5));
+  // ... but not its face.
+  filter.face_removed(5);
+  CHECK(filter.verdicts(5).empty());
+}
+
+TEST_CASE("retry filter: a measure rounds up to a float", "[front][retry_filter]") {
+  using tetfront::front::rounded_up;
+  for (double value : {0.1, 1.0 / 3.0, 0.67 * 0.05, 1e-30, 0.5, 0.0}) {
+    INFO(value);
+    const float f = rounded_up(value);
+    CHECK(double(f) >= value);
+    // The smallest float that is: one step down is below the value.
+    if (double(f) > value) CHECK(double(std::nextafter(f, -1.0f)) < value);
+  }
+  CHECK(rounded_up(0.5) == 0.5f);
 }

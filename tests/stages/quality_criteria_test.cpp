@@ -1,0 +1,82 @@
+// Q2-Q7 report which test failed and what it measured, and still_fails
+// reads that back at another level: it must agree with the test itself on
+// both sides of the measured value, or a face would be skipped wrongly.
+#include <catch2/catch.hpp>
+#include <vector>
+
+#include "quality/distances.h"
+#include "stages/candidate.h"
+
+using tetfront::Point;
+using tetfront::front::FailedTest;
+using tetfront::front::Front;
+using tetfront::stages::Candidate;
+using tetfront::stages::Failure;
+using tetfront::stages::LoopCriteria;
+using tetfront::stages::Neighbourhood;
+using tetfront::stages::still_fails;
+
+namespace {
+
+// Only min d_lp (Q3) set: the other tests pass whatever the front.
+LoopCriteria edge_point_only(double bound) {
+  LoopCriteria k;
+  k.min_edge_point = bound;
+  return k;
+}
+
+}  // namespace
+
+TEST_CASE("still_fails: validity at every level, Q2-Q7 while the bound exceeds the measure",
+          "[stages][quality_criteria]") {
+  CHECK(still_fails(LoopCriteria{}, 1.0, FailedTest::validity, 0.0));
+  const LoopCriteria strict = edge_point_only(0.67);
+  CHECK(still_fails(strict, 1.0, FailedTest::edge_point, 0.5));
+  CHECK_FALSE(still_fails(strict, 1.0, FailedTest::edge_point, 0.67));  // not below it
+  CHECK_FALSE(still_fails(strict, 0.5, FailedTest::edge_point, 0.5));   // bound x length
+  CHECK_FALSE(still_fails(strict, 1.0, FailedTest::edge_edge, 0.0));    // a zero bound
+  LoopCriteria angles;
+  angles.min_face_edge_angle = M_PI / 4;  // Q6 measures the sine
+  angles.min_face_face_angle = M_PI / 3;
+  CHECK(still_fails(angles, 1.0, FailedTest::face_edge_angle, 0.7));
+  CHECK_FALSE(still_fails(angles, 1.0, FailedTest::face_edge_angle, 0.71));
+  CHECK(still_fails(angles, 1.0, FailedTest::face_face_angle, 1.0));
+  CHECK_FALSE(still_fails(angles, 1.0, FailedTest::face_face_angle, 1.1));
+  angles.min_face_edge_angle = 0;
+  CHECK_FALSE(still_fails(angles, 1.0, FailedTest::face_edge_angle, 0.0));
+}
+
+TEST_CASE("is_suitable: a node near a new edge fails Q3 with its distance",
+          "[stages][quality_criteria]") {
+  // Base face (a, b, c) in z = 0, unmeshed above; the apex p is new. Front
+  // node q lies 0.099 from new edge a-p, in the face (q, r, t) above.
+  std::vector<Point> points{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.22, 0.08, 0.4},
+                            {0.6, 0.1, 0.9}, {0.2, 0.6, 0.9}};
+  const Point p(0.3, 0.3, 0.8);
+  Front front(points);
+  const int base = front.add_or_close(0, 1, 2);
+  front.add_or_close(3, 4, 5);
+  Neighbourhood near;
+  near.base = base;
+  Candidate cand;
+  int blocker = -1;
+  REQUIRE(tetfront::stages::make_candidate(front, {0, 1, 2}, -1, p, cand, blocker));
+  const double distance = tetfront::quality::point_segment_distance(points[3], points[0], p);
+  REQUIRE(distance == Approx(0.07 * std::sqrt(2.0)));
+  const std::vector<int> sphere_nodes{3};
+
+  Failure failure;
+  REQUIRE_FALSE(tetfront::stages::is_suitable(points, front, near, cand, edge_point_only(0.5),
+                                              1.0, sphere_nodes, failure));
+  CHECK(failure.test == FailedTest::edge_point);
+  CHECK(failure.measure == distance);
+  CHECK(failure.blocker == 1);
+  for (double factor : {0.99, 1.01}) {
+    INFO("bound = " << factor << " x the distance");
+    const LoopCriteria k = edge_point_only(factor * distance);
+    Failure again;
+    const bool suitable =
+        tetfront::stages::is_suitable(points, front, near, cand, k, 1.0, sphere_nodes, again);
+    CHECK(suitable == !still_fails(k, 1.0, failure.test, failure.measure));
+  }
+}
