@@ -24,6 +24,7 @@ void Front::count_edges(const std::array<int, 3>& v, int delta) {
     if (it == edges.end()) it = edges.insert(edges.end(), {hi, 0});
     it->second += delta;
     if (it->second == 0) {
+      edges_left_log_.emplace_back(lo, hi);
       *it = edges.back();
       edges.pop_back();
     }
@@ -38,7 +39,10 @@ void Front::link_faces(int face, int delta) {
       around.push_back(face);
     } else {
       around.erase(std::find(around.begin(), around.end(), face));
-      if (around.empty()) node_index_.erase(x, points_[x]);
+      if (around.empty()) {
+        node_index_.erase(x, points_[x]);
+        nodes_left_log_.push_back(x);
+      }
     }
   }
 }
@@ -83,6 +87,16 @@ int Front::find(int a, int b, int c) const {
     if (has_b && has_c) return f;
   }
   return -1;
+}
+
+bool Front::on_front(const Blocker& b) const {
+  switch (b.kind) {
+    case Blocker::Kind::face: return alive(b.a);
+    case Blocker::Kind::node: return !faces_around(b.a).empty();
+    case Blocker::Kind::edge: return edge_count(b.a, b.b) > 0;
+    case Blocker::Kind::none: break;
+  }
+  return false;
 }
 
 int Front::edge_count(int a, int b) const {

@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include <CGAL/Bbox_3.h>
@@ -21,6 +22,20 @@ struct FrontFace {
   bool alive;  // here, not last: 72 bytes, not 80
   double area;
   CGAL::Bbox_3 box;
+};
+
+// What a failed candidate's verdict rests on (see stages::Failure): a front
+// face, a front node or a front edge. While it stays on the front, so does
+// the failure: the value measured on it does not change.
+struct Blocker {
+  enum class Kind : std::uint8_t { none, face, node, edge };
+  Kind kind = Kind::none;
+  int a = -1, b = -1;  // the face; the node; the edge's ends, a < b
+
+  static Blocker face(int f) { return {Kind::face, f, -1}; }
+  static Blocker node(int v) { return {Kind::node, v, -1}; }
+  static Blocker edge(int u, int w) { return {Kind::edge, u < w ? u : w, u < w ? w : u}; }
+  bool some() const { return kind != Kind::none; }
 };
 
 class Front {
@@ -44,6 +59,8 @@ class Front {
   int edge_count(int a, int b) const;
 
   bool alive(int face) const { return faces_[face].alive; }
+  // Whether the blocker's face, node or edge is on the front.
+  bool on_front(const Blocker& b) const;
   // The alive faces that have vertex v.
   const std::vector<int>& faces_around(int v) const {
     return v < int(stars_.size()) ? stars_[v].faces : no_faces_;
@@ -60,12 +77,19 @@ class Front {
   }
 
   // The faces added and removed since the last clear_changes(), in order;
-  // the retry filter reads them to learn what a new tet changed.
+  // the retry filter reads them to learn what a new tet changed. Also the
+  // nodes and edges that lost their last face meanwhile (they may be back).
   const std::vector<int>& added_since_clear() const { return added_log_; }
   const std::vector<int>& removed_since_clear() const { return removed_log_; }
+  const std::vector<int>& nodes_left_since_clear() const { return nodes_left_log_; }
+  const std::vector<std::pair<int, int>>& edges_left_since_clear() const {
+    return edges_left_log_;
+  }
   void clear_changes() {
     added_log_.clear();
     removed_log_.clear();
+    nodes_left_log_.clear();
+    edges_left_log_.clear();
   }
 
  private:
@@ -104,7 +128,8 @@ class Front {
   search::BoxIndex index_;
   search::PointIndex node_index_;  // the vertices with alive faces
   std::size_t alive_count_ = 0;
-  std::vector<int> added_log_, removed_log_;
+  std::vector<int> added_log_, removed_log_, nodes_left_log_;
+  std::vector<std::pair<int, int>> edges_left_log_;
 };
 
 }  // namespace tetfront::front

@@ -48,7 +48,7 @@ void RetryFilter::WaiterLists::clear() {
 
 void RetryFilter::rejected(int face, const std::array<int, 3>& base, const SearchSphere& sphere,
                            const std::vector<int>& tried,
-                           const std::vector<int>& blockers,
+                           const std::vector<Blocker>& blockers,
                            const std::vector<CandidateVerdict>& verdicts) {
   if (face >= int(ticket_.size())) ticket_.resize(2 * face + 16, 0);
   if (ticket_[face] != 0) return;
@@ -56,7 +56,14 @@ void RetryFilter::rejected(int face, const std::array<int, 3>& base, const Searc
   ticket_[face] = ticket;
   waiting_[face] = Waiting{base, sphere};
   spheres_.insert(face, sphere.box());
-  for (int b : blockers) by_blocker_.add(std::uint64_t(b), face, ticket);
+  for (const Blocker& b : blockers) {
+    switch (b.kind) {
+      case Blocker::Kind::face: by_blocker_.add(std::uint64_t(b.a), face, ticket); break;
+      case Blocker::Kind::node: by_node_.add(std::uint64_t(b.a), face, ticket); break;
+      case Blocker::Kind::edge: by_lost_edge_.add(Front::edge_key(b.a, b.b), face, ticket); break;
+      case Blocker::Kind::none: break;
+    }
+  }
   for (int q : tried)
     for (int v : base) by_edge_.add(Front::edge_key(v, q), face, ticket);
   verdicts_[face] = verdicts;
@@ -80,6 +87,14 @@ void RetryFilter::face_removed(int face) {
   by_blocker_.fire(std::uint64_t(face), [this](int f, int t) { wake_if_current(f, t); });
 }
 
+void RetryFilter::node_left(int node) {
+  by_node_.fire(std::uint64_t(node), [this](int f, int t) { wake_if_current(f, t); });
+}
+
+void RetryFilter::edge_left(int a, int b) {
+  by_lost_edge_.fire(Front::edge_key(a, b), [this](int f, int t) { wake_if_current(f, t); });
+}
+
 void RetryFilter::face_added(const std::array<int, 3>& vertices) {
   for (int i = 0; i < 3; ++i)
     by_edge_.fire(Front::edge_key(vertices[i], vertices[(i + 1) % 3]),
@@ -100,6 +115,8 @@ void RetryFilter::clear() {
   waiting_.clear();
   std::fill(ticket_.begin(), ticket_.end(), 0);
   by_blocker_.clear();
+  by_node_.clear();
+  by_lost_edge_.clear();
   by_edge_.clear();
 }
 

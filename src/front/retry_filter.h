@@ -1,6 +1,7 @@
 // Skips base faces whose rejection cannot have changed. A face rejected at a
 // quality level stays rejected at that level while
-//   - every front face that blocked one of its candidates stays on the front,
+//   - everything that blocked one of its candidates stays on the front (a
+//     face, a node or an edge: front::Blocker),
 //   - no new node appears that could be one of its candidates (inside its
 //     search sphere, on its unmeshed side and passing Q1), and
 //   - no new front face has an edge from a base vertex to a tried node (it
@@ -10,6 +11,10 @@
 // A woken face keeps the verdicts of its candidates: on the retry, one whose
 // blocker is still on the front and whose sides close as before fails again
 // and is not tested (CandidateVerdict).
+// A blocker is what the failed test measured: a node near a new edge (Q2,
+// Q3, a front vertex in the tet) blocks while it is a front node, whichever
+// of its faces leave; a front edge (Q4, Q6) while it is a front edge; else
+// the front face itself.
 #pragma once
 #include <array>
 #include <cstdint>
@@ -19,6 +24,7 @@
 
 #include <CGAL/Bbox_3.h>
 
+#include "front/front.h"
 #include "kernel.h"
 #include "search/box_index.h"
 
@@ -42,12 +48,12 @@ enum class FailedTest : std::uint8_t {
 // geometry is fixed, so the value measured on it is too.
 struct CandidateVerdict {
   int apex;     // the node tried, or -1 - i for the i-th height of P_ideal
-  int blocker;  // the front face that failed it; -1: tested again
+  Blocker blocker;  // what failed it; none: tested again
   std::array<int, 3> closes;  // as Candidate::closes
   std::uint8_t front_edges;   // bit i: edge (base i, apex) was a front edge
   FailedTest test = FailedTest::validity;
   // The value the failed test found below its bound, rounded up to a float
-  // (28 bytes a verdict, not 40): "below a bound" stays true of the value.
+  // (36 bytes a verdict, not 48): "below a bound" stays true of the value.
   float measure = 0;
 };
 
@@ -77,15 +83,17 @@ class RetryFilter {
       std::function<bool(const std::array<int, 3>& base, const SearchSphere& sphere)>;
 
   // Face `face` with vertices `base` was rejected; `sphere` is its search
-  // sphere, `tried` the front nodes it tried as apex, and `blockers` the
-  // front faces that failed its candidates (the others failed by their own
-  // shape).
+  // sphere, `tried` the front nodes it tried as apex, and `blockers` what
+  // failed its candidates (the others failed by their own shape).
   void rejected(int face, const std::array<int, 3>& base, const SearchSphere& sphere,
-                const std::vector<int>& tried, const std::vector<int>& blockers,
+                const std::vector<int>& tried, const std::vector<Blocker>& blockers,
                 const std::vector<CandidateVerdict>& verdicts);
-  // Events of the front: the faces a tet removed and added, a new node (it
-  // wakes the faces whose sphere box holds it and which `could_use` it).
+  // Events of the front: the faces a tet removed and added, a node and an
+  // edge that left it, a new node (it wakes the faces whose sphere box holds
+  // it and which `could_use` it).
   void face_removed(int face);
+  void node_left(int node);
+  void edge_left(int a, int b);
   void face_added(const std::array<int, 3>& vertices);
   void node_added(const CGAL::Bbox_3& node_box, const CouldUse& could_use);
 
@@ -138,7 +146,9 @@ class RetryFilter {
     SearchSphere sphere;
   };
   std::unordered_map<int, Waiting> waiting_;
-  WaiterLists by_blocker_;
+  WaiterLists by_blocker_;    // a face
+  WaiterLists by_node_;       // a node's last face leaving
+  WaiterLists by_lost_edge_;  // an edge's last face leaving
   WaiterLists by_edge_;
   std::unordered_map<int, std::vector<CandidateVerdict>> verdicts_;
   const std::vector<CandidateVerdict> none_;

@@ -20,14 +20,15 @@ struct Candidate {
   std::array<int, 3> closes{-1, -1, -1};
 };
 
-// The tests below report a rejection's cause in `blocker`: the front face
-// that failed it, or -1 when E's own shape did. While that face stays on the
-// front the same candidate fails again, unless a new front face uses a base
-// vertex (which changes which faces close). The retry filter relies on this.
+// The tests below report a rejection's cause in `blocker`: the front face,
+// node or edge that failed it, or none when E's own shape did. While it
+// stays on the front the same candidate fails again, unless a new front face
+// uses a base vertex (which changes which faces close). The retry filter
+// relies on this.
 
 // What failed a candidate: the blocker, the test and the value it measured.
 struct Failure {
-  int blocker = -1;
+  front::Blocker blocker;
   front::FailedTest test = front::FailedTest::validity;
   double measure = 0;
 };
@@ -44,7 +45,7 @@ std::array<std::array<int, 3>, 3> side_faces(const Candidate& c);
 // V1: positive volume; V2: E meets every front face only in a shared
 // sub-simplex and contains no other front vertex. Exact.
 bool is_valid(const std::vector<Point>& points, const front::Front& front,
-              const Neighbourhood& near, const Candidate& c, int& blocker);
+              const Neighbourhood& near, const Candidate& c, front::Blocker& blocker);
 
 // How far from E's box a front face can fail Q2-Q5: the largest distance
 // bound, x `length`.

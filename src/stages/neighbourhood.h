@@ -23,12 +23,8 @@ struct Neighbourhood {
 
   // Scratch of the tests of one candidate, kept to spare allocations.
   struct Scratch {
-    struct Node {
-      int id;
-      int face;  // a front face that has it
-    };
-    std::vector<int> reach_faces;   // Q2-Q7: the faces within the tests' reach
-    std::vector<Node> reach_nodes;  // and their nodes in it, E's own left out
+    std::vector<int> reach_faces;  // Q2-Q7: the faces within the tests' reach
+    std::vector<int> reach_nodes;  // and their nodes in it, E's own left out
     std::vector<int> incident;      // Q6-Q7: the faces with a vertex of E
     std::vector<int> faces;         // V2: the faces whose boxes meet E's
     std::vector<int> node_stamp;  // per vertex: the last `stamp` that listed it

@@ -74,7 +74,7 @@ const front::CandidateVerdict* fails_again(const front::Front& front,
                                            double length) {
   for (const front::CandidateVerdict& v : before) {
     if (v.apex != key) continue;
-    if (v.blocker < 0 || !front.alive(v.blocker)) return nullptr;
+    if (!v.blocker.some() || !front.on_front(v.blocker)) return nullptr;
     if (!still_fails(k, length, v.test, v.measure)) return nullptr;
     const front::CandidateVerdict now = verdict_of(front, c, key, {v.blocker});
     return now.closes == v.closes && now.front_edges == v.front_edges ? &v : nullptr;
@@ -97,7 +97,7 @@ bool passes(const BuildState& s, PlacementWorkspace& ws, const std::array<int, 3
         is_valid(s.points, s.front, ws.near, c, failure.blocker))
       return true;
   }
-  if (failure.blocker >= 0) why.blockers.push_back(failure.blocker);
+  if (failure.blocker.some()) why.blockers.push_back(failure.blocker);
   why.verdicts.push_back(verdict_of(s.front, c, key, failure));
   return false;
 }
@@ -138,7 +138,7 @@ bool place_tet(BuildState& s, int base_face, const LoopCriteria& k,
     why.tried.push_back(q);
     int blocker = -1;
     if (!make_candidate(s.front, base, q, s.points[q], cand, blocker)) {
-      why.blockers.push_back(blocker);
+      why.blockers.push_back(front::Blocker::face(blocker));
       continue;
     }
     if (!passes(s, ws, base, cand, q, k, size, before, why)) continue;

@@ -15,7 +15,7 @@ namespace tetfront::stages {
 struct Rejection {
   front::SearchSphere sphere;
   std::vector<int> tried;
-  std::vector<int> blockers;
+  std::vector<front::Blocker> blockers;
   std::vector<front::CandidateVerdict> verdicts;  // of every failed candidate
 };
 

@@ -88,7 +88,7 @@ class CriteriaCheck {
         if (s.node_stamp[q] == s.stamp) continue;
         s.node_stamp[q] = s.stamp;
         if (!in_tet(q) && CGAL::do_overlap(points_[q].bbox(), reach_box_))
-          nodes_.push_back({q, f});
+          nodes_.push_back(q);
       }
   }
 
@@ -112,9 +112,18 @@ class CriteriaCheck {
 
   // Records the front face that failed the test (a node's: one that has it)
   // and the value it measured.
-  bool blocked_by(int face, front::FailedTest test, double measure) const {
-    failure_ = {face, test, measure};
+  bool blocked_by(front::Blocker blocker, front::FailedTest test, double measure) const {
+    failure_ = {blocker, test, measure};
     return false;
+  }
+  bool blocked_by_face(int face, front::FailedTest test, double measure) const {
+    return blocked_by(front::Blocker::face(face), test, measure);
+  }
+  bool blocked_by_node(int node, front::FailedTest test, double measure) const {
+    return blocked_by(front::Blocker::node(node), test, measure);
+  }
+  bool blocked_by_edge(int u, int w, front::FailedTest test, double measure) const {
+    return blocked_by(front::Blocker::edge(u, w), test, measure);
   }
 
 
@@ -125,10 +134,10 @@ class CriteriaCheck {
     const double bound = k_.min_face_point * length_;
     if (bound <= 0) return true;
     double distance = 0;
-    for (const Node& q : nodes_) {
+    for (int q : nodes_) {
       for (const SideFace& s : open_sides())
-        if (over_face_closer_than(s, points_[q.id], bound, distance))
-          return blocked_by(q.face, front::FailedTest::face_point, distance);
+        if (over_face_closer_than(s, points_[q], bound, distance))
+          return blocked_by_node(q, front::FailedTest::face_point, distance);
     }
     return true;
   }
@@ -173,8 +182,7 @@ class CriteriaCheck {
       double distance = 0;
       for (int q : sphere_nodes_)
         if (!in_tet(q) && closer_than(q, x, c_.apex, edge_box, bound, distance))
-          return blocked_by(front_.faces_around(q).front(), front::FailedTest::edge_point,
-                            distance);
+          return blocked_by_node(q, front::FailedTest::edge_point, distance);
     }
     return true;
   }
@@ -196,9 +204,9 @@ class CriteriaCheck {
     const CGAL::Bbox_3 edge_box = px.bbox() + py.bbox();
     double distance = 0;
     if (point_bound > 0)
-      for (const Node& q : nodes_)
-        if (closer_than(q.id, x, y, edge_box, point_bound, distance))
-          return blocked_by(q.face, front::FailedTest::edge_point, distance);
+      for (int q : nodes_)
+        if (closer_than(q, x, y, edge_box, point_bound, distance))
+          return blocked_by_node(q, front::FailedTest::edge_point, distance);
     if (edge_bound <= 0) return true;
     for (int f : faces_) {
       const front::FrontFace& face = front_.face(f);
@@ -208,7 +216,8 @@ class CriteriaCheck {
         if (u == x || u == y || w == x || w == y || (in_tet(u) && in_tet(w))) continue;
         if (boxes_apart(px, py, points_[u], points_[w], edge_bound)) continue;
         distance = quality::segment_segment_distance(px, py, points_[u], points_[w]);
-        if (distance < edge_bound) return blocked_by(f, front::FailedTest::edge_edge, distance);
+        if (distance < edge_bound)
+          return blocked_by_edge(u, w, front::FailedTest::edge_edge, distance);
       }
     }
     return true;
@@ -223,7 +232,7 @@ class CriteriaCheck {
       if (has(v, c_.base[0]) || has(v, c_.base[1]) || has(v, c_.base[2])) continue;
       const double distance = quality::point_triangle_distance(
           c_.apex_point, points_[v[0]], points_[v[1]], points_[v[2]]);
-      if (distance < bound) return blocked_by(f, front::FailedTest::point_face, distance);
+      if (distance < bound) return blocked_by_face(f, front::FailedTest::point_face, distance);
     }
     return true;
   }
@@ -243,7 +252,7 @@ class CriteriaCheck {
           const bool hu = has(s.v, u), hw = has(s.v, w);
           double sine = 0;
           if (hu != hw && !rises_steeply(s, hu ? u : w, hu ? w : u, sin_bound, sine))
-            return blocked_by(f, front::FailedTest::face_edge_angle, sine);
+            return blocked_by_edge(u, w, front::FailedTest::face_edge_angle, sine);
         }
       }
     return true;
@@ -281,7 +290,7 @@ class CriteriaCheck {
           const int apex = v[0] != u && v[0] != w ? v[0] : (v[1] != u && v[1] != w ? v[1] : v[2]);
           const double angle = wedge_angle(s, i, points_[apex]);
           if (angle < k_.min_face_face_angle)
-            return blocked_by(f, front::FailedTest::face_face_angle, angle);
+            return blocked_by_face(f, front::FailedTest::face_face_angle, angle);
         }
       }
     return true;
@@ -303,9 +312,8 @@ class CriteriaCheck {
   }
 
   CGAL::Bbox_3 reach_box_;  // E's box grown by the largest distance bound
-  using Node = Neighbourhood::Scratch::Node;
   std::vector<int>& faces_;  // the near front faces within reach_box_
-  std::vector<Node>& nodes_;  // the front nodes within reach_box_, E's own left out
+  std::vector<int>& nodes_;  // the front nodes within reach_box_, E's own left out
   const std::vector<Point>& points_;
   const front::Front& front_;
   const Neighbourhood& near_;

@@ -12,6 +12,11 @@ namespace {
 // Tells the retry filter what the last tet changed on the front.
 void report_changes(BuildState& s, std::size_t points_before, front::RetryFilter& retry) {
   for (int f : s.front.removed_since_clear()) retry.face_removed(f);
+  // A node or edge that lost its last face may have got a new one since.
+  for (int v : s.front.nodes_left_since_clear())
+    if (s.front.faces_around(v).empty()) retry.node_left(v);
+  for (const auto& [a, b] : s.front.edges_left_since_clear())
+    if (s.front.edge_count(a, b) == 0) retry.edge_left(a, b);
   for (int f : s.front.added_since_clear()) retry.face_added(s.front.face(f).v);
   if (s.points.size() > points_before) {
     const Point& p = s.points.back();

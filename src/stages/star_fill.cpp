@@ -84,8 +84,9 @@ std::optional<Point> kernel_centre(const std::vector<Point>& points,
 
 bool tet_to_point_is_valid(const BuildState& s, int face, int apex, const Point& p) {
   Candidate c;
-  int blocker = -1;  // no retry here: a fallback reads only the verdict
-  if (!make_candidate(s.front, s.front.face(face).v, apex, p, c, blocker)) return false;
+  int face_blocker = -1;  // no retry here: a fallback reads only the verdict
+  if (!make_candidate(s.front, s.front.face(face).v, apex, p, c, face_blocker)) return false;
+  front::Blocker blocker;
   Neighbourhood near;
   near.base = face;
   return is_valid(s.points, s.front, near, c, blocker);

@@ -25,12 +25,12 @@ bool is_tet_vertex(const Candidate& c, int q) {
 }  // namespace
 
 bool is_valid(const std::vector<Point>& points, const front::Front& front,
-              const Neighbourhood& near, const Candidate& c, int& blocker) {
+              const Neighbourhood& near, const Candidate& c, front::Blocker& blocker) {
   const Point& a = points[c.base[0]];
   const Point& b = points[c.base[1]];
   const Point& cc = points[c.base[2]];
   const Point& p = c.apex_point;
-  blocker = -1;
+  blocker = {};
   if (CGAL::orientation(a, b, cc, p) != CGAL::POSITIVE) return false;  // V1
 
   const CGAL::Bbox_3 tet_box = a.bbox() + b.bbox() + cc.bbox() + p.bbox();
@@ -50,7 +50,7 @@ bool is_valid(const std::vector<Point>& points, const front::Front& front,
       if (c.closes[i] >= 0) continue;  // it is a front face: no conflict by invariant
       if (!CGAL::do_overlap(face.box, side_boxes[i])) continue;
       if (predicates::triangles_conflict(sides[i], other)) {
-        blocker = f;
+        blocker = front::Blocker::face(f);
         return false;
       }
     }
@@ -63,7 +63,7 @@ bool is_valid(const std::vector<Point>& points, const front::Front& front,
       const Point& pq = points[q];
       if (!CGAL::do_overlap(pq.bbox(), tet_box)) continue;
       if (predicates::in_closed_tet(pq, a, b, cc, p)) {
-        blocker = f;
+        blocker = front::Blocker::node(q);  // inside while it is a front node
         return false;
       }
     }

@@ -65,3 +65,33 @@ TEST_CASE("front: faces keep their ids and data across storage chunks", "[front]
   CHECK(alive.size() == std::size_t(2 * n - 1));
   CHECK(std::find(alive.begin(), alive.end(), id) == alive.end());
 }
+
+TEST_CASE("front: the nodes and edges that lose their last face are logged", "[front]") {
+  const std::vector<Point> points = grid_points(2);  // 0-1 / 2-3 / 4-5
+  Front front(points);
+  const int first = front.add_or_close(0, 2, 1);
+  const int second = front.add_or_close(1, 2, 3);
+  front.clear_changes();
+  using tetfront::front::Blocker;
+  CHECK(front.on_front(Blocker::face(first)));
+  CHECK(front.on_front(Blocker::node(0)));
+  CHECK(front.on_front(Blocker::edge(2, 1)));
+  CHECK_FALSE(front.on_front(Blocker::edge(0, 3)));
+  CHECK_FALSE(front.on_front(Blocker{}));
+
+  front.remove(first);
+  // Node 0 and edges {0,1}, {0,2} had no other face; the diagonal {1,2} has.
+  CHECK(front.nodes_left_since_clear() == std::vector<int>{0});
+  std::vector<std::pair<int, int>> edges = front.edges_left_since_clear();
+  std::sort(edges.begin(), edges.end());
+  CHECK(edges == std::vector<std::pair<int, int>>{{0, 1}, {0, 2}});
+  CHECK_FALSE(front.on_front(Blocker::face(first)));
+  CHECK_FALSE(front.on_front(Blocker::node(0)));
+  CHECK_FALSE(front.on_front(Blocker::edge(0, 1)));
+  CHECK(front.on_front(Blocker::edge(1, 2)));
+  CHECK(front.on_front(Blocker::node(1)));
+  front.clear_changes();
+  CHECK(front.nodes_left_since_clear().empty());
+  CHECK(front.edges_left_since_clear().empty());
+  CHECK(front.alive(second));
+}

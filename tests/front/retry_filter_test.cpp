@@ -8,6 +8,7 @@
 
 #include "front/retry_filter.h"
 
+using tetfront::front::Blocker;
 using tetfront::front::CandidateVerdict;
 using tetfront::front::RetryFilter;
 using tetfront::front::SearchSphere;
@@ -24,7 +25,7 @@ const RetryFilter::CouldUse kAnyNode = [](const std::array<int, 3>&, const Searc
 
 TEST_CASE("retry filter: a rejected face waits for its blocker", "[front][retry_filter]") {
   RetryFilter filter;
-  filter.rejected(5, {0, 1, 2}, kSearch, {7}, {10}, kNoVerdicts);
+  filter.rejected(5, {0, 1, 2}, kSearch, {7}, {Blocker::face(10)}, kNoVerdicts);
   CHECK(filter.unchanged(5));
   CHECK_FALSE(filter.unchanged(4));
   filter.face_removed(11);  // not its blocker
@@ -68,9 +69,9 @@ TEST_CASE("retry filter: a node in the sphere's box that could be a candidate wa
 TEST_CASE("retry filter: a stale wait does not wake a newer rejection",
           "[front][retry_filter]") {
   RetryFilter filter;
-  filter.rejected(5, {0, 1, 2}, kSearch, {7}, {10}, kNoVerdicts);
+  filter.rejected(5, {0, 1, 2}, kSearch, {7}, {Blocker::face(10)}, kNoVerdicts);
   filter.face_removed(10);  // woken
-  filter.rejected(5, {0, 1, 2}, kSearch, {8}, {11}, kNoVerdicts);
+  filter.rejected(5, {0, 1, 2}, kSearch, {8}, {Blocker::face(11)}, kNoVerdicts);
   filter.face_added({0, 7, 9});  // the first rejection's edge (0, 7)
   CHECK(filter.unchanged(5));
   filter.face_added({1, 8, 9});  // the second's edge (1, 8)
@@ -82,7 +83,7 @@ TEST_CASE("retry filter: every face waiting on one event wakes, and waits reuse 
   RetryFilter filter;
   for (int round = 0; round < 3; ++round) {
     for (int face = 0; face < 100; ++face)
-      filter.rejected(face, {0, 1, 2}, kSearch, {}, {1000}, kNoVerdicts);
+      filter.rejected(face, {0, 1, 2}, kSearch, {}, {Blocker::face(1000)}, kNoVerdicts);
     for (int face = 0; face < 100; ++face) REQUIRE(filter.unchanged(face));
     filter.face_removed(1000);
     int still = 0;
@@ -92,12 +93,29 @@ TEST_CASE("retry filter: every face waiting on one event wakes, and waits reuse 
   }
 }
 
+TEST_CASE("retry filter: a node or an edge blocks until it leaves the front",
+          "[front][retry_filter]") {
+  RetryFilter filter;
+  filter.rejected(5, {0, 1, 2}, kSearch, {}, {Blocker::node(9)}, kNoVerdicts);
+  filter.rejected(6, {0, 1, 2}, kSearch, {}, {Blocker::edge(12, 4)}, kNoVerdicts);
+  filter.face_removed(9);  // a face with the same id as the node: not it
+  filter.edge_left(4, 13);
+  filter.node_left(12);  // an end of the edge, not the edge
+  CHECK(filter.unchanged(5));
+  CHECK(filter.unchanged(6));
+  filter.node_left(9);
+  CHECK_FALSE(filter.unchanged(5));
+  CHECK(filter.unchanged(6));
+  filter.edge_left(12, 4);  // either way round
+  CHECK_FALSE(filter.unchanged(6));
+}
+
 TEST_CASE("retry filter: a new level wakes every face but keeps its verdicts",
           "[front][retry_filter]") {
   RetryFilter filter;
   const std::vector<CandidateVerdict> verdicts{
-      {7, 10, {-1, -1, -1}, 0, tetfront::front::FailedTest::edge_point, 0.25f}};
-  filter.rejected(5, {0, 1, 2}, kSearch, {7}, {10}, verdicts);
+      {7, Blocker::face(10), {-1, -1, -1}, 0, tetfront::front::FailedTest::edge_point, 0.25f}};
+  filter.rejected(5, {0, 1, 2}, kSearch, {7}, {Blocker::face(10)}, verdicts);
   REQUIRE(filter.verdicts(5).size() == 1);
   filter.clear();
   CHECK_FALSE(filter.unchanged(5));

@@ -70,7 +70,9 @@ TEST_CASE("is_suitable: a node near a new edge fails Q3 with its distance",
                                               1.0, sphere_nodes, failure));
   CHECK(failure.test == FailedTest::edge_point);
   CHECK(failure.measure == distance);
-  CHECK(failure.blocker == 1);
+  // q blocks while it is a front node, whichever of its faces leave.
+  CHECK(failure.blocker.kind == tetfront::front::Blocker::Kind::node);
+  CHECK(failure.blocker.a == 3);
   for (double factor : {0.99, 1.01}) {
     INFO("bound = " << factor << " x the distance");
     const LoopCriteria k = edge_point_only(factor * distance);
