@@ -1,7 +1,9 @@
-// A dynamic spatial index of boxes by id: a Boost.Geometry R-tree (quadratic
-// split: cheap inserts) with O(log n) insert and erase. It holds the front
-// faces, which change with every tet, so a static CGAL AABB tree does not
-// fit, and the retry filter's searched boxes.
+// Dynamic spatial indexes by id: Boost.Geometry R-trees with O(log n) insert
+// and erase. BoxIndex holds the front faces, which change with every tet, so
+// a static CGAL AABB tree does not fit, and the retry filter's searched
+// boxes (quadratic split: cheap inserts). PointIndex holds the front nodes,
+// which change far less often than they are queried (R*: better queries; a
+// point is half a box's size, and meeting a box is three interval tests).
 #pragma once
 #include <utility>
 #include <vector>
@@ -14,49 +16,33 @@
 
 namespace tetfront::search {
 
-class BoxIndex {
+using BPoint = boost::geometry::model::point<double, 3, boost::geometry::cs::cartesian>;
+using BBox = boost::geometry::model::box<BPoint>;
+
+inline BBox to_bbox(const CGAL::Bbox_3& b) {
+  return BBox(BPoint(b.xmin(), b.ymin(), b.zmin()), BPoint(b.xmax(), b.ymax(), b.zmax()));
+}
+inline BPoint to_bpoint(const Point& p) { return BPoint(p.x(), p.y(), p.z()); }
+
+// Ids by their Key (a box or a point), indexed as `Indexable`.
+template <class Key, class Indexable, class Split, Indexable (*indexable)(const Key&)>
+class IdIndex {
  public:
-  void insert(int id, const CGAL::Bbox_3& box) { tree_.insert({to_box(box), id}); }
-  void erase(int id, const CGAL::Bbox_3& box) { tree_.remove(Value{to_box(box), id}); }
-  std::size_t size() const { return tree_.size(); }
-
-  void clear() { tree_.clear(); }
-
-  // Appends the ids whose closed boxes meet `box` (exact: boxes of doubles).
-  void query(const CGAL::Bbox_3& box, std::vector<int>& ids) const;
-
- private:
-  using BPoint = boost::geometry::model::point<double, 3, boost::geometry::cs::cartesian>;
-  using BBox = boost::geometry::model::box<BPoint>;
-  using Value = std::pair<BBox, int>;
-
-  static BBox to_box(const CGAL::Bbox_3& b) {
-    return BBox(BPoint(b.xmin(), b.ymin(), b.zmin()), BPoint(b.xmax(), b.ymax(), b.zmax()));
-  }
-
-  boost::geometry::index::rtree<Value, boost::geometry::index::quadratic<16>> tree_;
-};
-
-// The same for points: a point is half a box's size and meeting a box is
-// three interval tests, not six.
-class PointIndex {
- public:
-  void insert(int id, const Point& p) { tree_.insert({to_point(p), id}); }
-  void erase(int id, const Point& p) { tree_.remove(Value{to_point(p), id}); }
+  void insert(int id, const Key& key) { tree_.insert({indexable(key), id}); }
+  void erase(int id, const Key& key) { tree_.remove(Value{indexable(key), id}); }
   std::size_t size() const { return tree_.size(); }
   void clear() { tree_.clear(); }
 
-  // Appends the ids of the points in the closed box (exact).
+  // Appends the ids whose closed keys meet `box` (exact: doubles throughout).
   void query(const CGAL::Bbox_3& box, std::vector<int>& ids) const;
 
  private:
-  using BPoint = boost::geometry::model::point<double, 3, boost::geometry::cs::cartesian>;
-  using BBox = boost::geometry::model::box<BPoint>;
-  using Value = std::pair<BPoint, int>;
-
-  static BPoint to_point(const Point& p) { return BPoint(p.x(), p.y(), p.z()); }
-
-  boost::geometry::index::rtree<Value, boost::geometry::index::rstar<16>> tree_;
+  using Value = std::pair<Indexable, int>;
+  boost::geometry::index::rtree<Value, Split> tree_;
 };
+
+using BoxIndex =
+    IdIndex<CGAL::Bbox_3, BBox, boost::geometry::index::quadratic<16>, to_bbox>;
+using PointIndex = IdIndex<Point, BPoint, boost::geometry::index::rstar<16>, to_bpoint>;
 
 }  // namespace tetfront::search
