@@ -12,6 +12,7 @@
 
 #include <CGAL/Bbox_3.h>
 
+#include "front/chunked_store.h"
 #include "kernel.h"
 #include "search/box_index.h"
 
@@ -105,24 +106,7 @@ class Front {
   void link_faces(int face, int delta);
 
   const std::vector<Point>& points_;
-  // Faces by id in fixed chunks: the store grows without a reallocation's
-  // copy, whose old and new blocks together were the mesher's memory peak.
-  class FaceStore {
-   public:
-    int size() const { return size_; }
-    FrontFace& operator[](int id) { return chunks_[id >> kShift][id & kMask]; }
-    const FrontFace& operator[](int id) const { return chunks_[id >> kShift][id & kMask]; }
-    void push_back(const FrontFace& f) {
-      if ((size_ & kMask) == 0) chunks_.emplace_back(new FrontFace[kChunk]);
-      (*this)[size_++] = f;
-    }
-
-   private:
-    static constexpr int kShift = 14, kChunk = 1 << kShift, kMask = kChunk - 1;
-    std::vector<std::unique_ptr<FrontFace[]>> chunks_;
-    int size_ = 0;
-  };
-  FaceStore faces_;
+  ChunkedStore<FrontFace, 14> faces_;  // by id
   std::vector<Star> stars_;
   const std::vector<int> no_faces_;
   search::BoxIndex index_;

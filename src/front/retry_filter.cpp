@@ -58,14 +58,14 @@ void RetryFilter::rejected(int face, const std::array<int, 3>& base, const Searc
   spheres_.insert(face, sphere.box());
   for (const Blocker& b : blockers) {
     switch (b.kind) {
-      case Blocker::Kind::face: by_blocker_.add(std::uint64_t(b.a), face, ticket); break;
-      case Blocker::Kind::node: by_node_.add(std::uint64_t(b.a), face, ticket); break;
-      case Blocker::Kind::edge: by_lost_edge_.add(Front::edge_key(b.a, b.b), face, ticket); break;
+      case Blocker::Kind::face: waiters_.add(face_key(b.a), face, ticket); break;
+      case Blocker::Kind::node: waiters_.add(node_key(b.a), face, ticket); break;
+      case Blocker::Kind::edge: waiters_.add(lost_edge_key(b.a, b.b), face, ticket); break;
       case Blocker::Kind::none: break;
     }
   }
   for (int q : tried)
-    for (int v : base) by_edge_.add(Front::edge_key(v, q), face, ticket);
+    for (int v : base) waiters_.add(new_edge_key(v, q), face, ticket);
   verdicts_[face] = verdicts;
 }
 
@@ -84,20 +84,20 @@ void RetryFilter::wake(int face) {
 void RetryFilter::face_removed(int face) {
   verdicts_.erase(face);
   // Face ids are never reused: its waiters are forgotten once woken.
-  by_blocker_.fire(std::uint64_t(face), [this](int f, int t) { wake_if_current(f, t); });
+  waiters_.fire(face_key(face), [this](int f, int t) { wake_if_current(f, t); });
 }
 
 void RetryFilter::node_left(int node) {
-  by_node_.fire(std::uint64_t(node), [this](int f, int t) { wake_if_current(f, t); });
+  waiters_.fire(node_key(node), [this](int f, int t) { wake_if_current(f, t); });
 }
 
 void RetryFilter::edge_left(int a, int b) {
-  by_lost_edge_.fire(Front::edge_key(a, b), [this](int f, int t) { wake_if_current(f, t); });
+  waiters_.fire(lost_edge_key(a, b), [this](int f, int t) { wake_if_current(f, t); });
 }
 
 void RetryFilter::face_added(const std::array<int, 3>& vertices) {
   for (int i = 0; i < 3; ++i)
-    by_edge_.fire(Front::edge_key(vertices[i], vertices[(i + 1) % 3]),
+    waiters_.fire(new_edge_key(vertices[i], vertices[(i + 1) % 3]),
                   [this](int f, int t) { wake_if_current(f, t); });
 }
 
@@ -114,10 +114,7 @@ void RetryFilter::clear() {
   spheres_.clear();
   waiting_.clear();
   std::fill(ticket_.begin(), ticket_.end(), 0);
-  by_blocker_.clear();
-  by_node_.clear();
-  by_lost_edge_.clear();
-  by_edge_.clear();
+  waiters_.clear();
 }
 
 }  // namespace tetfront::front

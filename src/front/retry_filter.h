@@ -24,6 +24,7 @@
 
 #include <CGAL/Bbox_3.h>
 
+#include "front/chunked_store.h"
 #include "front/front.h"
 #include "kernel.h"
 #include "search/box_index.h"
@@ -106,8 +107,8 @@ class RetryFilter {
   void clear();
 
  private:
-  // The faces waiting on each event key (a blocker face, or a base-apex
-  // edge), in the order they began to wait: lists in one pool of links, so
+  // The faces waiting on each event key (a blocker leaving the front, or a
+  // base-apex edge joining it), in the order they began to wait: lists in one pool of links, so
   // that a key costs one small hash node and a waiter 12 bytes (a vector per
   // key was most of the filter's memory, itself a third of the mesher's peak).
   class WaiterLists {
@@ -128,7 +129,7 @@ class RetryFilter {
       int first, last;
     };
     std::unordered_map<std::uint64_t, Ends> lists_;
-    std::vector<Link> links_;
+    ChunkedStore<Link, 17> links_;  // 1.5 MB chunks: mmapped, returned whole
     int free_ = -1;
   };
 
@@ -146,10 +147,16 @@ class RetryFilter {
     SearchSphere sphere;
   };
   std::unordered_map<int, Waiting> waiting_;
-  WaiterLists by_blocker_;    // a face
-  WaiterLists by_node_;       // a node's last face leaving
-  WaiterLists by_lost_edge_;  // an edge's last face leaving
-  WaiterLists by_edge_;
+  // The waiters of every event, in one pool (four pools' growth slack was
+  // 3% of the peak). An event's key tags a front edge key (bits 0-30 and
+  // 32-62, ids being below 2^31) or an id (bits 0-30) with bits 31 and 63.
+  static std::uint64_t new_edge_key(int a, int b) { return Front::edge_key(a, b); }
+  static std::uint64_t lost_edge_key(int a, int b) { return Front::edge_key(a, b) | kBit63; }
+  static std::uint64_t face_key(int face) { return std::uint64_t(face) | kBit31; }
+  static std::uint64_t node_key(int node) { return std::uint64_t(node) | kBit31 | kBit63; }
+  static constexpr std::uint64_t kBit31 = std::uint64_t(1) << 31;
+  static constexpr std::uint64_t kBit63 = std::uint64_t(1) << 63;
+  WaiterLists waiters_;
   std::unordered_map<int, std::vector<CandidateVerdict>> verdicts_;
   const std::vector<CandidateVerdict> none_;
   search::BoxIndex spheres_;
