@@ -11,7 +11,8 @@
 namespace tetfront::stages {
 
 // Why a base face was rejected: what its search sphere covered, the nodes
-// it tried and the front faces that blocked its candidates (see RetryFilter).
+// it tried and the front faces, nodes and edges that blocked its candidates
+// (see RetryFilter).
 struct Rejection {
   front::SearchSphere sphere;
   std::vector<int> tried;
@@ -42,8 +43,8 @@ bool could_be_candidate(const Point& a, const Point& b, const Point& c,
 // Returns false when the face is rejected; otherwise new_faces holds the
 // ids of the tet's new front faces (-1 where a face closed).
 // On rejection, `why` says what the verdict depended on. `before` holds the
-// verdicts of the face's last rejection at this level: the candidates that
-// must fail again are not tested.
+// verdicts of the face's last rejection in this stage: the candidates that
+// must fail again (at this level's bounds) are not tested.
 bool place_tet(BuildState& state, int base_face, const LoopCriteria& criteria,
                const std::vector<front::CandidateVerdict>& before, PlacementWorkspace& ws,
                std::array<int, 3>& new_faces, Rejection& why);
