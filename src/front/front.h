@@ -6,7 +6,6 @@
 #pragma once
 #include <array>
 #include <cstdint>
-#include <memory>
 #include <utility>
 #include <vector>
 
@@ -23,6 +22,17 @@ struct FrontFace {
   bool alive;  // here, not last: 72 bytes, not 80
   double area;
   CGAL::Bbox_3 box;
+};
+
+// The test that failed a candidate: validity V1-V2, or one of Q2-Q7.
+enum class FailedTest : std::uint8_t {
+  validity,         // V1-V2: fails at every level
+  face_point,       // Q2, measure: d_fp
+  edge_point,       // Q3, measure: d_lp
+  edge_edge,        // Q4, measure: d_ll
+  point_face,       // Q5, measure: d_pf
+  face_edge_angle,  // Q6, measure: sin θ_fl
+  face_face_angle,  // Q7, measure: θ_ff
 };
 
 // What a failed candidate's verdict rests on (see stages::Failure): a front

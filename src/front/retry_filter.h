@@ -31,17 +31,6 @@
 
 namespace tetfront::front {
 
-// The test that failed a candidate: validity V1-V2, or one of Q2-Q7.
-enum class FailedTest : std::uint8_t {
-  validity,         // V1-V2: fails at every level
-  face_point,       // Q2, measure: d_fp
-  edge_point,       // Q3, measure: d_lp
-  edge_edge,        // Q4, measure: d_ll
-  point_face,       // Q5, measure: d_pf
-  face_edge_angle,  // Q6, measure: sin θ_fl
-  face_face_angle,  // Q7, measure: θ_ff
-};
-
 // A failed candidate of a rejected base face. It fails again while
 // `blocker` stays on the front, its sides close on the same faces, the
 // same base-apex edges are front edges (a new front face there wakes it)

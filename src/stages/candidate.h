@@ -4,7 +4,6 @@
 #include <array>
 
 #include "front/front.h"
-#include "front/retry_filter.h"
 #include "kernel.h"
 #include "stages/neighbourhood.h"
 #include "stages/parameters.h"

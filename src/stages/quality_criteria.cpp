@@ -110,7 +110,7 @@ class CriteriaCheck {
     return out;
   }
 
-  // Records the front face that failed the test (a node's: one that has it)
+  // Records what failed the test (a face, a node or an edge of the front)
   // and the value it measured.
   bool blocked_by(front::Blocker blocker, front::FailedTest test, double measure) const {
     failure_ = {blocker, test, measure};
@@ -172,7 +172,7 @@ class CriteriaCheck {
     return distance < bound;
   }
 
-  // Q3 on the search sphere's nodes (blocker: a face that has the node).
+  // Q3 on the search sphere's nodes (blocker: the node).
   bool sphere_nodes_edge_point_ok() const {
     const double bound = k_.min_edge_point * length_;
     if (bound <= 0) return true;
@@ -357,10 +357,7 @@ bool still_fails(const LoopCriteria& k, double length, front::FailedTest test,
     case front::FailedTest::edge_point: bound = k.min_edge_point * length; break;
     case front::FailedTest::edge_edge: bound = k.min_edge_edge * length; break;
     case front::FailedTest::point_face: bound = k.min_point_face * length; break;
-    case front::FailedTest::face_edge_angle:
-      if (k.min_face_edge_angle <= 0) return false;
-      bound = std::sin(k.min_face_edge_angle);
-      break;
+    case front::FailedTest::face_edge_angle: bound = std::sin(k.min_face_edge_angle); break;
     case front::FailedTest::face_face_angle: bound = k.min_face_face_angle; break;
   }
   return bound > 0 && measure < bound;
