@@ -76,6 +76,10 @@ struct Options {
   // most steiner_fill_max_faces faces.
   int steiner_fills_per_round = 200;
   int steiner_fill_max_faces = 5000;
+  // A round's Steiner fills stop after this many fills in a row that leave
+  // the front no smaller than its smallest size in the round: such fills
+  // only move the front around (a thin cavity), and a retreat does better.
+  int steiner_fill_stall = 10;
 
   // Optimisation after generation (beyond the paper): sweeps of
   // quality-driven smoothing of interior vertices and topological moves on

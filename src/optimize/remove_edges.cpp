@@ -117,6 +117,11 @@ bool remove_edge(TetComplex& m, int a, int b, double mean_eta) {
     const double added = double(2 * (int(ring.size()) - 2)) - double(ring.size());
     if (!mean_gains(old_worst, old_eta_sum, tri.worst, tri.eta_sum, added, mean_eta)) return false;
   }
+  // No triangulation of the link has all its tets positive. (Its scores
+  // are then -1, which mean_gains can still accept when the ring holds a tet
+  // too flat for its inexact shape, objective -1: the ring would be removed
+  // and nothing put in its place.)
+  if (tri.triangles.empty()) return false;
   std::vector<Tet> fresh;
   for (const auto& [i, j, k] : tri.triangles) {
     fresh.push_back({link[i], link[j], link[k], b});

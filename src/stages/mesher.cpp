@@ -109,9 +109,18 @@ TetMesh to_tet_mesh(const stages::BuildState& s, const SurfaceMesh& surface) {
   return mesh;
 }
 
-// Steiner fills, each followed by star fills, while they make tets.
+// Steiner fills, each followed by star fills, while they make tets and
+// the front keeps shrinking.
 void run_steiner_fills(stages::BuildState& s, const Options& o, MeshResult& result) {
+  std::size_t smallest_front = s.front.size();
+  int fills_since_smallest = 0;
   for (int i = 0; i < o.steiner_fills_per_round && s.front.size() > 0; ++i) {
+    if (s.front.size() < smallest_front) {
+      smallest_front = s.front.size();
+      fills_since_smallest = 0;
+    } else if (++fills_since_smallest > o.steiner_fill_stall) {
+      break;  // the fills no longer shrink the front: retreat instead
+    }
     const int used = stages::fill_from_steiner_points(s, o.steiner_fill_max_faces);
     if (used == 0) break;
     result.steiner_fills += used;

@@ -6,6 +6,11 @@ namespace tetfront::stages {
 
 namespace {
 
+// Above this many fetched faces the tree answers a small box faster than a
+// scan of the list (the needles of thin CAD plates put thousands of faces in
+// one fetch); both give the same faces in the same order.
+constexpr std::size_t kMaxFilteredFaces = 256;
+
 bool contains(const CGAL::Bbox_3& outer, const CGAL::Bbox_3& inner) {
   for (int i = 0; i < 3; ++i)
     if (inner.min(i) < outer.min(i) || inner.max(i) > outer.max(i)) return false;
@@ -24,7 +29,8 @@ void fetch_faces(const front::Front& front, const CGAL::Bbox_3& box, Neighbourho
 void faces_meeting(const front::Front& front, const Neighbourhood& near,
                    const CGAL::Bbox_3& box, std::vector<int>& out) {
   out.clear();
-  if (near.fetched && contains(near.fetched_box, box)) {
+  if (near.fetched && near.fetched_faces.size() <= kMaxFilteredFaces &&
+      contains(near.fetched_box, box)) {
     for (int f : near.fetched_faces)
       if (CGAL::do_overlap(front.face(f).box, box)) out.push_back(f);
     return;

@@ -83,3 +83,30 @@ TEST_CASE("no flip across a boundary face or of an open edge ring", "[optimize]"
   TetComplex pair(bipyramid(0.3), 5);
   CHECK_FALSE(optimize::remove_edge(pair, 0, 1, 0.0));  // two tets: not a closed ring
 }
+
+TEST_CASE("edge removal keeps the volume when the ring holds a tet too flat to measure",
+          "[optimize]") {
+  // Three tets around edge (0, 3), from a thin CAD plate (abc_00000001):
+  // vertices 2, 3 and 4 lie within 3e-5 of each other, so a ring tet's
+  // inexact volume is not positive (objective -1) while its exact
+  // orientation is. No 3-2 triangulation of this ring is positive; the
+  // removal once replaced the ring by nothing, opening a hole.
+  TetMesh mesh;
+  mesh.points = {{0.24126547574996948, 0, 7.8899225627537817e-05},
+                 {0.22206680476665497, -0.047776101577484242, 3.2878766432986595e-05},
+                 {0.21941875215898202, -0.076563678880312749, 0.0025022672200809},
+                 {0.21942111513587603, -0.076563693321822515, 0.0025234895650341638},
+                 {0.21942229662432305, -0.076563700542577398, 0.0025341007375107956}};
+  mesh.tets = {{0, 1, 2, 3}, {0, 3, 2, 4}, {0, 4, 1, 3}};
+  for (double mean_eta : {0.0, 0.05, 0.2, 0.5, 1.0}) {
+    CAPTURE(mean_eta);
+    TetComplex m(mesh, 1);
+    REQUIRE(all_positive(m));
+    REQUIRE(worst_objective(m) == -1.0);
+    const Exact before = six_volume(m);
+    optimize::remove_edge(m, 0, 3, mean_eta);
+    CHECK(all_positive(m));
+    CHECK(six_volume(m) == before);
+    CHECK(alive_tets(m) >= 2);
+  }
+}

@@ -1,6 +1,8 @@
 // The convergence fallbacks on the corpus inputs that needed them: the
-// Chazelle polyhedron of nasty/ and the reoriented casting of dirty/ mesh
-// with the default options and are certified.
+// Chazelle polyhedron of nasty/, the reoriented casting of dirty/ and the
+// ten thin plates of abc_00000001 mesh with the default options and are
+// certified (after the optimisation pass, which once opened a hole in the
+// plates' flat tets).
 #include <catch2/catch.hpp>
 
 #include <string>
@@ -34,4 +36,10 @@ TEST_CASE("corpus fallback: nasty/10_chazelle", "[stages][corpus]") {
 
 TEST_CASE("corpus fallback: dirty/casting_inward with --orient", "[stages][corpus]") {
   check_converges("dirty/casting_inward.off", true);
+}
+
+TEST_CASE("corpus fallback: surfaces/abc_00000001_10_parts (thin plates)", "[stages][corpus]") {
+  // Before the Steiner fill refused points too near a face and stopped on
+  // a front that no longer shrank, it ran for tens of minutes here.
+  check_converges("surfaces/abc_00000001_10_parts.off", false);
 }
