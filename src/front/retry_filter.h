@@ -97,9 +97,10 @@ class RetryFilter {
 
  private:
   // The faces waiting on each event key (a blocker leaving the front, or a
-  // base-apex edge joining it), in the order they began to wait: lists in one pool of links, so
-  // that a key costs one small hash node and a waiter 12 bytes (a vector per
-  // key was most of the filter's memory, itself a third of the mesher's peak).
+  // base-apex edge joining it), in the order they began to wait: lists in
+  // one pool of links, so that a key costs one small hash node and a waiter
+  // 12 bytes (a vector per key was most of the filter's memory, itself a
+  // third of the mesher's peak).
   class WaiterLists {
    public:
     void add(std::uint64_t key, int face, int ticket);
