@@ -39,9 +39,10 @@ struct Options {
   // Print progress on stderr when it is a terminal.
   bool progress = true;
 
-  // Polled now and then while meshing (every 256 tets, between passes and
-  // between optimisation sweeps); when it returns true, mesh_surface stops
-  // and returns Status::cancelled with what was built. Empty: never stops.
+  // Polled now and then while meshing (every 256 tets, every 256 rejected
+  // base faces, between passes and between optimisation sweeps); when it
+  // returns true, mesh_surface stops and returns Status::cancelled with what
+  // was built. Empty: never stops.
   // It runs on the meshing thread.
   std::function<bool()> should_stop;
 

@@ -110,11 +110,13 @@ TetMesh to_tet_mesh(const stages::BuildState& s, const SurfaceMesh& surface) {
 }
 
 // Steiner fills, each followed by star fills, while they make tets and
-// the front keeps shrinking.
-void run_steiner_fills(stages::BuildState& s, const Options& o, MeshResult& result) {
+// the front keeps shrinking (and no stop is asked).
+void run_steiner_fills(stages::BuildState& s, const Options& o, stages::Progress& progress,
+                       MeshResult& result) {
   std::size_t smallest_front = s.front.size();
   int fills_since_smallest = 0;
-  for (int i = 0; i < o.steiner_fills_per_round && s.front.size() > 0; ++i) {
+  for (int i = 0; i < o.steiner_fills_per_round && s.front.size() > 0 && !progress.poll();
+       ++i) {
     if (s.front.size() < smallest_front) {
       smallest_front = s.front.size();
       fills_since_smallest = 0;
@@ -136,7 +138,7 @@ void run_fallbacks(stages::BuildState& s, const Options& o, stages::Progress& pr
        ++round) {
     result.star_fills += stages::fill_star_shaped_cavities(s);
     if (s.front.size() == 0) break;
-    run_steiner_fills(s, o, result);
+    run_steiner_fills(s, o, progress, result);
     if (s.front.size() == 0) break;
     // Round r removes r + 1 layers, so that a cavity that Stage 2 refills
     // the same way grows until it can be filled otherwise.

@@ -12,6 +12,11 @@ class Progress {
   Progress(bool enabled, std::function<bool()> should_stop);
   ~Progress();
   void update(int stage, int level, int loop, std::size_t tets, std::size_t front);
+  // A base face was tried and rejected: a pass over a front that makes few
+  // tets must still ask should_stop now and then.
+  void rejected() {
+    if (++rejections_ % 256 == 0) poll();
+  }
 
   // Asks should_stop now; true once it has returned true.
   bool poll();
@@ -24,6 +29,7 @@ class Progress {
   std::function<bool()> should_stop_;
   bool stopped_ = false;
   unsigned updates_ = 0;
+  unsigned rejections_ = 0;
 };
 
 }  // namespace tetfront::stages

@@ -57,6 +57,7 @@ int run_pass(BuildState& s, const LoopCriteria& k, front::FaceHeap& active,
       retry.rejected(face, s.front.face(face).v, why.sphere, why.tried, why.blockers,
                      why.verdicts);
       rejected.push(0.0, face);
+      progress.rejected();
       continue;
     }
     ++created;
