@@ -40,10 +40,10 @@ struct Options {
   bool progress = true;
 
   // Polled now and then while meshing (every 256 tets, every 256 rejected
-  // base faces, between passes and between optimisation sweeps); when it
-  // returns true, mesh_surface stops and returns Status::cancelled with what
-  // was built. Empty: never stops.
-  // It runs on the meshing thread.
+  // base faces or a second of them, between passes, Steiner fills and
+  // optimisation sweeps); when it returns true, mesh_surface stops and
+  // returns Status::cancelled with what was built. Empty: never stops. It
+  // runs on the meshing thread.
   std::function<bool()> should_stop;
 
   // Restarts by size perturbation (paper §2): h_E <- h_E (1 + delta_k) for

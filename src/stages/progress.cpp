@@ -11,11 +11,19 @@ Progress::Progress(bool enabled, std::function<bool()> should_stop)
     : enabled_(enabled && isatty(STDERR_FILENO)),
       start_(std::chrono::steady_clock::now()),
       last_(start_),
+      last_poll_(start_),
       should_stop_(std::move(should_stop)) {}
 
 bool Progress::poll() {
+  last_poll_ = std::chrono::steady_clock::now();
   if (!stopped_ && should_stop_ && should_stop_()) stopped_ = true;
   return stopped_;
+}
+
+void Progress::rejected() {
+  if (++rejections_ % 256 == 0 ||
+      std::chrono::steady_clock::now() - last_poll_ >= std::chrono::seconds(1))
+    poll();
 }
 
 Progress::~Progress() {

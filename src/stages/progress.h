@@ -13,10 +13,10 @@ class Progress {
   ~Progress();
   void update(int stage, int level, int loop, std::size_t tets, std::size_t front);
   // A base face was tried and rejected: a pass over a front that makes few
-  // tets must still ask should_stop now and then.
-  void rejected() {
-    if (++rejections_ % 256 == 0) poll();
-  }
+  // tets must still ask should_stop now and then, every 256 rejections or
+  // after a second (one face can take seconds: a needle's search sphere may
+  // hold thousands of nodes).
+  void rejected();
 
   // Asks should_stop now; true once it has returned true.
   bool poll();
@@ -25,7 +25,7 @@ class Progress {
  private:
   bool enabled_;
   bool shown_ = false;
-  std::chrono::steady_clock::time_point start_, last_;
+  std::chrono::steady_clock::time_point start_, last_, last_poll_;
   std::function<bool()> should_stop_;
   bool stopped_ = false;
   unsigned updates_ = 0;

@@ -1,6 +1,9 @@
 // Progress: when the caller's stop request is asked.
 #include <catch2/catch.hpp>
 
+#include <chrono>
+#include <thread>
+
 #include "stages/progress.h"
 
 using tetfront::stages::Progress;
@@ -27,4 +30,14 @@ TEST_CASE("progress: tets made ask should_stop every 256", "[stages][progress]")
   for (int i = 0; i < 1024; ++i) progress.update(1, 1, 1, std::size_t(i), 10);
   CHECK(polls == 4);
   CHECK_FALSE(progress.stopped());
+}
+
+TEST_CASE("progress: a slow rejection asks should_stop after a second", "[stages][progress]") {
+  int polls = 0;
+  Progress progress(false, [&] { return ++polls < 0; });
+  progress.rejected();
+  CHECK(polls == 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(1100));
+  progress.rejected();  // one face that took over a second
+  CHECK(polls == 1);
 }
