@@ -39,8 +39,8 @@ struct Options {
   // Print progress on stderr when it is a terminal.
   bool progress = true;
 
-  // Polled now and then while meshing (every 256 tets, every 256 rejected
-  // base faces or a second of them, between passes, Steiner fills and
+  // Polled now and then while meshing (every 256 tets made or base faces
+  // rejected, or a second after the last poll, between passes, Steiner fills and
   // optimisation sweeps); when it returns true, mesh_surface stops and
   // returns Status::cancelled with what was built. Empty: never stops. It
   // runs on the meshing thread.

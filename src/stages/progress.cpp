@@ -20,8 +20,10 @@ bool Progress::poll() {
   return stopped_;
 }
 
-void Progress::rejected() {
-  if (++rejections_ % 256 == 0 ||
+void Progress::tick() {
+  // Every 256 events: cheap, and prompt enough; after a second: one event
+  // (a base face) can take seconds.
+  if (++events_ % 256 == 0 ||
       std::chrono::steady_clock::now() - last_poll_ >= std::chrono::seconds(1))
     poll();
 }
@@ -31,7 +33,7 @@ Progress::~Progress() {
 }
 
 void Progress::update(int stage, int level, int loop, std::size_t tets, std::size_t front) {
-  if (++updates_ % 256 == 0) poll();  // every 256 tets: cheap, and prompt enough
+  tick();
   if (!enabled_) return;
   const auto now = std::chrono::steady_clock::now();
   if (now - last_ < std::chrono::milliseconds(200)) return;

@@ -11,12 +11,13 @@ class Progress {
  public:
   Progress(bool enabled, std::function<bool()> should_stop);
   ~Progress();
+  // A tet was made. It and rejected() ask should_stop every 256 calls, or
+  // after a second since it was last asked.
   void update(int stage, int level, int loop, std::size_t tets, std::size_t front);
   // A base face was tried and rejected: a pass over a front that makes few
-  // tets must still ask should_stop now and then, every 256 rejections or
-  // after a second (one face can take seconds: a needle's search sphere may
-  // hold thousands of nodes).
-  void rejected();
+  // tets must still ask should_stop now and then (one face can take seconds:
+  // a needle's search sphere may hold thousands of nodes).
+  void rejected() { tick(); }
 
   // Asks should_stop now; true once it has returned true.
   bool poll();
@@ -28,8 +29,9 @@ class Progress {
   std::chrono::steady_clock::time_point start_, last_, last_poll_;
   std::function<bool()> should_stop_;
   bool stopped_ = false;
-  unsigned updates_ = 0;
-  unsigned rejections_ = 0;
+  unsigned events_ = 0;  // tets made and base faces rejected
+
+  void tick();
 };
 
 }  // namespace tetfront::stages
