@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -30,10 +32,66 @@ std::vector<std::array<int, 2>> edges_by_length(const TetComplex& m, int t) {
   return result;
 }
 
+// The edge removals and collapses that failed in this flip sweep, with
+// mesh.changes() then. Poor tets come in clusters that share edges; a move
+// reads only the stars of its edge's ends (every change in them touches
+// both), so it fails again while neither end changed: the sweep skips it,
+// with the same result. Cleared each sweep, as the mean η and the smoothing
+// moves in between are not tracked.
+class FailedMoves {
+ public:
+  bool removal_fails(const TetComplex& m, int a, int b) const {
+    return fails(m, removals_, edge_key(std::min(a, b), std::max(a, b)), a, b);
+  }
+  void removal_failed(const TetComplex& m, int a, int b) {
+    removals_[edge_key(std::min(a, b), std::max(a, b))] = m.changes();
+  }
+  bool collapse_fails(const TetComplex& m, int u, int v, bool any_length) const {
+    return fails(m, collapses_[any_length], edge_key(u, v), u, v);
+  }
+  void collapse_failed(const TetComplex& m, int u, int v, bool any_length) {
+    collapses_[any_length][edge_key(u, v)] = m.changes();
+  }
+  void clear() {
+    removals_.clear();
+    collapses_[0].clear();
+    collapses_[1].clear();
+  }
+
+ private:
+  using FailedAt = std::unordered_map<std::uint64_t, long>;
+  static std::uint64_t edge_key(int a, int b) {
+    return (std::uint64_t(std::uint32_t(a)) << 32) | std::uint32_t(b);
+  }
+  static bool fails(const TetComplex& m, const FailedAt& failed, std::uint64_t key, int a,
+                    int b) {
+    const auto it = failed.find(key);
+    return it != failed.end() && m.changed_at(a) <= it->second && m.changed_at(b) <= it->second;
+  }
+  FailedAt removals_;
+  FailedAt collapses_[2];  // by any_length
+};
+
+bool try_removal(TetComplex& m, int a, int b, double mean_eta, FailedMoves& failed) {
+  if (failed.removal_fails(m, a, b)) return false;
+  if (remove_edge(m, a, b, mean_eta)) return true;
+  failed.removal_failed(m, a, b);
+  return false;
+}
+
+bool try_collapse(TetComplex& m, int u, int v, double mean_eta, bool any_length,
+                  FailedMoves& failed) {
+  if (failed.collapse_fails(m, u, v, any_length)) return false;
+  if (collapse_edge(m, u, v, mean_eta, any_length)) return true;
+  failed.collapse_failed(m, u, v, any_length);
+  return false;
+}
+
 // Tries the flips, then the collapses, on tet t; true when one was made (t is then dead).
-bool improve_tet(TetComplex& m, int t, double mean_eta, OptimizeCounts& counts) {
+bool improve_tet(TetComplex& m, int t, double mean_eta, FailedMoves& failed,
+                 OptimizeCounts& counts) {
   for (const auto& e : kTetEdges) {
-    if (remove_edge(m, m.tet(t)[e[0]], m.tet(t)[e[1]], mean_eta)) {
+    if (try_removal(m, m.tet(t)[e[0]], m.tet(t)[e[1]], mean_eta, failed)) {
       ++counts.edges_removed;
       return true;
     }
@@ -47,8 +105,8 @@ bool improve_tet(TetComplex& m, int t, double mean_eta, OptimizeCounts& counts) 
   // An uncomfortable tet may lose any of its edges, not only a short one.
   const bool any_length = m.objective(t) < kComfortableObjective;
   for (const auto& e : edges_by_length(m, t)) {
-    if (collapse_edge(m, e[0], e[1], mean_eta, any_length) ||
-        collapse_edge(m, e[1], e[0], mean_eta, any_length)) {
+    if (try_collapse(m, e[0], e[1], mean_eta, any_length, failed) ||
+        try_collapse(m, e[1], e[0], mean_eta, any_length, failed)) {
       ++counts.edges_collapsed;
       return true;
     }
@@ -79,7 +137,9 @@ bool worth_trying(const TetComplex& m, int t, const FailedAt& failed_at) {
 }
 
 // One sweep of flips over the tets below kFlipObjective, worst first.
-int flip_sweep(TetComplex& m, FailedAt& failed_at, OptimizeCounts& counts) {
+int flip_sweep(TetComplex& m, FailedAt& failed_at, FailedMoves& failed_moves,
+               OptimizeCounts& counts) {
+  failed_moves.clear();
   std::vector<std::pair<double, int>> worst;
   double eta_sum = 0;
   int alive = 0;
@@ -94,7 +154,7 @@ int flip_sweep(TetComplex& m, FailedAt& failed_at, OptimizeCounts& counts) {
   for (const auto& [objective, t] : worst) {
     if (!m.alive(t)) continue;
     const long now = m.changes();
-    if (improve_tet(m, t, mean_eta, counts)) {
+    if (improve_tet(m, t, mean_eta, failed_moves, counts)) {
       ++flips;
     } else {
       failed_at.resize(m.tet_slots(), -1);
@@ -111,11 +171,12 @@ TetMesh optimize_mesh(const TetMesh& mesh, int fixed_vertices, int max_passes,
   TetComplex m(mesh, fixed_vertices);
   Smoother smoother(m);
   FailedAt failed_at;
+  FailedMoves failed_moves;  // scratch of each flip sweep
   for (int pass = 0; pass < max_passes && !should_stop(); ++pass) {
     ++counts.passes;
     const int moved = smoother.sweep(m);
     counts.vertices_moved += moved;
-    if (moved + flip_sweep(m, failed_at, counts) == 0) break;
+    if (moved + flip_sweep(m, failed_at, failed_moves, counts) == 0) break;
   }
   return m.to_tet_mesh(mesh.boundary);
 }

@@ -14,11 +14,22 @@ int position_of(const IndexedTriangle& t, int vertex) {
   return -1;
 }
 
+// True if u and w lie strictly on the same side of t's plane: then a
+// triangle with them and a vertex of t meets t in that vertex only (the
+// cheap, common answer; a degenerate t has no side and says false).
+bool strictly_on_one_side(const IndexedTriangle& t, const Point& u, const Point& w) {
+  const CGAL::Orientation ou = CGAL::orientation(t.p[0], t.p[1], t.p[2], u);
+  return ou != CGAL::COPLANAR && ou == CGAL::orientation(t.p[0], t.p[1], t.p[2], w);
+}
+
 // One shared vertex s: away from s, the triangles meet only if the edge
 // opposite s of one meets the other (T∩F is convex and contains s; its far
 // end lies on an opposite edge). Holds for coplanar triangles too.
 bool conflict_sharing_vertex(const IndexedTriangle& t, int ts, const IndexedTriangle& f,
                              int fs) {
+  if (strictly_on_one_side(t, f.p[(fs + 1) % 3], f.p[(fs + 2) % 3]) ||
+      strictly_on_one_side(f, t.p[(ts + 1) % 3], t.p[(ts + 2) % 3]))
+    return false;
   const Segment t_opposite(t.p[(ts + 1) % 3], t.p[(ts + 2) % 3]);
   const Segment f_opposite(f.p[(fs + 1) % 3], f.p[(fs + 2) % 3]);
   return CGAL::do_intersect(t_opposite, to_triangle(f)) ||

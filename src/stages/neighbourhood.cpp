@@ -19,15 +19,26 @@ bool contains(const CGAL::Bbox_3& outer, const CGAL::Bbox_3& inner) {
 
 }  // namespace
 
-void fetch_faces(const front::Front& front, const CGAL::Bbox_3& box, Neighbourhood& near) {
-  near.fetched = false;  // so that faces_meeting asks the tree
-  faces_meeting(front, near, box, near.fetched_faces);
+void fetch_faces_when_needed(const CGAL::Bbox_3& box, Neighbourhood& near) {
+  near.fetched = false;
+  near.due = true;
   near.fetched_box = box;
-  near.fetched = true;
+}
+
+void forget_faces(Neighbourhood& near) {
+  near.fetched = false;
+  near.due = false;
 }
 
 void faces_meeting(const front::Front& front, const Neighbourhood& near,
                    const CGAL::Bbox_3& box, std::vector<int>& out) {
+  if (near.due && !near.fetched) {
+    near.fetched_faces.clear();
+    front.faces_near(near.fetched_box, near.fetched_faces);
+    auto& f = near.fetched_faces;
+    f.erase(std::remove(f.begin(), f.end(), near.base), f.end());
+    near.fetched = true;
+  }
   out.clear();
   if (near.fetched && near.fetched_faces.size() <= kMaxFilteredFaces &&
       contains(near.fetched_box, box)) {

@@ -17,9 +17,13 @@ struct Neighbourhood {
   // left out, in the R-tree's order. The tree lists a smaller box's faces in
   // the same relative order, so filtering this list answers a query inside
   // fetched_box exactly as the tree would, verdicts and blockers alike.
-  bool fetched = false;
+  // When `due`, fetched_box is fetched at the first query (faces_meeting):
+  // a base face whose candidates all fail the tests that need no
+  // neighbourhood (or fail again) never pays for it. Mutable: a cache.
+  mutable bool fetched = false;
+  bool due = false;
   CGAL::Bbox_3 fetched_box;
-  std::vector<int> fetched_faces;
+  mutable std::vector<int> fetched_faces;
 
   // Scratch of the tests of one candidate, kept to spare allocations.
   struct Scratch {
@@ -29,16 +33,21 @@ struct Neighbourhood {
     std::vector<int> faces;         // V2: the faces whose boxes meet E's
     std::vector<int> node_stamp;  // per vertex: the last `stamp` that listed it
     int stamp = 0;
+    std::vector<int> face_stamp;  // per face: the last `face_stamp_now` that listed it
+    int face_stamp_now = 0;
   };
   mutable Scratch scratch;
 };
 
-// Fetches the faces of `box` into near (see Neighbourhood::fetched).
-void fetch_faces(const front::Front& front, const CGAL::Bbox_3& box, Neighbourhood& near);
+// Makes the faces of `box` due in near, to be fetched at the first query
+// (see Neighbourhood::due); nothing is fetched before.
+void fetch_faces_when_needed(const CGAL::Bbox_3& box, Neighbourhood& near);
+// No fetch: every query asks the tree.
+void forget_faces(Neighbourhood& near);
 
 // The alive front faces whose boxes meet `box`, the base face left out, in
 // the R-tree's order: filtered from the fetched faces when box lies inside
-// the fetched box, else from the tree.
+// the fetched box, else from the tree. A due fetch is made first.
 void faces_meeting(const front::Front& front, const Neighbourhood& near,
                    const CGAL::Bbox_3& box, std::vector<int>& out);
 

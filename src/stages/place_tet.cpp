@@ -45,15 +45,16 @@ void rank_ideal_points(const Point& a, const Point& b, const Point& c, const Ide
   }
 }
 
-// One R-tree query for all candidates: the faces within reach of any of
-// them (each test's box lies inside this one).
-void fetch_neighbourhood(const BuildState& s, const std::array<int, 3>& base,
-                         const LoopCriteria& k, double length, PlacementWorkspace& ws) {
+// One R-tree query for all candidates, when first needed: the faces within
+// reach of any of them (each test's box lies inside this one).
+void fetch_neighbourhood_when_needed(const BuildState& s, const std::array<int, 3>& base,
+                                     const LoopCriteria& k, double length,
+                                     PlacementWorkspace& ws) {
   CGAL::Bbox_3 box = s.points[base[0]].bbox() + s.points[base[1]].bbox() +
                      s.points[base[2]].bbox();
   for (const auto& ranked : ws.ranked) box += s.points[ranked.second].bbox();
   for (const Point& p : ws.ideal_points) box += p.bbox();
-  fetch_faces(s.front, grown(box, criteria_reach(k, length)), ws.near);
+  fetch_faces_when_needed(grown(box, criteria_reach(k, length)), ws.near);
 }
 
 front::CandidateVerdict verdict_of(const front::Front& front, const Candidate& c, int key,
@@ -83,16 +84,14 @@ const front::CandidateVerdict* fails_again(const front::Front& front,
 }
 
 // Q2-Q7 and V1-V2, unless `before` says it fails again; a failure is
-// recorded in `why` under `key` (see CandidateVerdict::apex). The front
-// around the base face is fetched for the first candidate tested.
-bool passes(const BuildState& s, PlacementWorkspace& ws, const std::array<int, 3>& base,
-            const Candidate& c, int key, const LoopCriteria& k, double length,
+// recorded in `why` under `key` (see CandidateVerdict::apex).
+bool passes(const BuildState& s, PlacementWorkspace& ws, const Candidate& c, int key,
+            const LoopCriteria& k, double length,
             const std::vector<front::CandidateVerdict>& before, Rejection& why) {
   Failure failure;
   if (const front::CandidateVerdict* old = fails_again(s.front, before, c, key, k, length)) {
     failure = {old->blocker, old->test, old->measure};
   } else {
-    if (!ws.near.fetched) fetch_neighbourhood(s, base, k, length, ws);
     if (is_suitable(s.points, s.front, ws.near, c, k, length, ws.nodes, failure) &&
         is_valid(s.points, s.front, ws.near, c, failure.blocker))
       return true;
@@ -126,13 +125,14 @@ bool place_tet(BuildState& s, int base_face, const LoopCriteria& k,
   why.tried.clear();
   why.blockers.clear();
   why.verdicts.clear();
-  ws.near.fetched = false;
+  forget_faces(ws.near);
   rank_nodes(s, base, why.sphere, sphere_box, ws);  // Q1
   rank_ideal_points(a, b, c, ideal, k, ws);
   // Q1 depends on E alone: with no candidate left the front is not needed.
   if (ws.ranked.empty() && ws.ideal_points.empty()) return false;
 
   ws.near.base = base_face;
+  fetch_neighbourhood_when_needed(s, base, k, size, ws);
   Candidate cand;
   for (const auto& [neg_quality, q] : ws.ranked) {
     why.tried.push_back(q);
@@ -141,7 +141,7 @@ bool place_tet(BuildState& s, int base_face, const LoopCriteria& k,
       why.blockers.push_back(front::Blocker::face(blocker));
       continue;
     }
-    if (!passes(s, ws, base, cand, q, k, size, before, why)) continue;
+    if (!passes(s, ws, cand, q, k, size, before, why)) continue;
     new_faces = s.add_tet(base_face, q, k.stage);
     return true;
   }
@@ -149,7 +149,7 @@ bool place_tet(BuildState& s, int base_face, const LoopCriteria& k,
     const Point& p = ws.ideal_points[i];
     int unused = -1;
     make_candidate(s.front, base, -1, p, cand, unused);  // a new node closes nothing
-    if (!passes(s, ws, base, cand, ws.ideal_keys[i], k, size, before, why)) continue;
+    if (!passes(s, ws, cand, ws.ideal_keys[i], k, size, before, why)) continue;
     new_faces = s.add_tet(base_face, s.add_point(p), k.stage);
     return true;
   }

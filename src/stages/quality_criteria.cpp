@@ -48,10 +48,11 @@ class CriteriaCheck {
     // Q3 on the search sphere's nodes alone rejects a third of the
     // candidates before their reach is gathered; those nodes are in it.
     if (!sphere_nodes_edge_point_ok()) return false;
+    // Q6-Q7 read only the faces around E's vertices, not the reach: first,
+    // they spare most gathers. The verdict is the same (every test must pass).
+    if (!face_edge_angle_ok() || !face_face_angle_ok()) return false;
     if (needs_reach_) gather_in_reach();
-    // Q3-Q4 reject most often, so they go first; the verdict is the same.
-    return edge_point_and_edge_edge_ok() && face_point_ok() && point_face_ok() &&
-           face_edge_angle_ok() && face_face_angle_ok();
+    return edge_point_and_edge_edge_ok() && face_point_ok() && point_face_ok();
   }
 
  private:
@@ -98,14 +99,18 @@ class CriteriaCheck {
     std::vector<int>& out = near_.scratch.incident;
     if (incident_ready_) return out;
     out.clear();
-    for (int x : c_.base) out.insert(out.end(), front_.faces_around(x).begin(),
-                                     front_.faces_around(x).end());
-    if (c_.apex >= 0)
-      out.insert(out.end(), front_.faces_around(c_.apex).begin(),
-                 front_.faces_around(c_.apex).end());
-    std::sort(out.begin(), out.end());
-    out.erase(std::unique(out.begin(), out.end()), out.end());
-    out.erase(std::remove(out.begin(), out.end(), near_.base), out.end());
+    Neighbourhood::Scratch& s = near_.scratch;
+    ++s.face_stamp_now;  // each face once, in the order met (no sort)
+    auto add_faces_around = [&](int x) {
+      for (int f : front_.faces_around(x)) {
+        if (f >= int(s.face_stamp.size())) s.face_stamp.resize(2 * f + 16, 0);
+        if (s.face_stamp[f] == s.face_stamp_now || f == near_.base) continue;
+        s.face_stamp[f] = s.face_stamp_now;
+        out.push_back(f);
+      }
+    };
+    for (int x : c_.base) add_faces_around(x);
+    if (c_.apex >= 0) add_faces_around(c_.apex);
     incident_ready_ = true;
     return out;
   }
