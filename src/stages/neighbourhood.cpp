@@ -28,6 +28,7 @@ void fetch_faces_when_needed(const CGAL::Bbox_3& box, Neighbourhood& near) {
 void forget_faces(Neighbourhood& near) {
   near.fetched = false;
   near.due = false;
+  near.scratch.validity_hint = {};
 }
 
 void faces_meeting(const front::Front& front, const Neighbourhood& near,

@@ -31,6 +31,9 @@ struct Neighbourhood {
     std::vector<int> reach_nodes;  // and their nodes in it, E's own left out
     std::vector<int> incident;      // Q6-Q7: the faces with a vertex of E
     std::vector<int> faces;         // V2: the faces whose boxes meet E's
+    // V2: what failed the base face's last candidate that failed V2 (none
+    // for a new base face), tested first on the next.
+    front::Blocker validity_hint;
     std::vector<int> node_stamp;  // per vertex: the last `stamp` that listed it
     int stamp = 0;
     std::vector<int> face_stamp;  // per face: the last `face_stamp_now` that listed it
@@ -42,7 +45,7 @@ struct Neighbourhood {
 // Makes the faces of `box` due in near, to be fetched at the first query
 // (see Neighbourhood::due); nothing is fetched before.
 void fetch_faces_when_needed(const CGAL::Bbox_3& box, Neighbourhood& near);
-// No fetch: every query asks the tree.
+// A new base face: nothing fetched (every query asks the tree), no V2 hint.
 void forget_faces(Neighbourhood& near);
 
 // The alive front faces whose boxes meet `box`, the base face left out, in

@@ -22,6 +22,45 @@ bool is_tet_vertex(const Candidate& c, int q) {
   return q == c.apex || q == c.base[0] || q == c.base[1] || q == c.base[2];
 }
 
+// E's sides that stay on the front, as triangles with their boxes.
+struct OpenSides {
+  std::array<IndexedTriangle, 3> sides;
+  std::array<CGAL::Bbox_3, 3> boxes;
+};
+
+// Whether front face f meets an open side of E outside a shared sub-simplex.
+bool face_conflicts(const std::vector<Point>& points, const front::Front& front,
+                    const Candidate& c, const OpenSides& open, int f) {
+  const front::FrontFace& face = front.face(f);
+  const IndexedTriangle other{face.v, {points[face.v[0]], points[face.v[1]], points[face.v[2]]}};
+  for (int i = 0; i < 3; ++i) {
+    if (c.closes[i] >= 0) continue;  // it is a front face: no conflict by invariant
+    if (!CGAL::do_overlap(face.box, open.boxes[i])) continue;
+    if (predicates::triangles_conflict(open.sides[i], other)) return true;
+  }
+  return false;
+}
+
+// Whether front node q, not a vertex of E, lies in the closed tet E.
+bool node_inside(const std::vector<Point>& points, const Candidate& c,
+                 const CGAL::Bbox_3& tet_box, int q) {
+  if (is_tet_vertex(c, q)) return false;
+  const Point& pq = points[q];
+  if (!CGAL::do_overlap(pq.bbox(), tet_box)) return false;
+  return predicates::in_closed_tet(pq, points[c.base[0]], points[c.base[1]], points[c.base[2]],
+                                   c.apex_point);
+}
+
+// The hint (what failed the base face's previous candidate) fails E too:
+// it is one of the tests below, so the verdict is the same.
+bool hint_fails(const std::vector<Point>& points, const front::Front& front, const Candidate& c,
+                const OpenSides& open, const CGAL::Bbox_3& tet_box, const front::Blocker& hint) {
+  if (hint.kind == front::Blocker::Kind::face)
+    return front.alive(hint.a) && face_conflicts(points, front, c, open, hint.a);
+  if (hint.kind == front::Blocker::Kind::node) return node_inside(points, c, tet_box, hint.a);
+  return false;
+}
+
 }  // namespace
 
 bool is_valid(const std::vector<Point>& points, const front::Front& front,
@@ -35,35 +74,32 @@ bool is_valid(const std::vector<Point>& points, const front::Front& front,
 
   const CGAL::Bbox_3 tet_box = a.bbox() + b.bbox() + cc.bbox() + p.bbox();
   const auto faces = side_faces(c);
-  std::array<IndexedTriangle, 3> sides;
-  std::array<CGAL::Bbox_3, 3> side_boxes;
+  OpenSides open;
   for (int i = 0; i < 3; ++i) {
-    sides[i] = indexed(points, c, faces[i]);
-    side_boxes[i] = sides[i].p[0].bbox() + sides[i].p[1].bbox() + sides[i].p[2].bbox();
+    open.sides[i] = indexed(points, c, faces[i]);
+    open.boxes[i] = open.sides[i].p[0].bbox() + open.sides[i].p[1].bbox() +
+                    open.sides[i].p[2].bbox();
+  }
+  // The needle faces of thin parts try thousands of candidates that one
+  // front face or node hides: it goes first, before the whole box.
+  front::Blocker& hint = near.scratch.validity_hint;
+  if (hint_fails(points, front, c, open, tet_box, hint)) {
+    blocker = hint;
+    return false;
   }
   std::vector<int>& meeting = near.scratch.faces;  // the front faces whose boxes meet E's
   faces_meeting(front, near, tet_box, meeting);
   for (int f : meeting) {
-    const front::FrontFace& face = front.face(f);
-    const IndexedTriangle other{face.v, {points[face.v[0]], points[face.v[1]], points[face.v[2]]}};
-    for (int i = 0; i < 3; ++i) {
-      if (c.closes[i] >= 0) continue;  // it is a front face: no conflict by invariant
-      if (!CGAL::do_overlap(face.box, side_boxes[i])) continue;
-      if (predicates::triangles_conflict(sides[i], other)) {
-        blocker = front::Blocker::face(f);
-        return false;
-      }
+    if (face_conflicts(points, front, c, open, f)) {
+      blocker = hint = front::Blocker::face(f);
+      return false;
     }
   }
   // A front vertex in the closed tet belongs to a face whose box meets it.
   for (int f : meeting) {
-    const front::FrontFace& face = front.face(f);
-    for (int q : face.v) {
-      if (is_tet_vertex(c, q)) continue;
-      const Point& pq = points[q];
-      if (!CGAL::do_overlap(pq.bbox(), tet_box)) continue;
-      if (predicates::in_closed_tet(pq, a, b, cc, p)) {
-        blocker = front::Blocker::node(q);  // inside while it is a front node
+    for (int q : front.face(f).v) {
+      if (node_inside(points, c, tet_box, q)) {
+        blocker = hint = front::Blocker::node(q);  // inside while it is a front node
         return false;
       }
     }
