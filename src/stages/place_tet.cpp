@@ -66,21 +66,40 @@ front::CandidateVerdict verdict_of(const front::Front& front, const Candidate& c
           front::rounded_up(failure.measure)};
 }
 
+// Up to this many verdicts are scanned; more are looked up in a sorted
+// index (a needle face of a thin part has thousands: scans were quadratic).
+constexpr std::size_t kScannedVerdicts = 16;
+
+void index_verdicts(const std::vector<front::CandidateVerdict>& before, PlacementWorkspace& ws) {
+  ws.verdict_index.clear();
+  if (before.size() <= kScannedVerdicts) return;
+  for (int i = 0; i < int(before.size()); ++i) ws.verdict_index.emplace_back(before[i].apex, i);
+  std::sort(ws.verdict_index.begin(), ws.verdict_index.end());
+}
+
+// The first verdict of candidate `key` in `before`, or null.
+const front::CandidateVerdict* verdict_for(const std::vector<front::CandidateVerdict>& before,
+                                           const PlacementWorkspace& ws, int key) {
+  if (before.size() <= kScannedVerdicts) {
+    for (const front::CandidateVerdict& v : before)
+      if (v.apex == key) return &v;
+    return nullptr;
+  }
+  const auto it = std::lower_bound(ws.verdict_index.begin(), ws.verdict_index.end(),
+                                   std::make_pair(key, -1));
+  return it != ws.verdict_index.end() && it->first == key ? &before[it->second] : nullptr;
+}
+
 // The candidate failed at the face's last rejection and must fail again: its
 // blocker is still on the front, nothing about its sides changed and this
 // level's bound on the failed test still exceeds what it measured.
 const front::CandidateVerdict* fails_again(const front::Front& front,
-                                           const std::vector<front::CandidateVerdict>& before,
-                                           const Candidate& c, int key, const LoopCriteria& k,
-                                           double length) {
-  for (const front::CandidateVerdict& v : before) {
-    if (v.apex != key) continue;
-    if (!v.blocker.some() || !front.on_front(v.blocker)) return nullptr;
-    if (!still_fails(k, length, v.test, v.measure)) return nullptr;
-    const front::CandidateVerdict now = verdict_of(front, c, key, {v.blocker});
-    return now.closes == v.closes && now.front_edges == v.front_edges ? &v : nullptr;
-  }
-  return nullptr;
+                                           const front::CandidateVerdict* v, const Candidate& c,
+                                           int key, const LoopCriteria& k, double length) {
+  if (v == nullptr || !v->blocker.some() || !front.on_front(v->blocker)) return nullptr;
+  if (!still_fails(k, length, v->test, v->measure)) return nullptr;
+  const front::CandidateVerdict now = verdict_of(front, c, key, {v->blocker});
+  return now.closes == v->closes && now.front_edges == v->front_edges ? v : nullptr;
 }
 
 // Q2-Q7 and V1-V2, unless `before` says it fails again; a failure is
@@ -89,7 +108,8 @@ bool passes(const BuildState& s, PlacementWorkspace& ws, const Candidate& c, int
             const LoopCriteria& k, double length,
             const std::vector<front::CandidateVerdict>& before, Rejection& why) {
   Failure failure;
-  if (const front::CandidateVerdict* old = fails_again(s.front, before, c, key, k, length)) {
+  if (const front::CandidateVerdict* old =
+          fails_again(s.front, verdict_for(before, ws, key), c, key, k, length)) {
     failure = {old->blocker, old->test, old->measure};
   } else {
     if (is_suitable(s.points, s.front, ws.near, c, k, length, ws.nodes, failure) &&
@@ -132,6 +152,7 @@ bool place_tet(BuildState& s, int base_face, const LoopCriteria& k,
   if (ws.ranked.empty() && ws.ideal_points.empty()) return false;
 
   ws.near.base = base_face;
+  index_verdicts(before, ws);
   fetch_neighbourhood_when_needed(s, base, k, size, ws);
   Candidate cand;
   for (const auto& [neg_quality, q] : ws.ranked) {

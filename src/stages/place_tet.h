@@ -27,6 +27,7 @@ struct PlacementWorkspace {
   std::vector<std::pair<double, int>> ranked;  // (-Q_E, node) of candidate nodes
   std::vector<Point> ideal_points;             // P_ideal at the heights that pass Q1
   std::vector<int> ideal_keys;  // their CandidateVerdict keys: -1 - i for ideal_heights[i]
+  std::vector<std::pair<int, int>> verdict_index;  // (key, place) of many verdicts, sorted
 };
 
 // Whether front node p could be a candidate of base face (a, b, c) with
