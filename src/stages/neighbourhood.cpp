@@ -31,15 +31,27 @@ void forget_faces(Neighbourhood& near) {
   near.scratch.validity_hint = {};
 }
 
+namespace {
+
+void make_due_fetch(const front::Front& front, const Neighbourhood& near) {
+  if (!near.due || near.fetched) return;
+  near.fetched_faces.clear();
+  front.faces_near(near.fetched_box, near.fetched_faces);
+  auto& f = near.fetched_faces;
+  f.erase(std::remove(f.begin(), f.end(), near.base), f.end());
+  near.fetched = true;
+}
+
+}  // namespace
+
+bool tree_answers_each_query(const front::Front& front, const Neighbourhood& near) {
+  make_due_fetch(front, near);
+  return !near.fetched || near.fetched_faces.size() > kMaxFilteredFaces;
+}
+
 void faces_meeting(const front::Front& front, const Neighbourhood& near,
                    const CGAL::Bbox_3& box, std::vector<int>& out) {
-  if (near.due && !near.fetched) {
-    near.fetched_faces.clear();
-    front.faces_near(near.fetched_box, near.fetched_faces);
-    auto& f = near.fetched_faces;
-    f.erase(std::remove(f.begin(), f.end(), near.base), f.end());
-    near.fetched = true;
-  }
+  make_due_fetch(front, near);
   out.clear();
   if (near.fetched && near.fetched_faces.size() <= kMaxFilteredFaces &&
       contains(near.fetched_box, box)) {

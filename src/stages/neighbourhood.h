@@ -54,6 +54,11 @@ void forget_faces(Neighbourhood& near);
 void faces_meeting(const front::Front& front, const Neighbourhood& near,
                    const CGAL::Bbox_3& box, std::vector<int>& out);
 
+// Whether faces_meeting asks the R-tree for every box (nothing fetched, or
+// too many faces to filter): the tests' boxes are then costly. Makes a due
+// fetch.
+bool tree_answers_each_query(const front::Front& front, const Neighbourhood& near);
+
 // The box grown by `margin` on every side.
 CGAL::Bbox_3 grown(const CGAL::Bbox_3& box, double margin);
 

@@ -87,6 +87,20 @@ bool is_valid(const std::vector<Point>& points, const front::Front& front,
     blocker = hint;
     return false;
   }
+  // Where each box costs an R-tree query (a long tet from a needle face, its
+  // box full of faces), the faces around E's vertices go first: they meet
+  // its box, and one of them usually hides such a candidate.
+  if (tree_answers_each_query(front, near)) {
+    for (int x : {c.base[0], c.base[1], c.base[2], c.apex}) {
+      if (x < 0) continue;  // a new node has no faces
+      for (int f : front.faces_around(x)) {
+        if (f != near.base && face_conflicts(points, front, c, open, f)) {
+          blocker = hint = front::Blocker::face(f);
+          return false;
+        }
+      }
+    }
+  }
   std::vector<int>& meeting = near.scratch.faces;  // the front faces whose boxes meet E's
   faces_meeting(front, near, tet_box, meeting);
   for (int f : meeting) {
