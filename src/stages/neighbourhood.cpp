@@ -28,7 +28,7 @@ void fetch_faces_when_needed(const CGAL::Bbox_3& box, Neighbourhood& near) {
 void forget_faces(Neighbourhood& near) {
   near.fetched = false;
   near.due = false;
-  near.scratch.validity_hint = {};
+  near.scratch.validity_hints.clear();
 }
 
 namespace {
@@ -43,6 +43,17 @@ void make_due_fetch(const front::Front& front, const Neighbourhood& near) {
 }
 
 }  // namespace
+
+void ValidityHints::add(const front::Blocker& b) {
+  int i = 0;  // where b is, or the last slot
+  while (i < count_ && !(recent_[i].kind == b.kind && recent_[i].a == b.a)) ++i;
+  if (i == count_) {
+    if (count_ < kSize) ++count_;
+    i = count_ - 1;
+  }
+  for (; i > 0; --i) recent_[i] = recent_[i - 1];
+  recent_[0] = b;
+}
 
 bool tree_answers_each_query(const front::Front& front, const Neighbourhood& near) {
   make_due_fetch(front, near);

@@ -2,6 +2,7 @@
 // the faces whose boxes meet the union of the candidates' reaches, fetched
 // from the front's R-tree once; each test filters them by its own box.
 #pragma once
+#include <array>
 #include <vector>
 
 #include <CGAL/Bbox_3.h>
@@ -9,6 +10,24 @@
 #include "front/front.h"
 
 namespace tetfront::stages {
+
+// V2's hints: the last few distinct faces and nodes that failed a base
+// face's candidates, most recent first. A thin part's base face tries
+// thousands of long candidates that the same few faces of the wall across
+// hide; tested first, they spare the search of the tet's box.
+class ValidityHints {
+ public:
+  static constexpr int kSize = 8;
+  void clear() { count_ = 0; }
+  // b goes first; the oldest drops out when full.
+  void add(const front::Blocker& b);
+  const front::Blocker* begin() const { return recent_.data(); }
+  const front::Blocker* end() const { return recent_.data() + count_; }
+
+ private:
+  std::array<front::Blocker, kSize> recent_;
+  int count_ = 0;
+};
 
 struct Neighbourhood {
   int base = -1;  // the base face, never a neighbour of itself
@@ -31,9 +50,7 @@ struct Neighbourhood {
     std::vector<int> reach_nodes;  // and their nodes in it, E's own left out
     std::vector<int> incident;      // Q6-Q7: the faces with a vertex of E
     std::vector<int> faces;         // V2: the faces whose boxes meet E's
-    // V2: what failed the base face's last candidate that failed V2 (none
-    // for a new base face), tested first on the next.
-    front::Blocker validity_hint;
+    ValidityHints validity_hints;  // V2's, for this base face
     std::vector<int> node_stamp;  // per vertex: the last `stamp` that listed it
     int stamp = 0;
     std::vector<int> face_stamp;  // per face: the last `face_stamp_now` that listed it

@@ -51,8 +51,8 @@ bool node_inside(const std::vector<Point>& points, const Candidate& c,
                                    c.apex_point);
 }
 
-// The hint (what failed the base face's previous candidate) fails E too:
-// it is one of the tests below, so the verdict is the same.
+// A hint (what failed one of the base face's recent candidates) fails E
+// too: it is one of the tests below, so the verdict is the same.
 bool hint_fails(const std::vector<Point>& points, const front::Front& front, const Candidate& c,
                 const OpenSides& open, const CGAL::Bbox_3& tet_box, const front::Blocker& hint) {
   if (hint.kind == front::Blocker::Kind::face)
@@ -80,12 +80,15 @@ bool is_valid(const std::vector<Point>& points, const front::Front& front,
     open.boxes[i] = open.sides[i].p[0].bbox() + open.sides[i].p[1].bbox() +
                     open.sides[i].p[2].bbox();
   }
-  // The needle faces of thin parts try thousands of candidates that one
-  // front face or node hides: it goes first, before the whole box.
-  front::Blocker& hint = near.scratch.validity_hint;
-  if (hint_fails(points, front, c, open, tet_box, hint)) {
-    blocker = hint;
-    return false;
+  // What failed this base face's recent candidates goes first (see
+  // ValidityHints), before the whole box.
+  ValidityHints& hints = near.scratch.validity_hints;
+  for (const front::Blocker& hint : hints) {
+    if (hint_fails(points, front, c, open, tet_box, hint)) {
+      blocker = hint;
+      hints.add(hint);
+      return false;
+    }
   }
   // Where each box costs an R-tree query (a long tet from a needle face, its
   // box full of faces), the faces around E's vertices go first: they meet
@@ -95,7 +98,8 @@ bool is_valid(const std::vector<Point>& points, const front::Front& front,
       if (x < 0) continue;  // a new node has no faces
       for (int f : front.faces_around(x)) {
         if (f != near.base && face_conflicts(points, front, c, open, f)) {
-          blocker = hint = front::Blocker::face(f);
+          blocker = front::Blocker::face(f);
+          hints.add(blocker);
           return false;
         }
       }
@@ -105,7 +109,8 @@ bool is_valid(const std::vector<Point>& points, const front::Front& front,
   faces_meeting(front, near, tet_box, meeting);
   for (int f : meeting) {
     if (face_conflicts(points, front, c, open, f)) {
-      blocker = hint = front::Blocker::face(f);
+      blocker = front::Blocker::face(f);
+      hints.add(blocker);
       return false;
     }
   }
@@ -113,7 +118,8 @@ bool is_valid(const std::vector<Point>& points, const front::Front& front,
   for (int f : meeting) {
     for (int q : front.face(f).v) {
       if (node_inside(points, c, tet_box, q)) {
-        blocker = hint = front::Blocker::node(q);  // inside while it is a front node
+        blocker = front::Blocker::node(q);  // inside while it is a front node
+        hints.add(blocker);
         return false;
       }
     }

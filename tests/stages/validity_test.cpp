@@ -39,7 +39,7 @@ bool valid_with_hint(const WalledFront& w, const Candidate& c, const Blocker& hi
                      Blocker& blocker) {
   Neighbourhood near;
   near.base = w.base;
-  near.scratch.validity_hint = hint;
+  if (hint.some()) near.scratch.validity_hints.add(hint);
   return tetfront::stages::is_valid(w.points, w.front, near, c, blocker);
 }
 
