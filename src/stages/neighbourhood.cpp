@@ -44,7 +44,7 @@ void make_due_fetch(const front::Front& front, const Neighbourhood& near) {
 
 }  // namespace
 
-void ValidityHints::add(const front::Blocker& b) {
+void ValidityHints::add(front::Blocker b) {
   int i = 0;  // where b is, or the last slot
   while (i < count_ && !(recent_[i].kind == b.kind && recent_[i].a == b.a)) ++i;
   if (i == count_) {

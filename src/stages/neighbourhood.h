@@ -19,8 +19,9 @@ class ValidityHints {
  public:
   static constexpr int kSize = 8;
   void clear() { count_ = 0; }
-  // b goes first; the oldest drops out when full.
-  void add(const front::Blocker& b);
+  // b goes first; the oldest drops out when full. By value: b may be one of
+  // the hints, which the shift overwrites.
+  void add(front::Blocker b);
   const front::Blocker* begin() const { return recent_.data(); }
   const front::Blocker* end() const { return recent_.data() + count_; }
 

@@ -86,7 +86,7 @@ bool is_valid(const std::vector<Point>& points, const front::Front& front,
   for (const front::Blocker& hint : hints) {
     if (hint_fails(points, front, c, open, tet_box, hint)) {
       blocker = hint;
-      hints.add(hint);
+      hints.add(blocker);
       return false;
     }
   }
