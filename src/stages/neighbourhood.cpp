@@ -17,6 +17,16 @@ bool contains(const CGAL::Bbox_3& outer, const CGAL::Bbox_3& inner) {
   return true;
 }
 
+// The fetch that Neighbourhood::due asks for, once.
+void make_due_fetch(const front::Front& front, const Neighbourhood& near) {
+  if (!near.due || near.fetched) return;
+  near.fetched_faces.clear();
+  front.faces_near(near.fetched_box, near.fetched_faces);
+  auto& f = near.fetched_faces;
+  f.erase(std::remove(f.begin(), f.end(), near.base), f.end());
+  near.fetched = true;
+}
+
 }  // namespace
 
 void fetch_faces_when_needed(const CGAL::Bbox_3& box, Neighbourhood& near) {
@@ -30,19 +40,6 @@ void forget_faces(Neighbourhood& near) {
   near.due = false;
   near.scratch.validity_hints.clear();
 }
-
-namespace {
-
-void make_due_fetch(const front::Front& front, const Neighbourhood& near) {
-  if (!near.due || near.fetched) return;
-  near.fetched_faces.clear();
-  front.faces_near(near.fetched_box, near.fetched_faces);
-  auto& f = near.fetched_faces;
-  f.erase(std::remove(f.begin(), f.end(), near.base), f.end());
-  near.fetched = true;
-}
-
-}  // namespace
 
 void ValidityHints::add(front::Blocker b) {
   int i = 0;  // where b is, or the last slot
