@@ -22,6 +22,7 @@ void RetryFilter::WaiterLists::add(std::uint64_t key, int face, int ticket) {
     link = int(links_.size());
     links_.push_back({face, ticket, -1});
   }
+  ++used_;
   const auto [it, inserted] = lists_.try_emplace(key, Ends{link, link});
   if (inserted) return;
   links_[it->second.last].next = link;
@@ -34,16 +35,46 @@ void RetryFilter::WaiterLists::fire(std::uint64_t key, Wake wake) {
   if (it == lists_.end()) return;
   const Ends ends = it->second;
   lists_.erase(it);
-  for (int link = ends.first; link >= 0; link = links_[link].next)
+  for (int link = ends.first; link >= 0; link = links_[link].next, --used_)
     wake(links_[link].face, links_[link].ticket);
   links_[ends.last].next = free_;  // the whole list joins the free list
   free_ = ends.first;
+}
+
+template <class Current>
+void RetryFilter::WaiterLists::drop_stale(Current current) {
+  for (auto it = lists_.begin(); it != lists_.end();) {
+    Ends kept{-1, -1};
+    for (int link = it->second.first; link >= 0;) {
+      const int next = links_[link].next;
+      if (current(links_[link].face, links_[link].ticket)) {
+        links_[link].next = -1;
+        if (kept.last >= 0)
+          links_[kept.last].next = link;
+        else
+          kept.first = link;
+        kept.last = link;
+      } else {
+        links_[link].next = free_;
+        free_ = link;
+        --used_;
+      }
+      link = next;
+    }
+    if (kept.first < 0) {
+      it = lists_.erase(it);
+    } else {
+      it->second = kept;
+      ++it;
+    }
+  }
 }
 
 void RetryFilter::WaiterLists::clear() {
   lists_.clear();
   links_.clear();
   free_ = -1;
+  used_ = 0;
 }
 
 void RetryFilter::rejected(int face, const std::array<int, 3>& base, const SearchSphere& sphere,
@@ -54,8 +85,8 @@ void RetryFilter::rejected(int face, const std::array<int, 3>& base, const Searc
   if (ticket_[face] != 0) return;
   const int ticket = next_ticket_++;
   ticket_[face] = ticket;
-  waiting_[face] = Waiting{base, sphere};
   spheres_.insert(face, sphere.box());
+  const int used_before = waiters_.used();
   for (const Blocker& b : blockers) {
     switch (b.kind) {
       case Blocker::Kind::face: waiters_.add(face_key(b.a), face, ticket); break;
@@ -64,9 +95,23 @@ void RetryFilter::rejected(int face, const std::array<int, 3>& base, const Searc
       case Blocker::Kind::none: break;
     }
   }
-  for (int q : tried)
-    for (int v : base) waiters_.add(new_edge_key(v, q), face, ticket);
+  if (int(tried.size()) > kMaxEdgeWaitNodes) {
+    for (int v : base) waiters_.add(new_face_at_key(v), face, ticket);
+  } else {
+    for (int q : tried)
+      for (int v : base) waiters_.add(new_edge_key(v, q), face, ticket);
+  }
+  const int links = waiters_.used() - used_before;
+  waiting_[face] = Waiting{base, sphere, links};
+  live_links_ += links;
   verdicts_[face] = verdicts;
+  drop_stale_waiters();
+}
+
+void RetryFilter::drop_stale_waiters() {
+  constexpr long kSlack = 1 << 20;  // 12 MB of links: not worth a walk
+  if (waiters_.used() <= 2 * live_links_ + kSlack) return;
+  waiters_.drop_stale([this](int face, int ticket) { return ticket_[face] == ticket; });
 }
 
 const std::vector<CandidateVerdict>& RetryFilter::verdicts(int face) const {
@@ -77,6 +122,7 @@ const std::vector<CandidateVerdict>& RetryFilter::verdicts(int face) const {
 void RetryFilter::wake(int face) {
   ticket_[face] = 0;
   const auto it = waiting_.find(face);
+  live_links_ -= it->second.links;
   spheres_.erase(face, it->second.sphere.box());
   waiting_.erase(it);
 }
@@ -96,9 +142,11 @@ void RetryFilter::edge_left(int a, int b) {
 }
 
 void RetryFilter::face_added(const std::array<int, 3>& vertices) {
-  for (int i = 0; i < 3; ++i)
+  for (int i = 0; i < 3; ++i) {
     waiters_.fire(new_edge_key(vertices[i], vertices[(i + 1) % 3]),
                   [this](int f, int t) { wake_if_current(f, t); });
+    waiters_.fire(new_face_at_key(vertices[i]), [this](int f, int t) { wake_if_current(f, t); });
+  }
 }
 
 void RetryFilter::node_added(const CGAL::Bbox_3& node_box, const CouldUse& could_use) {
@@ -115,6 +163,7 @@ void RetryFilter::clear() {
   waiting_.clear();
   std::fill(ticket_.begin(), ticket_.end(), 0);
   waiters_.clear();
+  live_links_ = 0;
 }
 
 }  // namespace tetfront::front

@@ -5,7 +5,10 @@
 //   - no new node appears that could be one of its candidates (inside its
 //     search sphere, on its unmeshed side and passing Q1), and
 //   - no new front face has an edge from a base vertex to a tried node (it
-//     could close a side of that candidate or make its edge a front edge).
+//     could close a side of that candidate or make its edge a front edge);
+//     a face that tried more than kMaxEdgeWaitNodes nodes waits instead for
+//     any new front face at a base vertex, which wakes it more often but
+//     costs 3 waits, not 3 per node (at the last levels, hundreds).
 // New faces elsewhere only add obstacles. So a pass re-tries only the faces
 // one of these events woke, and the mesh is the same as without the filter.
 // A woken face keeps the verdicts of its candidates: on the retry, one whose
@@ -67,6 +70,8 @@ struct SearchSphere {
 
 class RetryFilter {
  public:
+  static constexpr int kMaxEdgeWaitNodes = 8;
+
   // Whether a new node could be a candidate of the face with vertices
   // `base` and search sphere `sphere` (the mesher's own Q1 ranking test).
   using CouldUse =
@@ -94,6 +99,8 @@ class RetryFilter {
   const std::vector<CandidateVerdict>& verdicts(int face) const;
   // A new quality level: every face must be tried again.
   void clear();
+  // The waiters held, live and stale: at most about twice the live ones.
+  int waiter_links() const { return waiters_.used(); }
 
  private:
   // The faces waiting on each event key (a blocker leaving the front, or a
@@ -107,6 +114,11 @@ class RetryFilter {
     // Calls wake(face, ticket) for each waiter of `key`, then forgets them.
     template <class Wake>
     void fire(std::uint64_t key, Wake wake);
+    // Forgets the waiters for which current(face, ticket) is false, keeping
+    // the order of the others.
+    template <class Current>
+    void drop_stale(Current current);
+    int used() const { return used_; }  // links in lists
     void clear();
 
    private:
@@ -121,12 +133,19 @@ class RetryFilter {
     std::unordered_map<std::uint64_t, Ends> lists_;
     ChunkedStore<Link, 17> links_;  // 1.5 MB chunks: mmapped, returned whole
     int free_ = -1;
+    int used_ = 0;
   };
 
   void wake(int face);
   void wake_if_current(int face, int ticket) {
     if (ticket_[face] == ticket) wake(face);
   }
+  // A woken face's waiters on the events that did not wake it stay in their
+  // lists until those events come, and many never do (a tried node that never
+  // forms an edge with the base): at the last levels, with hundreds of tried
+  // nodes a face and dozens of passes, they grew to gigabytes. So when the
+  // stale ones outnumber the live, they are dropped.
+  void drop_stale_waiters();
 
   std::vector<int> ticket_;  // per face: 0, or the ticket of its current rejection
   // Per waiting face, its search sphere (whose box it is indexed by): a
@@ -135,16 +154,21 @@ class RetryFilter {
   struct Waiting {
     std::array<int, 3> base;
     SearchSphere sphere;
+    int links;  // its waiters: live while it waits, stale once woken
   };
   std::unordered_map<int, Waiting> waiting_;
+  long live_links_ = 0;  // the waiters of the waiting faces
   // The waiters of every event, in one pool (four pools' growth slack was
   // 3% of the peak). An event's key tags a front edge key (bits 0-30 and
-  // 32-62, ids being below 2^31) or an id (bits 0-30) with bits 31 and 63.
+  // 32-62, ids being below 2^31) or an id (bits 0-30) with bits 31, 62 and 63.
   static std::uint64_t new_edge_key(int a, int b) { return Front::edge_key(a, b); }
   static std::uint64_t lost_edge_key(int a, int b) { return Front::edge_key(a, b) | kBit63; }
   static std::uint64_t face_key(int face) { return std::uint64_t(face) | kBit31; }
   static std::uint64_t node_key(int node) { return std::uint64_t(node) | kBit31 | kBit63; }
+  // A new front face at a base vertex: a node key with bit 62 as well.
+  static std::uint64_t new_face_at_key(int vertex) { return node_key(vertex) | kBit62; }
   static constexpr std::uint64_t kBit31 = std::uint64_t(1) << 31;
+  static constexpr std::uint64_t kBit62 = std::uint64_t(1) << 62;
   static constexpr std::uint64_t kBit63 = std::uint64_t(1) << 63;
   WaiterLists waiters_;
   std::unordered_map<int, std::vector<CandidateVerdict>> verdicts_;

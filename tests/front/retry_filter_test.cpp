@@ -130,6 +130,55 @@ TEST_CASE("retry filter: a new level wakes every face but keeps its verdicts",
   CHECK(filter.verdicts(5).empty());
 }
 
+TEST_CASE("retry filter: stale waiters are dropped, live ones still wake",
+          "[front][retry_filter]") {
+  RetryFilter filter;
+  filter.rejected(0, {0, 1, 2}, kSearch, {7}, {Blocker::face(1000000)}, kNoVerdicts);
+  std::vector<int> tried;
+  for (int q = 100; q < 100 + RetryFilter::kMaxEdgeWaitNodes; ++q) tried.push_back(q);
+  const int edge_waits = 3 * RetryFilter::kMaxEdgeWaitNodes;
+  int face = 1;
+  for (int round = 0; round < 5; ++round) {
+    // 10,000 faces wait on their blocker and on 3 base edges per tried
+    // node; the blocker wakes them, and their edge waits go stale.
+    for (int i = 0; i < 10000; ++i)
+      filter.rejected(face++, {0, 1, 2}, kSearch, tried, {Blocker::face(900000 + round)},
+                      kNoVerdicts);
+    filter.face_removed(900000 + round);
+  }
+  REQUIRE(5 * 10000 * edge_waits > (1 << 20));  // without the drop, more than the bound
+  // A live wait that shares its event with stale ones of every round; the
+  // drop is checked at each rejection.
+  filter.rejected(face, {0, 1, 2}, kSearch, {100}, {}, kNoVerdicts);
+  const int live = 4 + 3;  // face 0's blocker and base edges to node 7; `face`'s edges
+  CHECK(filter.waiter_links() <= 2 * live + (1 << 20));
+  CHECK(filter.waiter_links() >= live);
+  filter.face_added({1, 100, 3});  // edge (1, 100): stale for the others, live for `face`
+  CHECK_FALSE(filter.unchanged(face));
+  for (int f = 1; f < face; ++f) REQUIRE_FALSE(filter.unchanged(f));
+  CHECK(filter.unchanged(0));
+  filter.face_added({0, 7, 9});
+  CHECK_FALSE(filter.unchanged(0));
+}
+
+TEST_CASE("retry filter: a face that tried many nodes waits for any new face at its base",
+          "[front][retry_filter]") {
+  RetryFilter filter;
+  std::vector<int> many, few;
+  for (int q = 100; q <= 100 + RetryFilter::kMaxEdgeWaitNodes; ++q) many.push_back(q);
+  few.assign(many.begin(), many.begin() + RetryFilter::kMaxEdgeWaitNodes);
+  filter.rejected(5, {0, 1, 2}, kSearch, many, {}, kNoVerdicts);
+  filter.rejected(6, {0, 1, 2}, kSearch, few, {}, kNoVerdicts);
+  filter.face_added({3, 4, 100});  // no base vertex
+  CHECK(filter.unchanged(5));
+  CHECK(filter.unchanged(6));
+  filter.face_added({2, 3, 4});  // base vertex 2, but no tried node
+  CHECK_FALSE(filter.unchanged(5));
+  CHECK(filter.unchanged(6));
+  filter.face_added({2, 4, 101});  // edge (2, 101)
+  CHECK_FALSE(filter.unchanged(6));
+}
+
 TEST_CASE("retry filter: a measure rounds up to a float", "[front][retry_filter]") {
   using tetfront::front::rounded_up;
   for (double value : {0.1, 1.0 / 3.0, 0.67 * 0.05, 1e-30, 0.5, 0.0}) {
