@@ -93,6 +93,11 @@ struct Options {
   // are created"); each pass creates at least one tet, so this never binds
   // on a converging run.
   int max_passes_per_level = 100000;
+  // Stage 2's last level (min Q_E 0) also stops after this many passes in a
+  // row that leave the front no smaller than its smallest size at that level
+  // (beyond the paper; 0: never). On thin-walled parts such passes make a few
+  // tets each, for minutes, where the fallbacks then do better.
+  int last_level_stall_passes = 20;
 };
 
 }  // namespace tetfront

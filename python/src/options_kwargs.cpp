@@ -77,6 +77,7 @@ bool set_option(Options& o, const std::string& key, const py::handle& v) {
   else if (key == "steiner_fills_per_round") o.steiner_fills_per_round = to_count(key, v);
   else if (key == "steiner_fill_max_faces") o.steiner_fill_max_faces = to_count(key, v);
   else if (key == "max_passes_per_level") o.max_passes_per_level = to_count(key, v);
+  else if (key == "last_level_stall_passes") o.last_level_stall_passes = to_count(key, v);
   else if (key == "restart_deltas") o.restart_deltas = to_numbers<6>(key, v);
   else if (key == "stage1_min_quality") o.stage1_min_quality = to_numbers<4>(key, v);
   else if (key == "stage2_min_quality") o.stage2_min_quality = to_numbers<4>(key, v);
@@ -99,7 +100,7 @@ bool set_option(Options& o, const std::string& key, const py::handle& v) {
 const char* mesh_keyword_names() {
   return "orient, certify, progress, optimize, optimize_passes, size_mode, gradation, max_restarts, "
          "fallback_rounds, steiner_fills_per_round, steiner_fill_max_faces, "
-         "max_passes_per_level, "
+         "max_passes_per_level, last_level_stall_passes, "
          "restart_deltas, stage1_min_quality, stage2_min_quality, min_face_point_distance, "
          "min_edge_point_distance, min_edge_edge_distance, min_face_edge_angle_deg, "
          "min_face_face_angle_deg, criteria_decay, min_point_face_distance, "

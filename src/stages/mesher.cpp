@@ -12,6 +12,7 @@
 #include "stages/build_state.h"
 #include "stages/retreat.h"
 #include "stages/stages.h"
+#include "stages/stall_counter.h"
 #include "stages/star_fill.h"
 #include "stages/steiner_fill.h"
 #include "tetfront/tetfront.h"
@@ -113,16 +114,11 @@ TetMesh to_tet_mesh(const stages::BuildState& s, const SurfaceMesh& surface) {
 // the front keeps shrinking (and no stop is asked).
 void run_steiner_fills(stages::BuildState& s, const Options& o, stages::Progress& progress,
                        MeshResult& result) {
-  std::size_t smallest_front = s.front.size();
-  int fills_since_smallest = 0;
+  stages::StallCounter stall(s.front.size());
   for (int i = 0; i < o.steiner_fills_per_round && s.front.size() > 0 && !progress.poll();
        ++i) {
-    if (s.front.size() < smallest_front) {
-      smallest_front = s.front.size();
-      fills_since_smallest = 0;
-    } else if (++fills_since_smallest > o.steiner_fill_stall) {
+    if (stall.after_round(s.front.size()) > o.steiner_fill_stall)
       break;  // the fills no longer shrink the front: retreat instead
-    }
     const int used = stages::fill_from_steiner_points(s, o.steiner_fill_max_faces);
     if (used == 0) break;
     result.steiner_fills += used;

@@ -32,6 +32,7 @@ Parameters derive_parameters(const Options& o, double size) {
   Parameters p;
   p.size = size;
   p.max_passes_per_level = o.max_passes_per_level;
+  p.last_level_stall_passes = o.last_level_stall_passes;
   double factor = 1.0;
   for (double min_quality : o.stage1_min_quality) {
     LoopCriteria c = decayed_criteria(o, 1, factor);

@@ -27,6 +27,7 @@ struct Parameters {
   double size = 0;  // h_E
   std::vector<LoopCriteria> stage1, stage2;
   int max_passes_per_level = 0;
+  int last_level_stall_passes = 0;  // Options::last_level_stall_passes
 };
 
 // Stage 1: min Q_E per level as given; Q2-Q7 start at the paper's values and

@@ -5,6 +5,7 @@
 #include "front/face_heap.h"
 #include "front/retry_filter.h"
 #include "stages/place_tet.h"
+#include "stages/stall_counter.h"
 
 namespace tetfront::stages {
 namespace {
@@ -79,6 +80,10 @@ void run_stage(BuildState& s, const std::vector<LoopCriteria>& levels, Progress&
   s.front.clear_changes();  // what happened before this stage is in the faces read now
   for (int level = 0; level < int(levels.size()); ++level) {
     retry.clear();
+    const bool stall_stops =
+        levels[level].stage == 2 && level + 1 == int(levels.size()) &&
+        s.params.last_level_stall_passes > 0;
+    StallCounter stall(s.front.size());
     for (int loop = 0; loop < s.params.max_passes_per_level && s.front.size() > 0; ++loop) {
       if (progress.poll()) return;
       front::FaceHeap rejected;
@@ -86,6 +91,8 @@ void run_stage(BuildState& s, const std::vector<LoopCriteria>& levels, Progress&
                                    level + 1, loop + 1);
       active = std::move(rejected);  // F_Ω <- F_Rej
       if (created == 0) break;
+      const int stalled = stall.after_round(s.front.size());
+      if (stall_stops && stalled >= s.params.last_level_stall_passes) break;  // to the fallbacks
     }
   }
 }
