@@ -95,8 +95,9 @@ struct Options {
   int max_passes_per_level = 100000;
   // Stage 2's last level (min Q_E 0) also stops after this many passes in a
   // row that leave the front no smaller than its smallest size at that level
-  // (beyond the paper; 0: never). On thin-walled parts such passes make a few
-  // tets each, for minutes, where the fallbacks then do better.
+  // (beyond the paper; 0: never), and the fallbacks take the stuck front. On
+  // thin-walled parts such passes made a few tets each, seconds apiece, for
+  // minutes.
   int last_level_stall_passes = 20;
 };
 
