@@ -88,6 +88,11 @@ struct Options {
   // split). The surface never changes.
   bool optimize = true;
   int optimize_passes = 10;  // at most this many sweeps; stops when one changes nothing
+  // It also stops after a sweep that raised the mean η by less than this
+  // without leaving fewer poor tets (objective min(η, dihedral sine ratio)
+  // below 0.51); 0: never. On the cube at h = 1/20 the four sweeps after the
+  // first below 1e-3 took 15% of the pass and gained 0.0006 of mean η.
+  double optimize_min_gain = 1e-3;
 
   // Safety bound on the passes of one quality level ("repeat while elements
   // are created"); each pass creates at least one tet, so this never binds

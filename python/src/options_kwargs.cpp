@@ -67,6 +67,10 @@ bool set_option(Options& o, const std::string& key, const py::handle& v) {
   else if (key == "progress") o.progress = to_bool(key, v);
   else if (key == "optimize") o.optimize = to_bool(key, v);
   else if (key == "optimize_passes") o.optimize_passes = to_count(key, v);
+  else if (key == "optimize_min_gain") {
+    o.optimize_min_gain = to_number(key, v);
+    if (!(o.optimize_min_gain >= 0)) throw py::value_error("optimize_min_gain must be >= 0");
+  }
   else if (key == "size_mode") o.size_mode = to_size_mode(key, v);
   else if (key == "gradation") {
     o.gradation = to_number(key, v);
@@ -98,7 +102,8 @@ bool set_option(Options& o, const std::string& key, const py::handle& v) {
 }  // namespace
 
 const char* mesh_keyword_names() {
-  return "orient, certify, progress, optimize, optimize_passes, size_mode, gradation, max_restarts, "
+  return "orient, certify, progress, optimize, optimize_passes, optimize_min_gain, size_mode, "
+         "gradation, max_restarts, "
          "fallback_rounds, steiner_fills_per_round, steiner_fill_max_faces, "
          "max_passes_per_level, last_level_stall_passes, "
          "restart_deltas, stage1_min_quality, stage2_min_quality, min_face_point_distance, "

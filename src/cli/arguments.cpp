@@ -10,7 +10,7 @@ const char* const kUsage =
     "usage:\n"
     "  tetfront mesh SURFACE -o MESH [-s H] [--uniform | --graded] [--gradation G]\n"
     "                [--orient] [--no-certify]\n"
-    "                [--optimize-passes N] [--no-optimize]\n"
+    "                [--optimize-passes N] [--optimize-min-gain G] [--no-optimize]\n"
     "                [--report FILE.json] [--partial FILE] [--quiet] [PICTURES]\n"
     "  tetfront quality MESH [--json] [PICTURES]\n"
     "  tetfront check MESH [--surface SURFACE] [--json] [--mark BAD.vtu]\n"
@@ -50,6 +50,15 @@ double positive_number(const std::string& flag, const std::string& text) {
   const double value = std::strtod(text.c_str(), &end);
   if (end == text.c_str() || *end != '\0' || !std::isfinite(value) || value <= 0)
     throw UsageError(flag + " needs a positive number, not '" + text + "'");
+  return value;
+}
+
+// A number in [0, 1].
+double fraction(const std::string& flag, const std::string& text) {
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (end == text.c_str() || *end != '\0' || !(value >= 0 && value <= 1))
+    throw UsageError(flag + " needs a number in [0, 1], not '" + text + "'");
   return value;
 }
 
@@ -118,6 +127,7 @@ MeshArguments parse_mesh_arguments(const std::vector<std::string>& args) {
       if (m.options.gradation < 1.0) throw UsageError("--gradation needs a number >= 1");
     }
     else if (a == "--optimize-passes") m.options.optimize_passes = count(a, r.value_of(a));
+    else if (a == "--optimize-min-gain") m.options.optimize_min_gain = fraction(a, r.value_of(a));
     else if (a == "--report") m.report_json = r.value_of(a);
     else if (a == "--partial") m.partial = r.value_of(a);
     else if (a == "--quiet" || a == "-q") m.quiet = true;

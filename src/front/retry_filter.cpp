@@ -158,6 +158,13 @@ void RetryFilter::node_added(const CGAL::Bbox_3& node_box, const CouldUse& could
   }
 }
 
+void RetryFilter::next_level(const StillRejected& still_rejected) {
+  hits_.clear();
+  for (const auto& [face, waiting] : waiting_)
+    if (!still_rejected(face, verdicts(face))) hits_.push_back(face);
+  for (int face : hits_) wake(face);
+}
+
 void RetryFilter::clear() {
   spheres_.clear();
   waiting_.clear();

@@ -99,6 +99,14 @@ class RetryFilter {
   const std::vector<CandidateVerdict>& verdicts(int face) const;
   // A new quality level: every face must be tried again.
   void clear();
+  // A new quality level with the same candidates as the last (the same Q1
+  // threshold, search spheres and P_ideal heights) and looser Q2-Q7: a
+  // waiting face stays asleep when still_rejected(face, its verdicts) says
+  // each of them fails again under the new bounds (nothing woke it, so its
+  // candidates and their blockers are as they were); the others wake.
+  using StillRejected =
+      std::function<bool(int face, const std::vector<CandidateVerdict>& verdicts)>;
+  void next_level(const StillRejected& still_rejected);
   // The waiters held, live and stale: at most about twice the live ones.
   int waiter_links() const { return waiters_.used(); }
 
@@ -173,7 +181,7 @@ class RetryFilter {
   WaiterLists waiters_;
   std::unordered_map<int, std::vector<CandidateVerdict>> verdicts_;
   const std::vector<CandidateVerdict> none_;
-  search::BoxIndex spheres_;
+  search::LinearBoxIndex spheres_;
   std::vector<int> hits_;
   int next_ticket_ = 1;
 };

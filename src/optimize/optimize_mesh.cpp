@@ -136,6 +136,25 @@ bool worth_trying(const TetComplex& m, int t, const FailedAt& failed_at) {
   return false;
 }
 
+// The mean η of the alive tets and how many are below kComfortableObjective.
+struct MeanAndPoor {
+  double mean_eta = 0;
+  int poor = 0;
+};
+
+MeanAndPoor mean_and_poor(const TetComplex& m) {
+  MeanAndPoor r;
+  int alive = 0;
+  for (int t = 0; t < m.tet_slots(); ++t) {
+    if (!m.alive(t)) continue;
+    ++alive;
+    r.mean_eta += m.eta(t);
+    r.poor += m.objective(t) < kComfortableObjective;
+  }
+  if (alive > 0) r.mean_eta /= alive;
+  return r;
+}
+
 // One sweep of flips over the tets below kFlipObjective, worst first.
 int flip_sweep(TetComplex& m, FailedAt& failed_at, FailedMoves& failed_moves,
                OptimizeCounts& counts) {
@@ -166,17 +185,21 @@ int flip_sweep(TetComplex& m, FailedAt& failed_at, FailedMoves& failed_moves,
 
 }  // namespace
 
-TetMesh optimize_mesh(const TetMesh& mesh, int fixed_vertices, int max_passes,
+TetMesh optimize_mesh(const TetMesh& mesh, int fixed_vertices, int max_passes, double min_gain,
                       const std::function<bool()>& should_stop, OptimizeCounts& counts) {
   TetComplex m(mesh, fixed_vertices);
   Smoother smoother(m);
   FailedAt failed_at;
   FailedMoves failed_moves;  // scratch of each flip sweep
+  MeanAndPoor before = mean_and_poor(m);
   for (int pass = 0; pass < max_passes && !should_stop(); ++pass) {
     ++counts.passes;
     const int moved = smoother.sweep(m);
     counts.vertices_moved += moved;
     if (moved + flip_sweep(m, failed_at, failed_moves, counts) == 0) break;
+    const MeanAndPoor after = mean_and_poor(m);
+    if (after.poor >= before.poor && after.mean_eta - before.mean_eta < min_gain) break;
+    before = after;
   }
   return m.to_tet_mesh(mesh.boundary);
 }

@@ -1,7 +1,7 @@
 // The optimisation pass after generation: sweeps of vertex smoothing and
 // topological moves (edge removal, 2-3 face flips, short-edge collapse, edge
-// split) on the worst tets, until a sweep changes nothing or the pass budget
-// is spent. The first
+// split) on the worst tets, until a sweep changes nothing, gains too little
+// or the pass budget is spent. The first
 // `fixed_vertices` points and the boundary triangles never change: flips only
 // touch interior faces and edges, smoothing and collapses only free vertices.
 #pragma once
@@ -25,9 +25,12 @@ constexpr double kFlipObjective = 0.75;
 
 // Optimises `mesh` (positively oriented tets; the first `fixed_vertices`
 // points are the input surface). Deterministic: every sweep visits vertices
-// and tets in a fixed order. `should_stop` is asked before each sweep; the
-// mesh returned is valid whenever it stops.
-TetMesh optimize_mesh(const TetMesh& mesh, int fixed_vertices, int max_passes,
+// and tets in a fixed order. It stops after `max_passes` sweeps, or after
+// one that changes nothing, or after one that raises the mean η by less
+// than `min_gain` and leaves no fewer tets below kComfortableObjective.
+// `should_stop` is asked before each sweep; the mesh returned is valid
+// whenever it stops.
+TetMesh optimize_mesh(const TetMesh& mesh, int fixed_vertices, int max_passes, double min_gain,
                       const std::function<bool()>& should_stop, OptimizeCounts& counts);
 
 }  // namespace tetfront::optimize

@@ -129,8 +129,12 @@ bool move_towards_targets(TetComplex& m, int v, const StarScore& star) {
   const TetsScore current = current_score(m, v);
   TetsScore best = current;
   Point best_position = x;
-  for (const Point& target : targets(m, v))
-    search_line(star, x, target - x, {1.0, 0.5, 0.25}, best, best_position);
+  const std::vector<Point> toward = targets(m, v);
+  // The worst tet's apex pays off only for a poor star (on the cube at
+  // h = 1/20 it gave one move in twenty, for a third of the target tries).
+  const int used = current.worst < kComfortableObjective ? 3 : 2;
+  for (int i = 0; i < used; ++i)
+    search_line(star, x, toward[i] - x, {1.0, 0.5, 0.25}, best, best_position);
   if (best_position == x) return false;
   m.move_vertex(v, best_position, noticed(best, current));
   return true;
@@ -146,7 +150,8 @@ bool gradient_step(TetComplex& m, int v, const StarScore& star) {
   const double norm = std::sqrt(gradient.squared_length());
   if (!(norm > 0)) return false;
   Point best_position = x;
-  search_line(star, x, gradient * (edge / norm), {0.3, 0.1, 0.03, 0.01}, best, best_position);
+  // (A step of 0.3 edge lengths won under one search in a thousand.)
+  search_line(star, x, gradient * (edge / norm), {0.1, 0.03, 0.01}, best, best_position);
   if (best_position == x) return false;
   m.move_vertex(v, best_position, noticed(best, current));
   return true;

@@ -1,7 +1,8 @@
 // Quality-driven smoothing of the free (interior) vertices: each vertex moves
 // to the best of a few candidate positions on the segments towards targets
-// (the mean of its incident tets' ideal apexes, its neighbours' centroid, the
-// ideal apex of its worst tet), judged by the worst objective of its star.
+// (the mean of its incident tets' ideal apexes, its neighbours' centroid and,
+// in a poor star, the ideal apex of its worst tet) and along the gradient of
+// its star's η, judged by the worst objective of its star.
 #pragma once
 #include <vector>
 

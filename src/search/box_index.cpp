@@ -16,5 +16,6 @@ void IdIndex<Key, Indexable, Split, indexable>::query(const CGAL::Bbox_3& box,
 
 template class IdIndex<CGAL::Bbox_3, BBox, boost::geometry::index::quadratic<16>, to_bbox>;
 template class IdIndex<Point, BPoint, boost::geometry::index::rstar<16>, to_bpoint>;
+template class IdIndex<CGAL::Bbox_3, BBox, boost::geometry::index::linear<16>, to_bbox>;
 
 }  // namespace tetfront::search

@@ -1,7 +1,7 @@
 // Dynamic spatial indexes by id: Boost.Geometry R-trees with O(log n) insert
 // and erase. BoxIndex holds the front faces, which change with every tet, so
-// a static CGAL AABB tree does not fit, and the retry filter's searched
-// boxes (quadratic split: cheap inserts). PointIndex holds the front nodes,
+// a static CGAL AABB tree does not fit (quadratic split: cheap inserts;
+// linear and R* both cost more, measured). PointIndex holds the front nodes,
 // which change far less often than they are queried (R*: better queries; a
 // point is half a box's size, and meeting a box is three interval tests).
 #pragma once
@@ -44,5 +44,10 @@ class IdIndex {
 using BoxIndex =
     IdIndex<CGAL::Bbox_3, BBox, boost::geometry::index::quadratic<16>, to_bbox>;
 using PointIndex = IdIndex<Point, BPoint, boost::geometry::index::rstar<16>, to_bpoint>;
+// Boxes inserted and erased far more often than queried (the retry
+// filter's search spheres: twenty of each per query): linear split, the
+// cheapest insert.
+using LinearBoxIndex =
+    IdIndex<CGAL::Bbox_3, BBox, boost::geometry::index::linear<16>, to_bbox>;
 
 }  // namespace tetfront::search

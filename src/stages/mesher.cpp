@@ -168,8 +168,8 @@ void run_optimization(const Options& o, const SurfaceMesh& surface, stages::Prog
   report.before = summarize(result.mesh);
   optimize::OptimizeCounts counts;
   result.mesh = optimize::optimize_mesh(result.mesh, int(surface.points.size()),
-                                        o.optimize_passes, [&] { return progress.poll(); },
-                                        counts);
+                                        o.optimize_passes, o.optimize_min_gain,
+                                        [&] { return progress.poll(); }, counts);
   report.passes = counts.passes;
   report.vertices_moved = counts.vertices_moved;
   report.edges_removed = counts.edges_removed;

@@ -45,11 +45,20 @@ struct Neighbourhood {
   CGAL::Bbox_3 fetched_box;
   mutable std::vector<int> fetched_faces;
 
+  // A front face with a vertex of a candidate E, and which of E's vertices
+  // its own are (0-2: base, 3: apex, -1: none): Q6-Q7 match vertices by
+  // these small numbers.
+  struct IncidentFace {
+    int id;
+    std::array<int, 3> corner;
+    int mask;  // the bits 1 << corner[j] of its vertices in E
+  };
+
   // Scratch of the tests of one candidate, kept to spare allocations.
   struct Scratch {
     std::vector<int> reach_faces;  // Q2-Q7: the faces within the tests' reach
     std::vector<int> reach_nodes;  // and their nodes in it, E's own left out
-    std::vector<int> incident;      // Q6-Q7: the faces with a vertex of E
+    std::vector<IncidentFace> incident;  // Q6-Q7: the faces with a vertex of E
     std::vector<int> faces;         // V2: the faces whose boxes meet E's
     ValidityHints validity_hints;  // V2's, for this base face
     std::vector<int> node_stamp;  // per vertex: the last `stamp` that listed it

@@ -13,7 +13,15 @@ struct SideFace {
   std::array<int, 3> v;
   std::array<Point, 3> p;
   Vector unit_normal;  // outward from E
+  std::array<int, 3> corner;  // v[j] is E's vertex corner[j] (see Corners)
+  int mask;                   // the bits 1 << corner[j]
 };
+
+// E's vertices by number: base 0, 1, 2 and the apex 3. side_faces(c)[i]
+// is made of these (it leaves out base vertex i).
+constexpr std::array<std::array<int, 3>, 3> kSideCorners{{{1, 2, 3}, {0, 3, 2}, {0, 1, 3}}};
+
+using IncidentFace = Neighbourhood::IncidentFace;
 
 class CriteriaCheck {
  public:
@@ -22,7 +30,7 @@ class CriteriaCheck {
                 double length, const std::vector<int>& sphere_nodes, Failure& failure)
       : faces_(near.scratch.reach_faces), nodes_(near.scratch.reach_nodes), points_(points),
         front_(front), near_(near), c_(c), k_(k), length_(length),
-        sphere_nodes_(sphere_nodes), failure_(failure) {
+        sphere_nodes_(sphere_nodes), failure_(failure), incident_(near.scratch.incident) {
     failure_ = Failure{};
     faces_.clear();
     nodes_.clear();
@@ -32,6 +40,8 @@ class CriteriaCheck {
       SideFace s;
       s.v = faces[i];
       for (int j = 0; j < 3; ++j) s.p[j] = point(s.v[j]);
+      s.corner = kSideCorners[i];
+      s.mask = (1 << s.corner[0]) | (1 << s.corner[1]) | (1 << s.corner[2]);
       const Vector n = CGAL::cross_product(s.p[1] - s.p[0], s.p[2] - s.p[0]);
       s.unit_normal = n / std::sqrt(n.squared_length());
       open_sides_[open_count_++] = s;
@@ -95,8 +105,8 @@ class CriteriaCheck {
 
   // The front faces with a vertex of E, base left out: the only ones that
   // share a vertex or an edge with a new face, which Q6 and Q7 need.
-  const std::vector<int>& incident_faces() const {
-    std::vector<int>& out = near_.scratch.incident;
+  const std::vector<IncidentFace>& incident_faces() const {
+    std::vector<IncidentFace>& out = incident_;
     if (incident_ready_) return out;
     out.clear();
     Neighbourhood::Scratch& s = near_.scratch;
@@ -106,13 +116,25 @@ class CriteriaCheck {
         if (f >= int(s.face_stamp.size())) s.face_stamp.resize(2 * f + 16, 0);
         if (s.face_stamp[f] == s.face_stamp_now || f == near_.base) continue;
         s.face_stamp[f] = s.face_stamp_now;
-        out.push_back(f);
+        IncidentFace face{f, {}, 0};
+        for (int j = 0; j < 3; ++j) {
+          face.corner[j] = corner_of(front_.face(f).v[j]);
+          if (face.corner[j] >= 0) face.mask |= 1 << face.corner[j];
+        }
+        out.push_back(face);
       }
     };
     for (int x : c_.base) add_faces_around(x);
     if (c_.apex >= 0) add_faces_around(c_.apex);
     incident_ready_ = true;
     return out;
+  }
+
+  // Which of E's vertices q is (see kSideCorners), or -1.
+  int corner_of(int q) const {
+    for (int i = 0; i < 3; ++i)
+      if (q == c_.base[i]) return i;
+    return q == c_.apex && q >= 0 ? 3 : -1;
   }
 
   // Records what failed the test (a face, a node or an edge of the front)
@@ -248,15 +270,18 @@ class CriteriaCheck {
   bool face_edge_angle_ok() const {
     if (k_.min_face_edge_angle <= 0) return true;
     const double sin_bound = std::sin(k_.min_face_edge_angle);
-    const std::vector<int>& incident = incident_faces();
+    const std::vector<IncidentFace>& incident = incident_faces();
     for (const SideFace& s : open_sides())
-      for (int f : incident) {
-        const auto& v = front_.face(f).v;
+      for (const IncidentFace& f : incident) {
+        if ((f.mask & s.mask) == 0) continue;  // no edge from a vertex of s
+        const auto& v = front_.face(f.id).v;
         for (int i = 0; i < 3; ++i) {
+          const int cu = f.corner[i], cw = f.corner[(i + 1) % 3];
+          const bool hu = cu >= 0 && (s.mask >> cu & 1), hw = cw >= 0 && (s.mask >> cw & 1);
+          if (hu == hw) continue;
           const int u = v[i], w = v[(i + 1) % 3];
-          const bool hu = has(s.v, u), hw = has(s.v, w);
           double sine = 0;
-          if (hu != hw && !rises_steeply(s, hu ? u : w, hu ? w : u, sin_bound, sine))
+          if (!rises_steeply(s, hu ? u : w, hu ? w : u, sin_bound, sine))
             return blocked_by_edge(u, w, front::FailedTest::face_edge_angle, sine);
         }
       }
@@ -284,18 +309,21 @@ class CriteriaCheck {
   // sharing one of its edges, measured on the new face's outer side.
   bool face_face_angle_ok() const {
     if (k_.min_face_face_angle <= 0) return true;
-    const std::vector<int>& incident = incident_faces();
+    const std::vector<IncidentFace>& incident = incident_faces();
     for (const SideFace& s : open_sides())
-      for (int f : incident) {
-        if (closes(f)) continue;  // a closed face leaves with E
-        const auto& v = front_.face(f).v;
+      for (const IncidentFace& f : incident) {
+        const int shared = f.mask & s.mask;
+        if ((shared & (shared - 1)) == 0 || closes(f.id)) continue;  // under two vertices of s
+        const auto& v = front_.face(f.id).v;
         for (int i = 0; i < 3; ++i) {
-          const int u = s.v[i], w = s.v[(i + 1) % 3];
-          if (!has(v, u) || !has(v, w)) continue;
-          const int apex = v[0] != u && v[0] != w ? v[0] : (v[1] != u && v[1] != w ? v[1] : v[2]);
-          const double angle = wedge_angle(s, i, points_[apex]);
+          const int edge = (1 << s.corner[i]) | (1 << s.corner[(i + 1) % 3]);
+          if ((f.mask & edge) != edge) continue;
+          // f's third vertex: the one not on the shared edge.
+          int j = 0;
+          while (f.corner[j] >= 0 && (edge >> f.corner[j] & 1)) ++j;
+          const double angle = wedge_angle(s, i, points_[v[j]]);
           if (angle < k_.min_face_face_angle)
-            return blocked_by_face(f, front::FailedTest::face_face_angle, angle);
+            return blocked_by_face(f.id, front::FailedTest::face_face_angle, angle);
         }
       }
     return true;
@@ -332,6 +360,7 @@ class CriteriaCheck {
   int open_count_ = 0;
   bool needs_reach_;  // some bound or angle needs the front within reach
   mutable bool incident_ready_ = false;
+  std::vector<IncidentFace>& incident_;  // Q6-Q7: the faces with a vertex of E
   struct Sides {
     const SideFace *b, *e;
     const SideFace* begin() const { return b; }

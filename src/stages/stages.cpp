@@ -4,6 +4,7 @@
 
 #include "front/face_heap.h"
 #include "front/retry_filter.h"
+#include "stages/candidate.h"
 #include "stages/place_tet.h"
 #include "stages/stall_counter.h"
 
@@ -70,6 +71,22 @@ int run_pass(BuildState& s, const LoopCriteria& k, front::FaceHeap& active,
   return created;
 }
 
+// Whether a face has the same candidates at both levels (Q1 and the search
+// sphere decide which nodes and P_ideal heights it tries).
+bool same_candidates(const LoopCriteria& a, const LoopCriteria& b) {
+  return a.stage == b.stage && a.min_quality == b.min_quality &&
+         a.search_radius_factor == b.search_radius_factor && a.ideal_heights == b.ideal_heights;
+}
+
+// Whether every failed candidate of a face (of size `length`) fails again
+// at level k; a candidate with no verdict failed make_candidate, at any level.
+bool still_rejected(const LoopCriteria& k, double length,
+                    const std::vector<front::CandidateVerdict>& verdicts) {
+  for (const front::CandidateVerdict& v : verdicts)
+    if (!still_fails(k, length, v.test, v.measure)) return false;
+  return true;
+}
+
 }  // namespace
 
 void run_stage(BuildState& s, const std::vector<LoopCriteria>& levels, Progress& progress) {
@@ -79,7 +96,12 @@ void run_stage(BuildState& s, const std::vector<LoopCriteria>& levels, Progress&
   front::RetryFilter retry;
   s.front.clear_changes();  // what happened before this stage is in the faces read now
   for (int level = 0; level < int(levels.size()); ++level) {
-    retry.clear();
+    if (level > 0 && same_candidates(levels[level - 1], levels[level]))
+      retry.next_level([&](int face, const std::vector<front::CandidateVerdict>& verdicts) {
+        return still_rejected(levels[level], s.face_size(face), verdicts);
+      });
+    else
+      retry.clear();
     const bool stall_stops =
         levels[level].stage == 2 && level + 1 == int(levels.size()) &&
         s.params.last_level_stall_passes > 0;

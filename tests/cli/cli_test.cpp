@@ -85,6 +85,10 @@ TEST_CASE("cli: usage errors exit 2", "[cli]") {
       {{"mesh", kCube, "-o", mesh, "--optimize-passes", "two"}, "--optimize-passes needs a whole"},
       {{"mesh", kCube, "-o", mesh, "--optimize-passes", "-1"}, "--optimize-passes needs a whole"},
       {{"mesh", kCube, "-o", mesh, "--optimize-passes"}, "--optimize-passes needs a value"},
+      {{"mesh", kCube, "-o", mesh, "--optimize-min-gain", "-0.1"},
+       "--optimize-min-gain needs a number in [0, 1]"},
+      {{"mesh", kCube, "-o", mesh, "--optimize-min-gain", "1.5"},
+       "--optimize-min-gain needs a number in [0, 1]"},
       {{"quality"}, "no MESH given"},
       {{"quality", mesh, "--frobnicate"}, "unknown option --frobnicate"},
   };

@@ -2,6 +2,7 @@
 // blocker leaving the front, a front edge from its base to a tried node, a
 // node in its search sphere) wakes it, and a stale wait never wakes a newer
 // rejection.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <vector>
@@ -128,6 +129,40 @@ TEST_CASE("retry filter: a new level wakes every face but keeps its verdicts",
   // ... but not its face.
   filter.face_removed(5);
   CHECK(filter.verdicts(5).empty());
+}
+
+TEST_CASE("retry filter: a level with the same candidates wakes only the faces it may help",
+          "[front][retry_filter]") {
+  RetryFilter filter;
+  const std::vector<CandidateVerdict> loose{
+      {7, Blocker::face(10), {-1, -1, -1}, 0, tetfront::front::FailedTest::edge_point, 0.25f}};
+  const std::vector<CandidateVerdict> tight{
+      {8, Blocker::face(11), {-1, -1, -1}, 0, tetfront::front::FailedTest::edge_point, 0.01f}};
+  filter.rejected(5, {0, 1, 2}, kSearch, {7}, {Blocker::face(10)}, loose);
+  filter.rejected(6, {3, 4, 5}, kSearch, {8}, {Blocker::face(11)}, tight);
+  // The new level's Q3 bound is 0.2: face 5's candidate passes it now.
+  std::vector<int> asked;
+  filter.next_level([&](int face, const std::vector<CandidateVerdict>& verdicts) {
+    asked.push_back(face);
+    REQUIRE(verdicts.size() == 1);
+    return verdicts[0].measure < 0.2f;
+  });
+  std::sort(asked.begin(), asked.end());
+  CHECK(asked == std::vector<int>{5, 6});
+  CHECK_FALSE(filter.unchanged(5));
+  CHECK(filter.unchanged(6));
+  // The one kept asleep still waits for its blocker...
+  filter.face_removed(10);
+  CHECK(filter.unchanged(6));
+  filter.face_removed(11);
+  CHECK_FALSE(filter.unchanged(6));
+  // ... and a face woken before the level is not asked again.
+  asked.clear();
+  filter.next_level([&](int face, const std::vector<CandidateVerdict>&) {
+    asked.push_back(face);
+    return true;
+  });
+  CHECK(asked.empty());
 }
 
 TEST_CASE("retry filter: stale waiters are dropped, live ones still wake",

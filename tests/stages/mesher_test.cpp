@@ -47,6 +47,33 @@ TEST_CASE("mesher: --no-optimize gives the generated mesh", "[stages][mesher]") 
   CHECK(optimized.optimization.after.eta_mean > optimized.optimization.before.eta_mean);
 }
 
+TEST_CASE("mesher: the optimisation stops when a sweep gains less than optimize_min_gain",
+          "[stages][mesher]") {
+  const SurfaceMesh surface = tetfront::read_surface(tetfront_test::data_path("cube_h12.off"));
+  auto optimised = [&](double min_gain) {
+    tetfront::Options options;
+    options.optimize_min_gain = min_gain;
+    const MeshResult r = tetfront::mesh_surface(surface, options);
+    REQUIRE(r.status == tetfront::Status::ok);
+    REQUIRE(r.certified);
+    return r.optimization;
+  };
+  const tetfront::OptimizationReport never = optimised(0.0);
+  const tetfront::OptimizationReport by_default = optimised(tetfront::Options().optimize_min_gain);
+  const tetfront::OptimizationReport soon = optimised(1.0);
+  // Every sweep of this cube gains something: with 0 it runs the budget.
+  CHECK(never.passes == tetfront::Options().optimize_passes);
+  CHECK(by_default.passes < never.passes);
+  CHECK(soon.passes < by_default.passes);
+  // While a sweep leaves fewer poor tets it goes on, whatever the gain.
+  CHECK(soon.passes >= 2);
+  CHECK(soon.after.eta_frac_above_half == 1.0);
+  // The sweeps the default skips gain less than 1e-3 of mean η each.
+  CHECK(never.after.eta_mean >= by_default.after.eta_mean);
+  CHECK(never.after.eta_mean - by_default.after.eta_mean <
+        (never.passes - by_default.passes) * tetfront::Options().optimize_min_gain);
+}
+
 TEST_CASE("mesher: should_stop cancels, in generation and in optimisation", "[stages][mesher]") {
   const SurfaceMesh surface = tetfront::read_surface(tetfront_test::data_path("cube_h12.off"));
   for (int stop_at : {1, 3, 40}) {
