@@ -13,7 +13,7 @@ struct SideFace {
   std::array<int, 3> v;
   std::array<Point, 3> p;
   Vector unit_normal;  // outward from E
-  std::array<int, 3> corner;  // v[j] is E's vertex corner[j] (see Corners)
+  std::array<int, 3> corner;  // v[j] is E's vertex corner[j] (see kSideCorners)
   int mask;                   // the bits 1 << corner[j]
 };
 
@@ -313,7 +313,7 @@ class CriteriaCheck {
     for (const SideFace& s : open_sides())
       for (const IncidentFace& f : incident) {
         const int shared = f.mask & s.mask;
-        if ((shared & (shared - 1)) == 0 || closes(f.id)) continue;  // under two vertices of s
+        if ((shared & (shared - 1)) == 0 || closes(f.id)) continue;  // no edge of s
         const auto& v = front_.face(f.id).v;
         for (int i = 0; i < 3; ++i) {
           const int edge = (1 << s.corner[i]) | (1 << s.corner[(i + 1) % 3]);
