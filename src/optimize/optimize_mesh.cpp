@@ -160,11 +160,7 @@ int flip_sweep(TetComplex& m, FailedAt& failed_at, FailedMoves& failed_moves,
                OptimizeCounts& counts) {
   failed_moves.clear();
   std::vector<std::pair<double, int>> worst;
-  double eta_sum = 0;
-  int alive = 0;
-  for (int t = 0; t < m.tet_slots(); ++t)
-    if (m.alive(t)) eta_sum += m.eta(t), ++alive;
-  const double mean_eta = alive > 0 ? eta_sum / alive : 0.0;
+  const double mean_eta = mean_and_poor(m).mean_eta;
   for (int t = 0; t < m.tet_slots(); ++t)
     if (m.alive(t) && m.objective(t) < kFlipObjective && worth_trying(m, t, failed_at))
       worst.push_back({m.objective(t), t});
