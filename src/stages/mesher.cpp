@@ -112,8 +112,8 @@ TetMesh to_tet_mesh(const stages::BuildState& s, const SurfaceMesh& surface) {
 
 // Steiner fills, each followed by star fills, while they make tets and
 // the front keeps shrinking (and no stop is asked).
-void run_steiner_fills(stages::BuildState& s, const Options& o, stages::Progress& progress,
-                       MeshResult& result) {
+void run_steiner_fills(stages::BuildState& s, const Options& o, int round,
+                       stages::Progress& progress, MeshResult& result) {
   stages::StallCounter stall(s.front.size());
   for (int i = 0; i < o.steiner_fills_per_round && s.front.size() > 0 && !progress.poll();
        ++i) {
@@ -123,6 +123,7 @@ void run_steiner_fills(stages::BuildState& s, const Options& o, stages::Progress
     if (used == 0) break;
     result.steiner_fills += used;
     result.star_fills += stages::fill_star_shaped_cavities(s);
+    progress.fallback(round + 1, std::size_t(s.alive_tets()), s.front.size());
   }
 }
 
@@ -132,9 +133,10 @@ void run_fallbacks(stages::BuildState& s, const Options& o, stages::Progress& pr
                    MeshResult& result) {
   for (int round = 0; round < o.fallback_rounds && s.front.size() > 0 && !progress.poll();
        ++round) {
+    progress.fallback(round + 1, std::size_t(s.alive_tets()), s.front.size());
     result.star_fills += stages::fill_star_shaped_cavities(s);
     if (s.front.size() == 0) break;
-    run_steiner_fills(s, o, progress, result);
+    run_steiner_fills(s, o, round, progress, result);
     if (s.front.size() == 0) break;
     // Round r removes r + 1 layers, so that a cavity that Stage 2 refills
     // the same way grows until it can be filled otherwise.
@@ -190,6 +192,7 @@ MeshResult mesh_surface(const SurfaceMesh& surface, const Options& options) {
   std::unique_ptr<stages::BuildState> state;
   for (int k = 0; k <= options.max_restarts; ++k) {
     result.restarts = k;
+    progress.set_restart(k);
     const size::SizeField field = base_field.scaled(scale_of_try(options, k));
     result.size_used = field.cap();  // h_E when uniform
     state = std::make_unique<stages::BuildState>(

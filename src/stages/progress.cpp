@@ -32,6 +32,33 @@ Progress::~Progress() {
   if (shown_) std::fputs("\r\033[K", stderr);
 }
 
+namespace {
+
+std::string restart_prefix(int restart) {
+  return restart > 0 ? "restart " + std::to_string(restart) + ": " : "";
+}
+
+}  // namespace
+
+std::string stage_line(int restart, int stage, int level, int loop, std::size_t tets,
+                       std::size_t front, double tets_per_second) {
+  char text[160];
+  std::snprintf(text, sizeof text, "stage %d level %d loop %d: %zu tets, front %zu, %.0f tets/s",
+                stage, level, loop, tets, front, tets_per_second);
+  return restart_prefix(restart) + text;
+}
+
+std::string fallback_line(int restart, int round, std::size_t tets, std::size_t front) {
+  char text[160];
+  std::snprintf(text, sizeof text, "fallback round %d: %zu tets, front %zu", round, tets, front);
+  return restart_prefix(restart) + text;
+}
+
+void Progress::show(const std::string& line) {
+  std::fprintf(stderr, "\r\033[K%s", line.c_str());
+  shown_ = true;
+}
+
 void Progress::update(int stage, int level, int loop, std::size_t tets, std::size_t front) {
   tick();
   if (!enabled_) return;
@@ -39,9 +66,13 @@ void Progress::update(int stage, int level, int loop, std::size_t tets, std::siz
   if (now - last_ < std::chrono::milliseconds(200)) return;
   last_ = now;
   const double seconds = std::chrono::duration<double>(now - start_).count();
-  std::fprintf(stderr, "\r\033[Kstage %d level %d loop %d: %zu tets, front %zu, %.0f tets/s",
-               stage, level, loop, tets, front, seconds > 0 ? tets / seconds : 0.0);
-  shown_ = true;
+  show(stage_line(restart_, stage, level, loop, tets, front, seconds > 0 ? tets / seconds : 0.0));
+}
+
+void Progress::fallback(int round, std::size_t tets, std::size_t front) {
+  if (!enabled_) return;
+  last_ = std::chrono::steady_clock::now();
+  show(fallback_line(restart_, round, tets, front));
 }
 
 }  // namespace tetfront::stages

@@ -1,9 +1,11 @@
-// The progress line on stderr: stage, level, loop, tets, front size, rate.
-// Shown only when enabled and stderr is a terminal; it never affects the mesh.
+// The progress line on stderr: stage, level, loop (or fallback round), tets,
+// front size, rate, and the restart after the first try. Shown only when
+// enabled and stderr is a terminal; it never affects the mesh.
 // It also polls the caller's stop request (Options::should_stop).
 #pragma once
 #include <chrono>
 #include <functional>
+#include <string>
 
 namespace tetfront::stages {
 
@@ -14,6 +16,12 @@ class Progress {
   // A tet was made. It and rejected() ask should_stop every 256 calls, or
   // after a second since it was last asked.
   void update(int stage, int level, int loop, std::size_t tets, std::size_t front);
+  // A convergence fallback round begins or goes on (a round of star and
+  // Steiner fills on a large front can take minutes without a tet update).
+  void fallback(int round, std::size_t tets, std::size_t front);
+  // The restart by size perturbation now running (0: the first try); the
+  // tet count starts again from the surface at each.
+  void set_restart(int restart) { restart_ = restart; }
   // A base face was tried and rejected: a pass over a front that makes few
   // tets must still ask should_stop now and then (one face can take seconds:
   // a needle's search sphere may hold thousands of nodes).
@@ -30,8 +38,16 @@ class Progress {
   std::function<bool()> should_stop_;
   bool stopped_ = false;
   unsigned events_ = 0;  // tets made and base faces rejected
+  int restart_ = 0;
 
   void tick();
+  void show(const std::string& line);
 };
+
+// The texts of the line (without the terminal's erase codes), for
+// update() and fallback(); the prefix "restart K: " after the first try.
+std::string stage_line(int restart, int stage, int level, int loop, std::size_t tets,
+                       std::size_t front, double tets_per_second);
+std::string fallback_line(int restart, int round, std::size_t tets, std::size_t front);
 
 }  // namespace tetfront::stages

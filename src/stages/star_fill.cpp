@@ -49,15 +49,96 @@ bool fill_star(BuildState& s, const std::vector<int>& faces, const Point& centre
   return true;
 }
 
+// One face's plane: the unit inward normal n and the offset n·a.
+struct Plane {
+  Vector normal;
+  double offset;
+};
+
+// Faces in the first LP: one with the most aligned normal per axis and
+// diagonal direction, then every stride-th face (a cheap spread).
+std::vector<int> first_active_planes(const std::vector<Plane>& planes) {
+  constexpr int kSpread = 32;
+  std::vector<int> active;
+  for (int dx = -1; dx <= 1; ++dx)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dz = -1; dz <= 1; ++dz) {
+        if (dx == 0 && dy == 0 && dz == 0) continue;
+        const Vector d(dx, dy, dz);
+        int best = 0;
+        for (int i = 1; i < int(planes.size()); ++i)
+          if (planes[i].normal * d > planes[best].normal * d) best = i;
+        active.push_back(best);
+      }
+  const int stride = std::max(1, int(planes.size()) / kSpread);
+  for (int i = 0; i < int(planes.size()); i += stride) active.push_back(i);
+  std::sort(active.begin(), active.end());
+  active.erase(std::unique(active.begin(), active.end()), active.end());
+  return active;
+}
+
+// max t subject to n·x - t >= n·a over the `active` planes, with x in `box`
+// and t <= `t_max`, exactly; the optimum (x, t) or nullopt when none exists.
+std::optional<std::array<double, 4>> chebyshev_lp(const std::vector<Plane>& planes,
+                                                  const std::vector<int>& active,
+                                                  const CGAL::Bbox_3& box, double t_max) {
+  CGAL::Quadratic_program<double> lp(CGAL::SMALLER, false, 0, false, 0);
+  for (int row = 0; row < int(active.size()); ++row) {
+    const Plane& p = planes[active[row]];
+    // Written as -n·x + t <= -n·a.
+    for (int d = 0; d < 3; ++d) lp.set_a(d, row, -p.normal[d]);
+    lp.set_a(3, row, 1.0);
+    lp.set_b(row, -p.offset);
+  }
+  for (int d = 0; d < 3; ++d) {
+    lp.set_l(d, true, box.min(d));
+    lp.set_u(d, true, box.max(d));
+  }
+  lp.set_u(3, true, t_max);
+  lp.set_c(3, -1.0);  // maximise t
+  const auto solution = CGAL::solve_linear_program(lp, CGAL::Gmpzf());
+  if (!solution.is_optimal()) return std::nullopt;
+  std::array<double, 4> x;
+  auto it = solution.variable_values_begin();
+  for (int d = 0; d < 4; ++d, ++it) x[d] = CGAL::to_double(*it);
+  return x;
+}
+
+// The planes not in `active` that (x, t) violates in floating point, worst
+// first, at most max(64, |active|) of them: the next LP's new rows.
+std::vector<int> violated_planes(const std::vector<Plane>& planes,
+                                 const std::vector<int>& active,
+                                 const std::array<double, 4>& x) {
+  const Vector p(x[0], x[1], x[2]);
+  std::vector<std::pair<double, int>> violated;
+  std::size_t next_active = 0;
+  for (int i = 0; i < int(planes.size()); ++i) {
+    if (next_active < active.size() && active[next_active] == i) {
+      ++next_active;
+      continue;
+    }
+    const double slack = planes[i].normal * p - planes[i].offset - x[3];
+    if (slack < 0) violated.emplace_back(slack, i);
+  }
+  const std::size_t keep = std::max<std::size_t>(64, active.size());
+  if (violated.size() > keep) {
+    std::nth_element(violated.begin(), violated.begin() + keep, violated.end());
+    violated.resize(keep);
+  }
+  std::vector<int> rows;
+  for (const auto& v : violated) rows.push_back(v.second);
+  return rows;
+}
+
 }  // namespace
 
 std::optional<Point> kernel_centre(const std::vector<Point>& points,
                                    const std::vector<std::array<int, 3>>& triangles) {
   if (triangles.empty()) return std::nullopt;
-  CGAL::Quadratic_program<double> lp(CGAL::SMALLER, false, 0, false, 0);
+  std::vector<Plane> planes;
+  planes.reserve(triangles.size());
   CGAL::Bbox_3 box;
-  for (int i = 0; i < int(triangles.size()); ++i) {
-    const std::array<int, 3>& v = triangles[i];
+  for (const std::array<int, 3>& v : triangles) {
     const Point& a = points[v[0]];
     const Vector n = CGAL::cross_product(points[v[1]] - a, points[v[2]] - a);
     const double length = std::sqrt(n.squared_length());
@@ -65,21 +146,22 @@ std::optional<Point> kernel_centre(const std::vector<Point>& points,
     // plane to write: the LP's exact numbers cannot take a NaN or inf.
     if (!(length > 0) || !std::isfinite(length)) return std::nullopt;
     const Vector unit = n / length;
-    // n·x - t >= n·a, written as -n·x + t <= -n·a.
-    for (int d = 0; d < 3; ++d) lp.set_a(d, i, -unit[d]);
-    lp.set_a(3, i, 1.0);
-    lp.set_b(i, -(unit * (a - CGAL::ORIGIN)));
+    planes.push_back({unit, unit * (a - CGAL::ORIGIN)});
     box += a.bbox() + points[v[1]].bbox() + points[v[2]].bbox();
   }
-  lp.set_u(3, true, box.xmax() - box.xmin() + box.ymax() - box.ymin() + box.zmax() - box.zmin());
-  lp.set_c(3, -1.0);  // maximise t
-  const auto solution = CGAL::solve_linear_program(lp, CGAL::Gmpzf());
-  if (!solution.is_optimal()) return std::nullopt;
-  double x[4];
-  auto it = solution.variable_values_begin();
-  for (int d = 0; d < 4; ++d, ++it) x[d] = CGAL::to_double(*it);
-  if (!(x[3] > 0)) return std::nullopt;
-  return Point(x[0], x[1], x[2]);
+  const double t_max = box.xmax() - box.xmin() + box.ymax() - box.ymin() + box.zmax() - box.zmin();
+  // Cutting planes: a cavity of thousands of faces made one exact LP take
+  // minutes. An LP over some planes bounds the full optimum from above, so
+  // t <= 0 ends it; otherwise the planes its optimum violates join the next.
+  std::vector<int> active = first_active_planes(planes);
+  for (;;) {  // each round adds a plane: at most |planes| rounds
+    const std::optional<std::array<double, 4>> x = chebyshev_lp(planes, active, box, t_max);
+    if (!x || !((*x)[3] > 0)) return std::nullopt;
+    const std::vector<int> rows = violated_planes(planes, active, *x);
+    if (rows.empty()) return Point((*x)[0], (*x)[1], (*x)[2]);
+    active.insert(active.end(), rows.begin(), rows.end());
+    std::sort(active.begin(), active.end());
+  }
 }
 
 bool tet_to_point_is_valid(const BuildState& s, int face, int apex, const Point& p) {

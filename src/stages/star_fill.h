@@ -15,10 +15,12 @@ namespace tetfront::stages {
 bool tet_to_point_is_valid(const BuildState& state, int face, int apex, const Point& p);
 
 // The Chebyshev centre of the kernel of `triangles` (each facing its
-// interior, counter-clockwise seen from it): the point farthest from their
-// planes on all their positive sides, by a small exact LP. nullopt when the
-// kernel has no interior point, or a triangle's normal is zero or not finite
-// in floating point. Inexact: callers check the point exactly.
+// interior, counter-clockwise seen from it): the point of their bounding box
+// farthest from their planes on all their positive sides (a closed surface's
+// kernel lies in that box), by exact LPs over a growing subset of the planes
+// until no other plane is violated. nullopt when the kernel has no interior
+// point, or a triangle's normal is zero or not finite in floating point.
+// Inexact: callers check the point exactly.
 std::optional<Point> kernel_centre(const std::vector<Point>& points,
                                    const std::vector<std::array<int, 3>>& triangles);
 
@@ -26,7 +28,7 @@ std::optional<Point> kernel_centre(const std::vector<Point>& points,
 std::vector<std::vector<int>> front_components(const front::Front& front);
 
 // Fills every component that is star-shaped from the Chebyshev centre of its
-// kernel (a small exact LP); each tet still passes V1-V2 exactly. Returns the
+// kernel (exact LPs); each tet still passes V1-V2 exactly. Returns the
 // number of components filled.
 int fill_star_shaped_cavities(BuildState& state);
 

@@ -41,3 +41,16 @@ TEST_CASE("progress: a slow rejection asks should_stop after a second", "[stages
   progress.rejected();  // one face that took over a second
   CHECK(polls == 1);
 }
+
+TEST_CASE("progress: the line names the stage, or the fallback round, and the restart",
+          "[stages][progress]") {
+  using tetfront::stages::fallback_line;
+  using tetfront::stages::stage_line;
+  CHECK(stage_line(0, 2, 4, 17, 419470, 33914, 2060.4) ==
+        "stage 2 level 4 loop 17: 419470 tets, front 33914, 2060 tets/s");
+  CHECK(fallback_line(0, 3, 464850, 14276) == "fallback round 3: 464850 tets, front 14276");
+  // After a restart the tets count from the surface again: the line says so.
+  CHECK(stage_line(1, 1, 2, 1, 5000, 900, 0) ==
+        "restart 1: stage 1 level 2 loop 1: 5000 tets, front 900, 0 tets/s");
+  CHECK(fallback_line(2, 1, 10, 4) == "restart 2: fallback round 1: 10 tets, front 4");
+}
