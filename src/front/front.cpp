@@ -10,6 +10,33 @@ std::uint64_t Front::edge_key(int a, int b) {
   return (std::uint64_t(std::uint32_t(a)) << 32) | std::uint32_t(b);
 }
 
+namespace {
+
+// The largest float f with origin + f <= x, and the smallest with
+// origin + f >= x, as Front::box computes them (in double).
+float offset_below(double origin, double x) {
+  float f = float(x - origin);
+  while (origin + double(f) > x) f = std::nextafter(f, -HUGE_VALF);
+  return f;
+}
+
+float offset_above(double origin, double x) {
+  float f = float(x - origin);
+  while (origin + double(f) < x) f = std::nextafter(f, HUGE_VALF);
+  return f;
+}
+
+}  // namespace
+
+CompactBox Front::compact(const CGAL::Bbox_3& box) const {
+  CompactBox b;
+  for (int d = 0; d < 3; ++d) {
+    b.low[d] = offset_below(origin_[d], box.min(d));
+    b.high[d] = offset_above(origin_[d], box.max(d));
+  }
+  return b;
+}
+
 Front::Star& Front::star(int v) {
   if (v >= int(stars_.size())) stars_.resize(2 * v + 16);
   return stars_[v];
@@ -58,10 +85,10 @@ int Front::add_or_close(int a, int b, int c) {
   const Point& pc = points_[c];
   const double area = 0.5 * std::sqrt(CGAL::cross_product(pb - pa, pc - pa).squared_length());
   const int id = int(faces_.size());
-  faces_.push_back({{a, b, c}, true, area, pa.bbox() + pb.bbox() + pc.bbox()});
+  faces_.push_back({{a, b, c}, true, area, compact(pa.bbox() + pb.bbox() + pc.bbox())});
   count_edges(faces_[id].v, +1);
   link_faces(id, +1);
-  index_.insert(id, faces_[id].box);
+  index_.insert(id, box(id));
   ++alive_count_;
   added_log_.push_back(id);
   return id;
@@ -73,7 +100,7 @@ void Front::remove(int face) {
   f.alive = false;
   count_edges(f.v, -1);
   link_faces(face, -1);
-  index_.erase(face, f.box);
+  index_.erase(face, box(face));
   --alive_count_;
   removed_log_.push_back(face);
 }

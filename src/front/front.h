@@ -17,11 +17,19 @@
 
 namespace tetfront::front {
 
+// A face's bounding box in floats, as offsets from the front's origin,
+// rounded outwards: it holds the double box (every use is a filter before an
+// exact test), in 24 bytes instead of 48. Relative to an origin inside the
+// surface, a part far from (0, 0, 0) keeps boxes as tight as near it.
+struct CompactBox {
+  float low[3], high[3];
+};
+
 struct FrontFace {
   std::array<int, 3> v;
-  bool alive;  // here, not last: 72 bytes, not 80
+  bool alive;  // here, not last: 48 bytes, not 56
   double area;
-  CGAL::Bbox_3 box;
+  CompactBox offsets;  // read through Front::box
 };
 
 // The test that failed a candidate: validity V1-V2, or one of Q2-Q7.
@@ -53,6 +61,10 @@ class Front {
  public:
   explicit Front(const std::vector<Point>& points) : points_(points) {}
 
+  // Where the faces' compact boxes are measured from; set before the first
+  // face is added (the centre of the surface's box, say).
+  void set_origin(const Point& origin) { origin_ = origin; }
+
   // Adds face (a, b, c), or, when its reverse is on the front, removes that
   // reverse instead (the two close on each other). Returns the new face's id,
   // or -1 if it closed an existing face.
@@ -77,6 +89,12 @@ class Front {
     return v < int(stars_.size()) ? stars_[v].faces : no_faces_;
   }
   const FrontFace& face(int id) const { return faces_[id]; }
+  // A box that contains face `id` (its double box, or slightly more).
+  CGAL::Bbox_3 box(int id) const {
+    const CompactBox& b = faces_[id].offsets;
+    return {origin_.x() + b.low[0],  origin_.y() + b.low[1],  origin_.z() + b.low[2],
+            origin_.x() + b.high[0], origin_.y() + b.high[1], origin_.z() + b.high[2]};
+  }
   std::size_t size() const { return alive_count_; }
   std::vector<int> alive_faces() const;
 
@@ -115,7 +133,10 @@ class Front {
   void count_edges(const std::array<int, 3>& v, int delta);
   void link_faces(int face, int delta);
 
+  CompactBox compact(const CGAL::Bbox_3& box) const;
+
   const std::vector<Point>& points_;
+  Point origin_ = CGAL::ORIGIN;
   ChunkedStore<FrontFace, 14> faces_;  // by id
   std::vector<Star> stars_;
   const std::vector<int> no_faces_;

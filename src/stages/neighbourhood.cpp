@@ -64,7 +64,7 @@ void faces_meeting(const front::Front& front, const Neighbourhood& near,
   if (near.fetched && near.fetched_faces.size() <= kMaxFilteredFaces &&
       contains(near.fetched_box, box)) {
     for (int f : near.fetched_faces)
-      if (CGAL::do_overlap(front.face(f).box, box)) out.push_back(f);
+      if (CGAL::do_overlap(front.box(f), box)) out.push_back(f);
     return;
   }
   front.faces_near(box, out);

@@ -237,7 +237,7 @@ class CriteriaCheck {
     if (edge_bound <= 0) return true;
     for (int f : faces_) {
       const front::FrontFace& face = front_.face(f);
-      if (apart(edge_box, face.box, edge_bound)) continue;  // so are its edges
+      if (apart(edge_box, front_.box(f), edge_bound)) continue;  // so are its edges
       for (int i = 0; i < 3; ++i) {
         const int u = face.v[i], w = face.v[(i + 1) % 3];
         if (u == x || u == y || w == x || w == y || (in_tet(u) && in_tet(w))) continue;

@@ -81,7 +81,7 @@ std::optional<Point> across_face(const BuildState& s, const Component& c, int f,
   const Point o = centroid(s, v);
   const Vector n = unit_normal(s, v);
   std::optional<double> best;
-  for (int g : c.near(s, grown(s.front.face(f).box, reach))) {
+  for (int g : c.near(s, grown(s.front.box(f), reach))) {
     if (g == f) continue;
     const std::optional<double> t = ray_hit(s, o, n, s.front.face(g).v);
     if (t && (!best || *t < *best)) best = t;

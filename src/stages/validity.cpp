@@ -35,7 +35,7 @@ bool face_conflicts(const std::vector<Point>& points, const front::Front& front,
   const IndexedTriangle other{face.v, {points[face.v[0]], points[face.v[1]], points[face.v[2]]}};
   for (int i = 0; i < 3; ++i) {
     if (c.closes[i] >= 0) continue;  // it is a front face: no conflict by invariant
-    if (!CGAL::do_overlap(face.box, open.boxes[i])) continue;
+    if (!CGAL::do_overlap(front.box(f), open.boxes[i])) continue;
     if (predicates::triangles_conflict(open.sides[i], other)) return true;
   }
   return false;

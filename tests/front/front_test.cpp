@@ -1,6 +1,7 @@
 // The front's bookkeeping: faces by id across its storage chunks, closing a
 // face on its reverse, the per-vertex face lists and edge counts.
 #include <algorithm>
+#include <cmath>
 #include <catch2/catch.hpp>
 #include <vector>
 
@@ -94,4 +95,35 @@ TEST_CASE("front: the nodes and edges that lose their last face are logged", "[f
   CHECK(front.nodes_left_since_clear().empty());
   CHECK(front.edges_left_since_clear().empty());
   CHECK(front.alive(second));
+}
+
+TEST_CASE("front: a face's box holds its double box, and is tight, far from the origin too",
+          "[front]") {
+  // Coordinates that floats do not hold, near 0, at 1e7 and at 1e-6 scale.
+  for (const double scale : {1.0, 1e-6, 1e3}) {
+    for (const double offset : {0.0, 1e7, -3.3e5}) {
+      INFO("scale " << scale << ", offset " << offset);
+      std::vector<Point> points;
+      for (int i = 0; i < 30; ++i)
+        points.emplace_back(offset + scale * (0.1 * i + 1.0 / 3.0),
+                            offset + scale * std::sqrt(double(i + 2)),
+                            -offset + scale * (0.7 / (i + 1)));
+      Front front(points);
+      front.set_origin(points[15]);
+      for (int i = 0; i + 2 < 30; i += 3) {
+        const int id = front.add_or_close(i, i + 1, i + 2);
+        const CGAL::Bbox_3 exact = points[i].bbox() + points[i + 1].bbox() + points[i + 2].bbox();
+        const CGAL::Bbox_3 kept = front.box(id);
+        for (int d = 0; d < 3; ++d) {
+          CHECK(kept.min(d) <= exact.min(d));
+          CHECK(kept.max(d) >= exact.max(d));
+          // Floats relative to the origin: slack of float precision times the
+          // distance from it, not times the offset of 1e7.
+          const double reach = 4.0 * scale * 10.0;
+          CHECK(exact.min(d) - kept.min(d) <= reach * 1.2e-7);
+          CHECK(kept.max(d) - exact.max(d) <= reach * 1.2e-7);
+        }
+      }
+    }
+  }
 }
