@@ -33,9 +33,10 @@ bool face_conflicts(const std::vector<Point>& points, const front::Front& front,
                     const Candidate& c, const OpenSides& open, int f) {
   const front::FrontFace& face = front.face(f);
   const IndexedTriangle other{face.v, {points[face.v[0]], points[face.v[1]], points[face.v[2]]}};
+  const CGAL::Bbox_3 box = front.box(f);
   for (int i = 0; i < 3; ++i) {
     if (c.closes[i] >= 0) continue;  // it is a front face: no conflict by invariant
-    if (!CGAL::do_overlap(front.box(f), open.boxes[i])) continue;
+    if (!CGAL::do_overlap(box, open.boxes[i])) continue;
     if (predicates::triangles_conflict(open.sides[i], other)) return true;
   }
   return false;
