@@ -169,9 +169,16 @@ void run_optimization(const Options& o, const SurfaceMesh& surface, stages::Prog
   report.ran = true;
   report.before = summarize(result.mesh);
   optimize::OptimizeCounts counts;
+  int sweep = 0;
+  const std::size_t generated = result.mesh.tets.size();
+  // optimize_mesh asks before each sweep: the line shows the sweep it begins.
+  const auto before_sweep = [&] {
+    progress.optimizing(++sweep, o.optimize_passes, generated);
+    return progress.poll();
+  };
   result.mesh = optimize::optimize_mesh(result.mesh, int(surface.points.size()),
-                                        o.optimize_passes, o.optimize_min_gain,
-                                        [&] { return progress.poll(); }, counts);
+                                        o.optimize_passes, o.optimize_min_gain, before_sweep,
+                                        counts);
   report.passes = counts.passes;
   report.vertices_moved = counts.vertices_moved;
   report.edges_removed = counts.edges_removed;

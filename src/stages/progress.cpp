@@ -54,6 +54,13 @@ std::string fallback_line(int restart, int round, std::size_t tets, std::size_t 
   return restart_prefix(restart) + text;
 }
 
+std::string optimizing_line(int sweep, int max_sweeps, std::size_t tets) {
+  char text[160];
+  std::snprintf(text, sizeof text, "optimisation sweep %d of at most %d: %zu tets generated",
+                sweep, max_sweeps, tets);
+  return text;
+}
+
 void Progress::show(const std::string& line) {
   std::fprintf(stderr, "\r\033[K%s", line.c_str());
   shown_ = true;
@@ -73,6 +80,12 @@ void Progress::fallback(int round, std::size_t tets, std::size_t front) {
   if (!enabled_) return;
   last_ = std::chrono::steady_clock::now();
   show(fallback_line(restart_, round, tets, front));
+}
+
+void Progress::optimizing(int sweep, int max_sweeps, std::size_t tets) {
+  if (!enabled_) return;
+  last_ = std::chrono::steady_clock::now();
+  show(optimizing_line(sweep, max_sweeps, tets));
 }
 
 }  // namespace tetfront::stages

@@ -1,5 +1,6 @@
-// The progress line on stderr: stage, level, loop (or fallback round), tets,
-// front size, rate, and the restart after the first try. Shown only when
+// The progress line on stderr: stage, level, loop (or fallback round, or
+// optimisation sweep), tets, front size, rate, and the restart after the
+// first try. Shown only when
 // enabled and stderr is a terminal; it never affects the mesh.
 // It also polls the caller's stop request (Options::should_stop).
 #pragma once
@@ -19,6 +20,8 @@ class Progress {
   // A convergence fallback round begins or goes on (a round of star and
   // Steiner fills on a large front can take minutes without a tet update).
   void fallback(int round, std::size_t tets, std::size_t front);
+  // Optimisation sweep `sweep` (from 1) of at most `max_sweeps` begins.
+  void optimizing(int sweep, int max_sweeps, std::size_t tets);
   // The restart by size perturbation now running (0: the first try); the
   // tet count starts again from the surface at each.
   void set_restart(int restart) { restart_ = restart; }
@@ -45,9 +48,10 @@ class Progress {
 };
 
 // The texts of the line (without the terminal's erase codes), for
-// update() and fallback(); the prefix "restart K: " after the first try.
+// update(), fallback() and optimizing(); the prefix "restart K: " after the first try.
 std::string stage_line(int restart, int stage, int level, int loop, std::size_t tets,
                        std::size_t front, double tets_per_second);
 std::string fallback_line(int restart, int round, std::size_t tets, std::size_t front);
+std::string optimizing_line(int sweep, int max_sweeps, std::size_t tets);
 
 }  // namespace tetfront::stages

@@ -54,3 +54,8 @@ TEST_CASE("progress: the line names the stage, or the fallback round, and the re
         "restart 1: stage 1 level 2 loop 1: 5000 tets, front 900, 0 tets/s");
   CHECK(fallback_line(2, 1, 10, 4) == "restart 2: fallback round 1: 10 tets, front 4");
 }
+
+TEST_CASE("progress: the optimisation's line names its sweep", "[stages][progress]") {
+  CHECK(tetfront::stages::optimizing_line(3, 10, 61292) ==
+        "optimisation sweep 3 of at most 10: 61292 tets generated");
+}
