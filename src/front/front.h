@@ -31,6 +31,7 @@ struct FrontFace {
   double area;
   CompactBox offsets;  // read through Front::box
 };
+static_assert(sizeof(FrontFace) == 48, "every face ever made is kept: keep it small");
 
 // The test that failed a candidate: validity V1-V2, or one of Q2-Q7.
 enum class FailedTest : std::uint8_t {

@@ -1,7 +1,7 @@
 // The progress line on stderr: stage, level, loop (or fallback round, or
 // optimisation sweep), tets, front size, rate, and the restart after the
-// first try. Shown only when
-// enabled and stderr is a terminal; it never affects the mesh.
+// first try. Shown only when enabled and stderr is a terminal; it never
+// affects the mesh.
 // It also polls the caller's stop request (Options::should_stop).
 #pragma once
 #include <chrono>
@@ -47,8 +47,8 @@ class Progress {
   void show(const std::string& line);
 };
 
-// The texts of the line (without the terminal's erase codes), for
-// update(), fallback() and optimizing(); the prefix "restart K: " after the first try.
+// The texts of the line (without the terminal's erase codes), for update(),
+// fallback() and optimizing(); the prefix "restart K: " after the first try.
 std::string stage_line(int restart, int stage, int level, int loop, std::size_t tets,
                        std::size_t front, double tets_per_second);
 std::string fallback_line(int restart, int round, std::size_t tets, std::size_t front);
