@@ -45,19 +45,24 @@ class ArgumentReader {
   std::size_t next_ = 0;
 };
 
-double positive_number(const std::string& flag, const std::string& text) {
+// Whether all of `text` reads as a number (into value).
+bool read_number(const std::string& text, double& value) {
   char* end = nullptr;
-  const double value = std::strtod(text.c_str(), &end);
-  if (end == text.c_str() || *end != '\0' || !std::isfinite(value) || value <= 0)
+  value = std::strtod(text.c_str(), &end);
+  return end != text.c_str() && *end == '\0';
+}
+
+double positive_number(const std::string& flag, const std::string& text) {
+  double value = 0;
+  if (!read_number(text, value) || !std::isfinite(value) || value <= 0)
     throw UsageError(flag + " needs a positive number, not '" + text + "'");
   return value;
 }
 
 // A number in [0, 1].
 double fraction(const std::string& flag, const std::string& text) {
-  char* end = nullptr;
-  const double value = std::strtod(text.c_str(), &end);
-  if (end == text.c_str() || *end != '\0' || !(value >= 0 && value <= 1))
+  double value = 0;
+  if (!read_number(text, value) || !(value >= 0 && value <= 1))
     throw UsageError(flag + " needs a number in [0, 1], not '" + text + "'");
   return value;
 }

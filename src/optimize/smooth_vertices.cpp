@@ -48,8 +48,9 @@ bool better(const TetsScore& candidate, const TetsScore& current) {
   return candidate.worst >= floor && candidate.eta_sum > current.eta_sum + kMinEtaGain;
 }
 
-// Target positions for v: mean ideal apex, neighbour centroid, worst tet's apex.
-std::vector<Point> targets(const TetComplex& m, int v) {
+// Target positions for v: mean ideal apex, neighbour centroid and, when
+// asked, the worst tet's apex.
+std::vector<Point> targets(const TetComplex& m, int v, bool worst_apex) {
   const Point& x = m.point(v);
   Vector apex_sum(0, 0, 0), neighbour_sum(0, 0, 0);
   int neighbours = 0;
@@ -61,8 +62,10 @@ std::vector<Point> targets(const TetComplex& m, int v) {
     if (worst < 0 || m.objective(t) < m.objective(worst)) worst = t;
   }
   const double star = double(m.tets_around(v).size());
-  return {CGAL::ORIGIN + apex_sum / star, CGAL::ORIGIN + neighbour_sum / double(neighbours),
-          ideal_apex(m, opposite_face(m.tet(worst), v), x)};
+  std::vector<Point> out{CGAL::ORIGIN + apex_sum / star,
+                         CGAL::ORIGIN + neighbour_sum / double(neighbours)};
+  if (worst_apex) out.push_back(ideal_apex(m, opposite_face(m.tet(worst), v), x));
+  return out;
 }
 
 // The gradient of the sum of η over the star's tets (or over its worst tet
@@ -129,12 +132,10 @@ bool move_towards_targets(TetComplex& m, int v, const StarScore& star) {
   const TetsScore current = current_score(m, v);
   TetsScore best = current;
   Point best_position = x;
-  const std::vector<Point> toward = targets(m, v);
   // The worst tet's apex pays off only for a poor star (on the cube at
   // h = 1/20 it gave one move in twenty, for a third of the target tries).
-  const int used = current.worst < kComfortableObjective ? 3 : 2;
-  for (int i = 0; i < used; ++i)
-    search_line(star, x, toward[i] - x, {1.0, 0.5, 0.25}, best, best_position);
+  for (const Point& target : targets(m, v, current.worst < kComfortableObjective))
+    search_line(star, x, target - x, {1.0, 0.5, 0.25}, best, best_position);
   if (best_position == x) return false;
   m.move_vertex(v, best_position, noticed(best, current));
   return true;

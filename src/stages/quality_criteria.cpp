@@ -30,7 +30,7 @@ class CriteriaCheck {
                 double length, const std::vector<int>& sphere_nodes, Failure& failure)
       : faces_(near.scratch.reach_faces), nodes_(near.scratch.reach_nodes), points_(points),
         front_(front), near_(near), c_(c), k_(k), length_(length),
-        sphere_nodes_(sphere_nodes), failure_(failure), incident_(near.scratch.incident) {
+        sphere_nodes_(sphere_nodes), failure_(failure) {
     failure_ = Failure{};
     faces_.clear();
     nodes_.clear();
@@ -106,7 +106,7 @@ class CriteriaCheck {
   // The front faces with a vertex of E, base left out: the only ones that
   // share a vertex or an edge with a new face, which Q6 and Q7 need.
   const std::vector<IncidentFace>& incident_faces() const {
-    std::vector<IncidentFace>& out = incident_;
+    std::vector<IncidentFace>& out = near_.scratch.incident;
     if (incident_ready_) return out;
     out.clear();
     Neighbourhood::Scratch& s = near_.scratch;
@@ -360,7 +360,6 @@ class CriteriaCheck {
   int open_count_ = 0;
   bool needs_reach_;  // some bound or angle needs the front within reach
   mutable bool incident_ready_ = false;
-  std::vector<IncidentFace>& incident_;  // Q6-Q7: the faces with a vertex of E
   struct Sides {
     const SideFace *b, *e;
     const SideFace* begin() const { return b; }
