@@ -69,7 +69,8 @@ bool set_option(Options& o, const std::string& key, const py::handle& v) {
   else if (key == "optimize_passes") o.optimize_passes = to_count(key, v);
   else if (key == "optimize_min_gain") {
     o.optimize_min_gain = to_number(key, v);
-    if (!(o.optimize_min_gain >= 0)) throw py::value_error("optimize_min_gain must be >= 0");
+    if (!(o.optimize_min_gain >= 0 && o.optimize_min_gain <= 1))
+      throw py::value_error("optimize_min_gain must be in [0, 1]");  // as the CLI's
   }
   else if (key == "size_mode") o.size_mode = to_size_mode(key, v);
   else if (key == "gradation") {

@@ -61,6 +61,11 @@ std::string optimizing_line(int sweep, int max_sweeps, std::size_t tets) {
   return text;
 }
 
+void Progress::set_restart(int restart) {
+  restart_ = restart;
+  start_ = std::chrono::steady_clock::now();
+}
+
 void Progress::show(const std::string& line) {
   std::fprintf(stderr, "\r\033[K%s", line.c_str());
   shown_ = true;

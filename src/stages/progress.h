@@ -23,8 +23,9 @@ class Progress {
   // Optimisation sweep `sweep` (from 1) of at most `max_sweeps` begins.
   void optimizing(int sweep, int max_sweeps, std::size_t tets);
   // The restart by size perturbation now running (0: the first try); the
-  // tet count starts again from the surface at each.
-  void set_restart(int restart) { restart_ = restart; }
+  // tet count starts again from the surface at each, and so does the rate's
+  // clock (the whole run's seconds made a restart's rate look slow).
+  void set_restart(int restart);
   // A base face was tried and rejected: a pass over a front that makes few
   // tets must still ask should_stop now and then (one face can take seconds:
   // a needle's search sphere may hold thousands of nodes).

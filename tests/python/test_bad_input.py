@@ -130,6 +130,9 @@ def test_bad_options(cube):
         tetfront.mesh(*cube, size_mode="fine")
     with pytest.raises(ValueError, match="gradation must be >= 1"):
         tetfront.mesh(*cube, gradation=0.5)
+    for gain in (-0.1, 1.5):  # the CLI's --optimize-min-gain range
+        with pytest.raises(ValueError, match=_literal("optimize_min_gain must be in [0, 1]")):
+            tetfront.mesh(*cube, optimize_min_gain=gain)
     _, _, graded = tetfront.mesh(*cube, size_mode="graded", gradation=1.2, certify=False)
     assert graded["size_field"]["mode"] == "graded"
     assert graded["size_field"]["gradation"] == 1.2
