@@ -23,6 +23,7 @@
 #include <cstdint>
 #include <functional>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include <CGAL/Bbox_3.h>
@@ -107,6 +108,18 @@ class RetryFilter {
   using StillRejected =
       std::function<bool(int face, const std::vector<CandidateVerdict>& verdicts)>;
   void next_level(const StillRejected& still_rejected);
+  // The verdicts of the faces on the front, by face. They hold across stages
+  // too: a verdict names its candidate by node, or by the index of a P_ideal
+  // height (Stage 1's one height is Stage 2's first), and it says by its
+  // blocker, its sides and its measure when it fails again.
+  using VerdictsByFace = std::unordered_map<int, std::vector<CandidateVerdict>>;
+  // Hands the verdicts over (this filter keeps none), and takes them in.
+  VerdictsByFace take_verdicts() {
+    VerdictsByFace out = std::move(verdicts_);
+    verdicts_.clear();
+    return out;
+  }
+  void adopt_verdicts(VerdictsByFace verdicts) { verdicts_ = std::move(verdicts); }
   // The waiters held, live and stale: at most about twice the live ones.
   int waiter_links() const { return waiters_.used(); }
 
@@ -179,7 +192,7 @@ class RetryFilter {
   static constexpr std::uint64_t kBit62 = std::uint64_t(1) << 62;
   static constexpr std::uint64_t kBit63 = std::uint64_t(1) << 63;
   WaiterLists waiters_;
-  std::unordered_map<int, std::vector<CandidateVerdict>> verdicts_;
+  VerdictsByFace verdicts_;
   const std::vector<CandidateVerdict> none_;
   search::LinearBoxIndex spheres_;
   std::vector<int> hits_;

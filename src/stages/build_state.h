@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "front/front.h"
+#include "front/retry_filter.h"
 #include "kernel.h"
 #include "size/size_field.h"
 #include "stages/parameters.h"
@@ -48,6 +49,10 @@ class BuildState {
   const Parameters params;
   const size::SizeField field;
   std::vector<double> point_size;  // h at each point (graded fields only)
+  // The retry filter's verdicts, from one run_stage to the next (Stage 1 to
+  // Stage 2, and the Stage 2 runs after fallback retreats): a face that Stage 1
+  // rejected need not test again the candidates that fail again.
+  front::RetryFilter::VerdictsByFace verdicts;
   int stage1_tets = 0, stage2_tets = 0;
 };
 

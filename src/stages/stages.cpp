@@ -1,5 +1,6 @@
 #include "stages/stages.h"
 
+#include <iterator>
 #include <optional>
 
 #include "front/face_heap.h"
@@ -87,13 +88,12 @@ bool still_rejected(const LoopCriteria& k, double length,
   return true;
 }
 
-}  // namespace
-
-void run_stage(BuildState& s, const std::vector<LoopCriteria>& levels, Progress& progress) {
+// The levels of one stage, in order, each while it creates tets.
+void run_levels(BuildState& s, const std::vector<LoopCriteria>& levels, front::RetryFilter& retry,
+                Progress& progress) {
   PlacementWorkspace ws;
   front::FaceHeap active;
   for (int f : s.front.alive_faces()) active.push(s.front.face(f).area, f);
-  front::RetryFilter retry;
   s.front.clear_changes();  // what happened before this stage is in the faces read now
   for (int level = 0; level < int(levels.size()); ++level) {
     if (level > 0 && same_candidates(levels[level - 1], levels[level]))
@@ -117,6 +117,18 @@ void run_stage(BuildState& s, const std::vector<LoopCriteria>& levels, Progress&
       if (stall_stops && stalled >= s.params.last_level_stall_passes) break;  // to the fallbacks
     }
   }
+}
+
+}  // namespace
+
+void run_stage(BuildState& s, const std::vector<LoopCriteria>& levels, Progress& progress) {
+  // Faces filled or retreated from since the last stage left with their verdicts.
+  for (auto it = s.verdicts.begin(); it != s.verdicts.end();)
+    it = s.front.alive(it->first) ? std::next(it) : s.verdicts.erase(it);
+  front::RetryFilter retry;
+  retry.adopt_verdicts(std::move(s.verdicts));
+  run_levels(s, levels, retry, progress);
+  s.verdicts = retry.take_verdicts();
 }
 
 }  // namespace tetfront::stages

@@ -131,6 +131,25 @@ TEST_CASE("retry filter: a new level wakes every face but keeps its verdicts",
   CHECK(filter.verdicts(5).empty());
 }
 
+TEST_CASE("retry filter: verdicts pass from one stage's filter to the next", "[front][retry_filter]") {
+  RetryFilter stage1;
+  const std::vector<CandidateVerdict> verdicts{
+      {7, Blocker::face(10), {-1, -1, -1}, 0, tetfront::front::FailedTest::edge_point, 0.25f},
+      {-1, Blocker::node(3), {-1, -1, -1}, 1, tetfront::front::FailedTest::validity, 0.0f}};
+  stage1.rejected(5, {0, 1, 2}, kSearch, {7}, {Blocker::face(10), Blocker::node(3)}, verdicts);
+  RetryFilter::VerdictsByFace handed = stage1.take_verdicts();
+  CHECK(stage1.verdicts(5).empty());  // handed over, not copied
+  RetryFilter stage2;
+  stage2.adopt_verdicts(std::move(handed));
+  CHECK_FALSE(stage2.unchanged(5));  // the new stage tries every face again...
+  REQUIRE(stage2.verdicts(5).size() == 2);  // ... knowing what failed its candidates
+  CHECK(stage2.verdicts(5)[0].apex == 7);
+  CHECK(stage2.verdicts(5)[1].apex == -1);
+  CHECK(stage2.verdicts(5)[1].blocker.kind == Blocker::Kind::node);
+  stage2.face_removed(5);
+  CHECK(stage2.verdicts(5).empty());
+}
+
 TEST_CASE("retry filter: a level with the same candidates wakes only the faces it may help",
           "[front][retry_filter]") {
   RetryFilter filter;
