@@ -95,8 +95,9 @@ class RetryFilter {
 
   // True when the face was rejected and no event woke it since.
   bool unchanged(int face) const { return face < int(ticket_.size()) && ticket_[face] != 0; }
-  // The verdicts of the face's last rejection in this stage (empty if
-  // none). They outlive a level: a verdict says at which levels it holds.
+  // The verdicts of the face's last rejection (empty if none), in this
+  // stage or, handed over (take_verdicts), an earlier one. They outlive a
+  // level: a verdict says at which levels it holds.
   const std::vector<CandidateVerdict>& verdicts(int face) const;
   // A new quality level: every face must be tried again.
   void clear();
