@@ -23,18 +23,18 @@ void RetryFilter::WaiterLists::add(std::uint64_t key, int face, int ticket) {
     links_.push_back({face, ticket, -1});
   }
   ++used_;
-  const auto [it, inserted] = lists_.try_emplace(key, Ends{link, link});
+  const auto [ends, inserted] = lists_.try_emplace(key, Ends{link, link});
   if (inserted) return;
-  links_[it->second.last].next = link;
-  it->second.last = link;
+  links_[ends->last].next = link;
+  ends->last = link;
 }
 
 template <class Wake>
 void RetryFilter::WaiterLists::fire(std::uint64_t key, Wake wake) {
-  const auto it = lists_.find(key);
-  if (it == lists_.end()) return;
-  const Ends ends = it->second;
-  lists_.erase(it);
+  const Ends* found = lists_.find(key);
+  if (found == nullptr) return;
+  const Ends ends = *found;
+  lists_.erase(key);
   for (int link = ends.first; link >= 0; link = links_[link].next, --used_)
     wake(links_[link].face, links_[link].ticket);
   links_[ends.last].next = free_;  // the whole list joins the free list
@@ -43,9 +43,10 @@ void RetryFilter::WaiterLists::fire(std::uint64_t key, Wake wake) {
 
 template <class Current>
 void RetryFilter::WaiterLists::drop_stale(Current current) {
-  for (auto it = lists_.begin(); it != lists_.end();) {
+  std::vector<std::uint64_t> emptied;  // erased after the walk, which a shift would upset
+  lists_.for_each([&](std::uint64_t key, Ends& ends) {
     Ends kept{-1, -1};
-    for (int link = it->second.first; link >= 0;) {
+    for (int link = ends.first; link >= 0;) {
       const int next = links_[link].next;
       if (current(links_[link].face, links_[link].ticket)) {
         links_[link].next = -1;
@@ -61,13 +62,10 @@ void RetryFilter::WaiterLists::drop_stale(Current current) {
       }
       link = next;
     }
-    if (kept.first < 0) {
-      it = lists_.erase(it);
-    } else {
-      it->second = kept;
-      ++it;
-    }
-  }
+    ends = kept;
+    if (kept.first < 0) emptied.push_back(key);
+  });
+  for (std::uint64_t key : emptied) lists_.erase(key);
 }
 
 void RetryFilter::WaiterLists::clear() {

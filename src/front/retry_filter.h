@@ -29,6 +29,7 @@
 #include <CGAL/Bbox_3.h>
 
 #include "front/chunked_store.h"
+#include "front/flat_key_map.h"
 #include "front/front.h"
 #include "kernel.h"
 #include "search/box_index.h"
@@ -127,8 +128,8 @@ class RetryFilter {
  private:
   // The faces waiting on each event key (a blocker leaving the front, or a
   // base-apex edge joining it), in the order they began to wait: lists in
-  // one pool of links, so that a key costs one small hash node and a waiter
-  // 12 bytes (a vector per key was most of the filter's memory, itself a
+  // one pool of links, so that a key costs one slot of a flat hash table and
+  // a waiter 12 bytes (a vector per key was most of the filter's memory, itself a
   // third of the mesher's peak).
   class WaiterLists {
    public:
@@ -152,7 +153,7 @@ class RetryFilter {
     struct Ends {
       int first, last;
     };
-    std::unordered_map<std::uint64_t, Ends> lists_;
+    FlatKeyMap<Ends> lists_;
     ChunkedStore<Link, 17> links_;  // 1.5 MB chunks: mmapped, returned whole
     int free_ = -1;
     int used_ = 0;
