@@ -200,15 +200,16 @@ def make_row(k, triangles, run, runs):
 
 # ---------------------------------------------------------------------- fit
 
-def fit_exponent(rows):
-    """Least squares of log(t / log N) = log c + p log N over the converged
-    runs with t > FIT_MIN_SECONDS. Returns (p, c, used rows) or None."""
+def fit_exponent(rows, with_log=True):
+    """Least squares of log(t / log N) = log c + p log N (with_log; else of
+    log t = log c + p log N, the plain power law) over the converged runs with
+    t > FIT_MIN_SECONDS. Returns (p, c, used rows) or None."""
     used = [r for r in rows if r.get("converged") == "yes" and r["seconds"] > FIT_MIN_SECONDS
             and r["tets"] > 1]
     if len(used) < 2:
         return None
     xs = [math.log(r["tets"]) for r in used]
-    ys = [math.log(r["seconds"] / math.log(r["tets"])) for r in used]
+    ys = [math.log(r["seconds"] / (math.log(r["tets"]) if with_log else 1.0)) for r in used]
     if len(set(xs)) < 2:
         return None
     p, log_c = statistics.linear_regression(xs, ys)
@@ -221,7 +222,10 @@ def fit_lines(rows):
         return ["fit: not enough converged runs with t > %g s (need 2 distinct N)"
                 % FIT_MIN_SECONDS]
     p, c, used = fit
+    plain_p, plain_c, _ = fit_exponent(rows, with_log=False)
     return ["fit: t = c N^p log N with p = %.3f, c = %.3g s (paper: p = 1.18)" % (p, c),
+            "plain power fit of the same runs: t = c N^p with p = %.3f, c = %.3g s"
+            % (plain_p, plain_c),
             "fit used %d runs with t > %g s: h = %s"
             % (len(used), FIT_MIN_SECONDS, ", ".join(r["h"] for r in used))]
 
