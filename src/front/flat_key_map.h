@@ -17,6 +17,8 @@ class FlatKeyMap {
   static constexpr std::uint64_t kEmpty = ~std::uint64_t(0);
 
   // The value of `key`, inserted as `value` if absent; true if inserted.
+  // Pointers into the map (from here or find) last until the next
+  // try_emplace or erase, which may move entries.
   std::pair<Value*, bool> try_emplace(std::uint64_t key, const Value& value) {
     if (4 * (size_ + 1) > 3 * slots_.size()) grow();
     std::size_t i = home(key);
