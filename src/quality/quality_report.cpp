@@ -129,7 +129,7 @@ Stats summarize(const std::vector<double>& values, bool threshold_on_normalized)
 }
 
 struct TetSamples {
-  std::vector<double> volume, sigma_min, rho, eta, dihedral;  // V, σ_min, ρ, η
+  std::vector<double> volume, sigma_min, rho;  // V, σ_min, ρ
 };
 
 TetSamples measure_tets(const TetMesh& mesh) {
@@ -138,18 +138,36 @@ TetSamples measure_tets(const TetMesh& mesh) {
   samples.volume.reserve(n);
   samples.sigma_min.reserve(n);
   samples.rho.reserve(n);
-  samples.eta.reserve(n);
-  samples.dihedral.reserve(6 * n);
   for (const Tet& t : mesh.tets) {
     const Point a = to_point(mesh.points[t[0]]), b = to_point(mesh.points[t[1]]);
     const Point c = to_point(mesh.points[t[2]]), d = to_point(mesh.points[t[3]]);
     samples.volume.push_back(signed_volume(a, b, c, d));
     samples.sigma_min.push_back(sigma_min(a, b, c, d));
     samples.rho.push_back(radius_ratio(a, b, c, d));
-    samples.eta.push_back(mean_ratio(a, b, c, d));
-    for (const double angle : dihedral_angles_deg(a, b, c, d)) samples.dihedral.push_back(angle);
   }
   return samples;
+}
+
+ShapeReport measure_tet_shapes(const TetMesh& mesh) {
+  std::vector<double> eta, dihedral;  // η; six angles per tet
+  eta.reserve(mesh.tets.size());
+  dihedral.reserve(6 * mesh.tets.size());
+  for (const Tet& t : mesh.tets) {
+    const Point a = to_point(mesh.points[t[0]]), b = to_point(mesh.points[t[1]]);
+    const Point c = to_point(mesh.points[t[2]]), d = to_point(mesh.points[t[3]]);
+    eta.push_back(mean_ratio(a, b, c, d));
+    for (const double angle : dihedral_angles_deg(a, b, c, d)) dihedral.push_back(angle);
+  }
+  ShapeReport report;
+  report.tets = mesh.tets.size();
+  report.eta = summarize(eta, false);
+  report.dihedral = summarize(dihedral, true);
+  report.dihedrals_below_10_deg = static_cast<std::size_t>(
+      std::count_if(dihedral.begin(), dihedral.end(), [](double a) { return a < 10.0; }));
+  for (std::size_t t = 0; t + 6 <= dihedral.size(); t += 6)
+    report.tets_with_dihedral_below_10_deg += std::any_of(
+        dihedral.begin() + t, dihedral.begin() + t + 6, [](double a) { return a < 10.0; });
+  return report;
 }
 
 std::vector<double> edge_lengths(const TetMesh& mesh, const GroupedKeys<int>& edges) {
@@ -214,15 +232,17 @@ QualityReport measure_quality(const TetMesh& mesh) {
   report.volume = summarize(samples.volume, true);
   report.sigma_min = summarize(samples.sigma_min, false);
   report.rho = summarize(samples.rho, false);
-  report.eta = summarize(samples.eta, false);
-  report.dihedral = summarize(samples.dihedral, true);
-  report.dihedrals_below_10_deg = static_cast<std::size_t>(std::count_if(
-      samples.dihedral.begin(), samples.dihedral.end(), [](double a) { return a < 10.0; }));
-  for (std::size_t t = 0; t + 6 <= samples.dihedral.size(); t += 6)
-    report.tets_with_dihedral_below_10_deg +=
-        std::any_of(samples.dihedral.begin() + t, samples.dihedral.begin() + t + 6,
-                    [](double a) { return a < 10.0; });
+  const ShapeReport shapes = measure_tet_shapes(mesh);
+  report.eta = shapes.eta;
+  report.dihedral = shapes.dihedral;
+  report.dihedrals_below_10_deg = shapes.dihedrals_below_10_deg;
+  report.tets_with_dihedral_below_10_deg = shapes.tets_with_dihedral_below_10_deg;
   return report;
+}
+
+ShapeReport measure_shapes(const TetMesh& mesh) {
+  check_indices(mesh);
+  return measure_tet_shapes(mesh);
 }
 
 std::string format_table(const QualityReport& r) {

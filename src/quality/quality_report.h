@@ -38,12 +38,26 @@ struct QualityReport {
   std::size_t tets_with_dihedral_below_10_deg = 0;  // tets with at least one
 };
 
+// The shape measures alone: η and the dihedral angles, the same values as
+// measure_quality's, for callers that need no more (the optimiser's before
+// and after lines), at a fraction of its cost.
+struct ShapeReport {
+  std::size_t tets = 0;
+  Stats eta;       // η, mean ratio
+  Stats dihedral;  // interior dihedral angles in degrees, all six per tet
+  std::size_t dihedrals_below_10_deg = 0;          // angles
+  std::size_t tets_with_dihedral_below_10_deg = 0;  // tets with at least one
+};
+
 // The mesh's distinct edges (u, w), u < w, in order of u then w.
 std::vector<std::pair<int, int>> unique_edge_list(const TetMesh& mesh);
 
 // Measures every tet of the mesh. Throws std::invalid_argument when a tet
 // refers to a vertex that does not exist.
 QualityReport measure_quality(const TetMesh& mesh);
+
+// η and the dihedral angles of every tet; throws like measure_quality.
+ShapeReport measure_shapes(const TetMesh& mesh);
 
 // The counts and the paper's Table 1 (plus a dihedral row), as text.
 std::string format_table(const QualityReport& report);

@@ -149,7 +149,7 @@ void run_fallbacks(stages::BuildState& s, const Options& o, stages::Progress& pr
 }
 
 QualitySummary summarize(const TetMesh& mesh) {
-  const quality::QualityReport q = quality::measure_quality(mesh);
+  const quality::ShapeReport q = quality::measure_shapes(mesh);
   QualitySummary s;
   s.tets = int(q.tets);
   s.eta_mean = q.eta.mean;

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "io/json_writer.h"
 #include "quality/tet_metrics.h"
@@ -166,6 +168,32 @@ TEST_CASE("a vertex index out of range is refused", "[quality]") {
   CHECK_THROWS_AS(q::measure_quality(m), std::invalid_argument);
   m.tets.back() = {0, 1, -1, 2};
   CHECK_THROWS_AS(q::measure_quality(m), std::invalid_argument);
+}
+
+TEST_CASE("measure_shapes gives measure_quality's η and dihedral figures", "[quality]") {
+  TetMesh m = cube_six_tets();
+  const double h = 1e-3;  // and a sliver beside it, for the below-10° counts
+  const int base = int(m.points.size());
+  for (const Point3& p : std::vector<Point3>{{2, 0, 0}, {3, 1, 0}, {2, 1, h}, {3, 0, h}})
+    m.points.push_back(p);
+  m.tets.push_back({base, base + 1, base + 2, base + 3});
+  const q::QualityReport full = q::measure_quality(m);
+  const q::ShapeReport shapes = q::measure_shapes(m);
+  CHECK(shapes.tets == full.tets);
+  for (const auto& [lean, whole] : {std::pair{shapes.eta, full.eta},
+                                    std::pair{shapes.dihedral, full.dihedral}}) {
+    CHECK(lean.count == whole.count);
+    CHECK(lean.min == whole.min);  // the same functions: equal, not close
+    CHECK(lean.mean == whole.mean);
+    CHECK(lean.max == whole.max);
+    CHECK(lean.std == whole.std);
+    CHECK(lean.frac_above_half == whole.frac_above_half);
+  }
+  CHECK(shapes.dihedrals_below_10_deg == 4);
+  CHECK(shapes.dihedrals_below_10_deg == full.dihedrals_below_10_deg);
+  CHECK(shapes.tets_with_dihedral_below_10_deg == 1);
+  m.tets.push_back({0, 1, 2, int(m.points.size())});
+  CHECK_THROWS_AS(q::measure_shapes(m), std::invalid_argument);
 }
 
 TEST_CASE("the JSON has every key, in a fixed order", "[quality][json]") {
