@@ -19,8 +19,9 @@ constexpr double kMinEtaGain = 3e-4;
 // A comfortable star's move that gains less than this is not noticed by the
 // neighbours (TetComplex::move_vertex): it changes their tets too little to
 // be worth revisiting them and retrying their flips, and such moves are most
-// of the late sweeps.
-constexpr double kNoticedEtaGain = 1e-3;
+// of the late sweeps. (1e-2 rather than 1e-3: the optimisation of the cube at
+// h = 1/20 takes 11% less time for the same mean η; 3e-2 saved no more.)
+constexpr double kNoticedEtaGain = 1e-2;
 constexpr int kGradientSteps = 6;  // line searches per visit, at most
 constexpr double kMinObjectiveGain = 1e-12;
 
