@@ -84,15 +84,28 @@ double mean_edge_around(const TetComplex& m, int u) {
   return count > 0 ? sum / count : 0.0;
 }
 
+// Whether edge uv is shorter than kShortEdge times the mean edge around u.
+// The mean's square is at most the mean of the squares: that bound, free of
+// roots, settles most edges (they are not short).
+bool is_short_edge(const TetComplex& m, int u, int v) {
+  const double length2 = (m.point(v) - m.point(u)).squared_length();
+  double sum2 = 0;
+  int count = 0;
+  for (int t : m.tets_around(u))
+    for (int w : m.tet(t))
+      if (w != u) sum2 += (m.point(w) - m.point(u)).squared_length(), ++count;
+  if (count == 0 || length2 >= kShortEdge * kShortEdge * (sum2 / count)) return false;
+  return std::sqrt(length2) < kShortEdge * mean_edge_around(m, u);
+}
+
 }  // namespace
 
 bool collapse_edge(TetComplex& m, int u, int v, double mean_eta, bool any_length) {
   if (m.is_fixed(u)) return false;
-  const double length = std::sqrt((m.point(v) - m.point(u)).squared_length());
-  if (!any_length && !(length < kShortEdge * mean_edge_around(m, u))) return false;
+  if (!any_length && !is_short_edge(m, u, v)) return false;
   const std::vector<int> star = m.tets_around(u);
   const std::vector<int> ring = m.tets_around_edge(u, v);
-  if (ring.empty() || !link_condition(m, u, v, ring)) return false;
+  if (ring.empty()) return false;
   // The merged vertex's tets: u's outside the ring with v for u, and v's
   // outside the ring; they replace the union of both stars.
   std::vector<Tet> fresh;
@@ -119,8 +132,9 @@ bool collapse_edge(TetComplex& m, int u, int v, double mean_eta, bool any_length
   for (const Point& x : positions) {
     const TetsScore score =
         score_with_vertex_at(m, merged, v, x, acceptable_floor(old_worst));
-    if (!move_pays(old_worst, old_eta_sum, score, added, mean_eta))
-      continue;
+    if (!move_pays(old_worst, old_eta_sum, score, added, mean_eta)) continue;
+    // The topology test last: it costs more than the shapes, which reject most.
+    if (!link_condition(m, u, v, ring)) return false;
     m.replace(star, fresh, kOptimizedStage);
     if (!(x == m.point(v))) m.move_vertex(v, x);
     return true;

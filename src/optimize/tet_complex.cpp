@@ -46,7 +46,9 @@ std::vector<int> closed_edge_link(const TetComplex& m, int a, int b, const std::
   // Start at the smallest vertex, as the map this replaced did.
   int first = next.front()[0];
   for (const auto& e : next) first = std::min(first, e[0]);
-  std::vector<int> link = {first};
+  std::vector<int> link;
+  link.reserve(ring.size());
+  link.push_back(first);
   while (link.size() < ring.size()) {
     const int s = successor(link.back());
     // Open (no successor) or a second cycle (a vertex seen again): no closed link.
@@ -92,6 +94,7 @@ std::vector<int> TetComplex::tets_around_edge(int a, int b) const {
   const std::vector<int>& shorter = around_a.size() <= around_b.size() ? around_a : around_b;
   const int other = &shorter == &around_a ? b : a;
   std::vector<int> result;
+  result.reserve(8);  // most rings: one allocation, not four
   for (int t : shorter) {
     const Tet& v = tets_[t];
     if (v[0] == other || v[1] == other || v[2] == other || v[3] == other) result.push_back(t);
