@@ -80,3 +80,23 @@ TEST_CASE("the link condition refuses a collapse that would pinch the mesh", "[o
   // 3 and 4 are not joined by an edge: no ring, no collapse.
   CHECK_FALSE(optimize::collapse_edge(c, 4, 3, 0.0));
 }
+
+TEST_CASE("the link condition refuses a collapse whose shapes pay", "[optimize]") {
+  // The collapse of the first test case, with one tet (0, 2, 4, 6) more (it
+  // overlaps (0, 2, 4, 7); TetComplex does not look): the shapes pay as
+  // before, this tet counting on both sides, but the triangle (0, 2, 4) is in
+  // Lk(6) and in Lk(7) without being around the edge, so the collapse would
+  // make (0, 2, 4, 6) twice.
+  TetMesh mesh = crowded_octahedron();
+  auto pt = [&](int i) { return Point(mesh.points[i][0], mesh.points[i][1], mesh.points[i][2]); };
+  Tet extra = {0, 2, 4, 6};
+  if (CGAL::orientation(pt(extra[0]), pt(extra[1]), pt(extra[2]), pt(extra[3])) !=
+      CGAL::POSITIVE)
+    std::swap(extra[0], extra[1]);
+  mesh.tets.push_back(extra);
+  TetComplex m(mesh, 6);
+  CHECK_FALSE(optimize::collapse_edge(m, 7, 6, 0.0));
+  const TetMesh after = m.to_tet_mesh({});
+  CHECK(after.points.size() == mesh.points.size());
+  CHECK(after.tets.size() == mesh.tets.size());
+}
