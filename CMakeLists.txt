@@ -25,7 +25,7 @@ set_target_properties(tetfront_lib PROPERTIES OUTPUT_NAME tetfront)
 target_include_directories(tetfront_lib
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(tetfront_lib PUBLIC CGAL::CGAL Boost::boost)
+target_link_libraries(tetfront_lib PUBLIC CGAL::CGAL Boost::boost Threads::Threads)
 target_compile_options(tetfront_lib PRIVATE -Wall -Wextra)
 add_library(tetfront::tetfront ALIAS tetfront_lib)
 # Installed as tetfront::tetfront, the same name as the alias in this tree.

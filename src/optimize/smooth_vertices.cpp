@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <future>
 #include <initializer_list>
 #include <utility>
 #include <vector>
@@ -127,8 +129,15 @@ void search_line(const StarScore& star, const Point& x, const Vector& towards,
   }
 }
 
+// Moves v, its change stamps deferred to `touched` when given.
+void commit_move(TetComplex& m, int v, const Point& x, bool noticed, std::vector<int>* touched) {
+  if (touched != nullptr) m.move_vertex_deferred(v, x, noticed, *touched);
+  else m.move_vertex(v, x, noticed);
+}
+
 // The best of the positions x + step (target - x), if better than x.
-bool move_towards_targets(TetComplex& m, int v, const StarScore& star) {
+bool move_towards_targets(TetComplex& m, int v, const StarScore& star,
+                          std::vector<int>* touched) {
   const Point x = m.point(v);
   const TetsScore current = current_score(m, v);
   TetsScore best = current;
@@ -138,13 +147,13 @@ bool move_towards_targets(TetComplex& m, int v, const StarScore& star) {
   for (const Point& target : targets(m, v, current.worst < kComfortableObjective))
     search_line(star, x, target - x, {1.0, 0.5, 0.25}, best, best_position);
   if (best_position == x) return false;
-  m.move_vertex(v, best_position, noticed(best, current));
+  commit_move(m, v, best_position, noticed(best, current), touched);
   return true;
 }
 
 // A line search along the gradient of the star's η sum; true if it moved.
 // Below kComfortableObjective the search follows the worst tet's gradient.
-bool gradient_step(TetComplex& m, int v, const StarScore& star) {
+bool gradient_step(TetComplex& m, int v, const StarScore& star, std::vector<int>* touched) {
   const Point x = m.point(v);
   const TetsScore current = current_score(m, v);
   TetsScore best = current;
@@ -155,18 +164,66 @@ bool gradient_step(TetComplex& m, int v, const StarScore& star) {
   // (A step of 0.3 edge lengths won under one search in a thousand.)
   search_line(star, x, gradient * (edge / norm), {0.1, 0.03, 0.01}, best, best_position);
   if (best_position == x) return false;
-  m.move_vertex(v, best_position, noticed(best, current));
+  commit_move(m, v, best_position, noticed(best, current), touched);
   return true;
+}
+
+// One half of a sweep, its stamps held back: `events` lists, in order, the
+// vertices whose stars a move changed (u >= 0) and the visits (-1 - v).
+struct HalfSweep {
+  std::vector<int> events;
+  std::vector<std::uint8_t> touched;  // per vertex: its star changed in this half
+  int moved = 0;
+};
+
+void sweep_half(TetComplex& m, const std::vector<int>& vertices,
+                const std::vector<long>& visited_at, HalfSweep& half) {
+  half.touched.assign(m.vertex_count(), 0);
+  std::vector<int> touched;
+  for (int v : vertices) {
+    // As a sequential sweep: visit v if its star changed since its last visit.
+    if (m.changed_at(v) <= visited_at[v] && !half.touched[v]) continue;
+    touched.clear();
+    if (smooth_vertex(m, v, &touched)) ++half.moved;
+    for (int u : touched) half.touched[u] = 1, half.events.push_back(u);
+    half.events.push_back(-1 - v);
+  }
 }
 
 }  // namespace
 
-bool smooth_vertex(TetComplex& m, int v) {
+bool smooth_vertex(TetComplex& m, int v, std::vector<int>* touched) {
   if (m.tets_around(v).empty()) return false;
   const StarScore star(m, v);  // v's moves leave the faces opposite it as they are
-  bool moved = move_towards_targets(m, v, star);
-  for (int i = 0; i < kGradientSteps && gradient_step(m, v, star); ++i) moved = true;
+  bool moved = move_towards_targets(m, v, star, touched);
+  for (int i = 0; i < kGradientSteps && gradient_step(m, v, star, touched); ++i) moved = true;
   return moved;
+}
+
+Halves split_at_median_x(const TetComplex& m) {
+  std::vector<std::pair<double, int>> by_x;
+  for (int v = 0; v < m.vertex_count(); ++v)
+    if (!m.is_fixed(v) && !m.tets_around(v).empty()) by_x.push_back({m.point(v).x(), v});
+  Halves h;
+  if (int(by_x.size()) < kMinVerticesToSplit) {
+    for (const auto& entry : by_x) h.separator.push_back(entry.second);
+    std::sort(h.separator.begin(), h.separator.end());
+    return h;
+  }
+  auto median = by_x.begin() + by_x.size() / 2;
+  std::nth_element(by_x.begin(), median, by_x.end());
+  const std::pair<double, int> cut = *median;  // ties in x go by index
+  std::vector<std::uint8_t> upper(m.vertex_count(), 0);
+  for (const auto& entry : by_x) upper[entry.second] = entry >= cut;
+  for (int v = 0; v < m.vertex_count(); ++v) {
+    if (m.is_fixed(v) || m.tets_around(v).empty()) continue;
+    bool touches_upper = false;
+    if (!upper[v])
+      for (int t : m.tets_around(v))
+        for (int u : m.tet(t)) touches_upper = touches_upper || (!m.is_fixed(u) && upper[u]);
+    (upper[v] ? h.upper : touches_upper ? h.separator : h.lower).push_back(v);
+  }
+  return h;
 }
 
 Point ideal_apex(const Point& p, const Point& q, const Point& r, const Point& side) {
@@ -183,9 +240,25 @@ Smoother::Smoother(const TetComplex& mesh) : visited_at_(mesh.vertex_count(), 0)
 
 int Smoother::sweep(TetComplex& mesh) {
   visited_at_.resize(mesh.vertex_count(), 0);
-  int moved = 0;
-  for (int v = 0; v < mesh.vertex_count(); ++v) {
-    if (mesh.is_fixed(v) || mesh.changed_at(v) <= visited_at_[v]) continue;
+  const Halves halves = split_at_median_x(mesh);
+  HalfSweep lower, upper;
+  if (!halves.lower.empty()) {
+    auto lower_done = std::async(std::launch::async, [&] {
+      sweep_half(mesh, halves.lower, visited_at_, lower);
+    });
+    sweep_half(mesh, halves.upper, visited_at_, upper);
+    lower_done.get();
+  }
+  // The stamps held back, in each half's order: a vertex is stamped after
+  // the visits that preceded the change of its star and before those after.
+  for (const HalfSweep* half : {&lower, &upper})
+    for (int event : half->events) {
+      if (event >= 0) mesh.stamp_vertex(event);
+      else visited_at_[-1 - event] = mesh.changes();
+    }
+  int moved = lower.moved + upper.moved;
+  for (int v : halves.separator) {
+    if (mesh.changed_at(v) <= visited_at_[v]) continue;
     if (smooth_vertex(mesh, v)) ++moved;
     visited_at_[v] = mesh.changes();
   }

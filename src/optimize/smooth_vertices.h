@@ -16,6 +16,13 @@ namespace tetfront::optimize {
 // raises the star's minimum objective, or keeps that minimum above
 // min(old minimum, kComfortableObjective) while raising the star's sum.
 // Every incident tet stays positively oriented (exact).
+//
+// A large mesh is swept in two halves at once, on two threads: the free
+// vertices below and above the median x, less those below it with a free
+// neighbour above it, which are swept after both (in index order each). The
+// halves share no tet and read no vertex the other moves, and each keeps its
+// change stamps until both are done: the result does not depend on timing,
+// nor on the machine's cores.
 class Smoother {
  public:
   explicit Smoother(const TetComplex& mesh);
@@ -25,8 +32,23 @@ class Smoother {
   std::vector<long> visited_at_;  // per vertex, mesh.changes() after its last visit
 };
 
-// Moves free vertex v once as a sweep does; true when it moved.
-bool smooth_vertex(TetComplex& mesh, int v);
+// Below this many free vertices a sweep runs on one thread: the split and
+// the thread cost more than they save.
+constexpr int kMinVerticesToSplit = 4000;
+
+// A sweep's free vertices (those with tets) in three lists, each in index
+// order: below the median x (ties by index) without those with a free
+// neighbour at or above it, at or above it, and the rest (the separator,
+// swept after both). With fewer than kMinVerticesToSplit, all are the
+// separator: the sweep is sequential.
+struct Halves {
+  std::vector<int> lower, upper, separator;
+};
+Halves split_at_median_x(const TetComplex& mesh);
+
+// Moves free vertex v once as a sweep does; true when it moved. With
+// `touched`, the move's change stamps are deferred (TetComplex::move_vertex_deferred).
+bool smooth_vertex(TetComplex& mesh, int v, std::vector<int>* touched = nullptr);
 
 // The apex of the regular tet on triangle (p, q, r) (of its mean edge), on
 // the side of the triangle's plane where `side` lies.

@@ -118,6 +118,16 @@ void TetComplex::move_vertex(int v, const Point& p, bool noticed) {
   }
 }
 
+void TetComplex::move_vertex_deferred(int v, const Point& p, bool noticed,
+                                      std::vector<int>& touched) {
+  points_[v] = p;
+  for (int t : tets_of_vertex_[v]) {
+    const Tet& q = tets_[t];
+    shape_[t] = tet_shape(points_[q[0]], points_[q[1]], points_[q[2]], points_[q[3]]);
+    if (noticed) touched.insert(touched.end(), q.begin(), q.end());
+  }
+}
+
 void TetComplex::replace(const std::vector<int>& old, const std::vector<Tet>& fresh,
                          std::uint8_t stage) {
   for (int t : old) {

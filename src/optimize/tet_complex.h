@@ -42,6 +42,13 @@ class TetComplex {
   // that is not `noticed` (a smoothing move of small gain) advances no
   // change stamp: it makes no move be retried.
   void move_vertex(int v, const Point& p, bool noticed = true);
+  // As move_vertex, but a noticed move's change stamps are left to the
+  // caller: the vertices of v's tets go to `touched` (four per tet), for
+  // stamp_vertex later. Two threads may so move vertices whose stars share
+  // no tet and neither's moving vertices, at once.
+  void move_vertex_deferred(int v, const Point& p, bool noticed, std::vector<int>& touched);
+  // The deferred half of a move: v's star changed now.
+  void stamp_vertex(int v) { changed_at_[v] = ++changes_; }
 
   // Kills the tets `old` and adds `fresh` (positively oriented) with `stage`.
   void replace(const std::vector<int>& old, const std::vector<Tet>& fresh, std::uint8_t stage);
