@@ -168,25 +168,31 @@ bool gradient_step(TetComplex& m, int v, const StarScore& star, std::vector<int>
   return true;
 }
 
-// One half of a sweep, its stamps held back: `events` lists, in order, the
-// vertices whose stars a move changed (u >= 0) and the visits (-1 - v).
+// One half of a sweep, its stamps held back: per vertex, whether its star
+// changed before its visit (or with no visit), whether it was visited, and
+// whether its star changed after. A later sweep compares changed_at(v) with
+// visited_at(v), and the flips compare changed_at(v) with older stamps: the
+// stamps are given after both halves in that order, which keeps both.
 struct HalfSweep {
-  std::vector<int> events;
-  std::vector<std::uint8_t> touched;  // per vertex: its star changed in this half
+  static constexpr std::uint8_t kChangedBefore = 1, kVisited = 2, kChangedAfter = 4;
+  std::vector<std::uint8_t> state;  // per vertex, the bits above
   int moved = 0;
 };
 
 void sweep_half(TetComplex& m, const std::vector<int>& vertices,
                 const std::vector<long>& visited_at, HalfSweep& half) {
-  half.touched.assign(m.vertex_count(), 0);
+  half.state.assign(m.vertex_count(), 0);
   std::vector<int> touched;
   for (int v : vertices) {
     // As a sequential sweep: visit v if its star changed since its last visit.
-    if (m.changed_at(v) <= visited_at[v] && !half.touched[v]) continue;
+    if (m.changed_at(v) <= visited_at[v] && !(half.state[v] & HalfSweep::kChangedBefore))
+      continue;
     touched.clear();
     if (smooth_vertex(m, v, &touched)) ++half.moved;
-    for (int u : touched) half.touched[u] = 1, half.events.push_back(u);
-    half.events.push_back(-1 - v);
+    for (int u : touched)
+      half.state[u] |= half.state[u] & HalfSweep::kVisited ? HalfSweep::kChangedAfter
+                                                          : HalfSweep::kChangedBefore;
+    half.state[v] |= HalfSweep::kVisited;  // after its own move's changes
   }
 }
 
@@ -249,13 +255,16 @@ int Smoother::sweep(TetComplex& mesh) {
     sweep_half(mesh, halves.upper, visited_at_, upper);
     lower_done.get();
   }
-  // The stamps held back, in each half's order: a vertex is stamped after
-  // the visits that preceded the change of its star and before those after.
-  for (const HalfSweep* half : {&lower, &upper})
-    for (int event : half->events) {
-      if (event >= 0) mesh.stamp_vertex(event);
-      else visited_at_[-1 - event] = mesh.changes();
-    }
+  // The stamps held back: the changes before the visits, the visits, the
+  // changes after them.
+  for (const std::uint8_t bit :
+       {HalfSweep::kChangedBefore, HalfSweep::kVisited, HalfSweep::kChangedAfter})
+    for (const HalfSweep* half : {&lower, &upper})
+      for (int v = 0; v < int(half->state.size()); ++v) {
+        if (!(half->state[v] & bit)) continue;
+        if (bit == HalfSweep::kVisited) visited_at_[v] = mesh.changes();
+        else mesh.stamp_vertex(v);
+      }
   int moved = lower.moved + upper.moved;
   for (int v : halves.separator) {
     if (mesh.changed_at(v) <= visited_at_[v]) continue;
