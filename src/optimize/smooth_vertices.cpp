@@ -248,13 +248,12 @@ int Smoother::sweep(TetComplex& mesh) {
   visited_at_.resize(mesh.vertex_count(), 0);
   const Halves halves = split_at_median_x(mesh);
   HalfSweep lower, upper;
-  if (!halves.lower.empty()) {
-    auto lower_done = std::async(std::launch::async, [&] {
-      sweep_half(mesh, halves.lower, visited_at_, lower);
-    });
-    sweep_half(mesh, halves.upper, visited_at_, upper);
-    lower_done.get();
-  }
+  std::future<void> lower_done;  // its destructor waits, should the upper half throw
+  if (!halves.lower.empty())
+    lower_done = std::async(std::launch::async,
+                            [&] { sweep_half(mesh, halves.lower, visited_at_, lower); });
+  if (!halves.upper.empty()) sweep_half(mesh, halves.upper, visited_at_, upper);
+  if (lower_done.valid()) lower_done.get();
   // The stamps held back: the changes before the visits, the visits, the
   // changes after them.
   for (const std::uint8_t bit :
