@@ -221,13 +221,16 @@ Halves split_at_median_x(const TetComplex& m) {
   const std::pair<double, int> cut = *median;  // ties in x go by index
   std::vector<std::uint8_t> upper(m.vertex_count(), 0);
   for (const auto& entry : by_x) upper[entry.second] = entry >= cut;
+  const auto has_free_upper_neighbour = [&](int v) {
+    for (int t : m.tets_around(v))
+      for (int u : m.tet(t))
+        if (!m.is_fixed(u) && upper[u]) return true;
+    return false;
+  };
   for (int v = 0; v < m.vertex_count(); ++v) {
     if (m.is_fixed(v) || m.tets_around(v).empty()) continue;
-    bool touches_upper = false;
-    if (!upper[v])
-      for (int t : m.tets_around(v))
-        for (int u : m.tet(t)) touches_upper = touches_upper || (!m.is_fixed(u) && upper[u]);
-    (upper[v] ? h.upper : touches_upper ? h.separator : h.lower).push_back(v);
+    if (upper[v]) h.upper.push_back(v);
+    else (has_free_upper_neighbour(v) ? h.separator : h.lower).push_back(v);
   }
   return h;
 }
