@@ -14,6 +14,16 @@ void IdIndex<Key, Indexable, Split, indexable>::query(const CGAL::Bbox_3& box,
               }));
 }
 
+template <class Key, class Indexable, class Split, Indexable (*indexable)(const Key&)>
+void IdIndex<Key, Indexable, Split, indexable>::repack() {
+  std::vector<Value> values(tree_.begin(), tree_.end());
+  tree_.clear();  // before the packed tree is built: the two never coexist
+  Tree packed(values.begin(), values.end());
+  tree_ = std::move(packed);
+  changes_ = 0;
+  ++repacks_;
+}
+
 template class IdIndex<CGAL::Bbox_3, BBox, boost::geometry::index::quadratic<16>, to_bbox>;
 template class IdIndex<Point, BPoint, boost::geometry::index::rstar<16>, to_bpoint>;
 template class IdIndex<CGAL::Bbox_3, BBox, boost::geometry::index::linear<16>, to_bbox>;

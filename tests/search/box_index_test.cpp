@@ -56,3 +56,62 @@ TEST_CASE("box index: boxes that touch are hits", "[search]") {
   CHECK(sorted_query(index, CGAL::Bbox_3(1, 0, 0, 2, 1, 1)) == std::vector<int>{1});
   CHECK(index.size() == 2u);
 }
+
+TEST_CASE("box index: the packed rebuilds under churn answer as a scan does", "[search]") {
+  // 2,000 unit-ish boxes on a jittered grid, then 12,000 erases and inserts
+  // that move boxes about: far past the rebuild threshold (size + 1024
+  // operations), so the tree is packed several times between queries.
+  BoxIndex index;
+  std::vector<CGAL::Bbox_3> boxes;
+  unsigned state = 12345u;
+  const auto next = [&state] {
+    state = state * 1664525u + 1013904223u;
+    return double(state >> 8) / double(1u << 24);
+  };
+  const auto random_box = [&] {
+    const double x = 20 * next(), y = 20 * next(), z = 20 * next();
+    return CGAL::Bbox_3(x, y, z, x + next(), y + next(), z + next());
+  };
+  for (int id = 0; id < 2000; ++id) {
+    boxes.push_back(random_box());
+    index.insert(id, boxes.back());
+  }
+  const auto scan = [&](const CGAL::Bbox_3& q) {
+    std::vector<int> ids;
+    for (int id = 0; id < int(boxes.size()); ++id)
+      if (CGAL::do_overlap(boxes[id], q)) ids.push_back(id);
+    return ids;
+  };
+  for (int round = 0; round < 6; ++round) {
+    for (int k = 0; k < 1000; ++k) {
+      const int id = int(next() * 2000) % 2000;
+      index.erase(id, boxes[id]);
+      boxes[id] = random_box();
+      index.insert(id, boxes[id]);
+    }
+    for (int q = 0; q < 50; ++q) {
+      const CGAL::Bbox_3 query = random_box();
+      CHECK(sorted_query(index, query) == scan(query));
+    }
+  }
+  CHECK(index.size() == 2000u);
+  CHECK(index.repacks() >= 3u);
+  // Touching is still a hit after the rebuilds.
+  const CGAL::Bbox_3 corner(boxes[7].xmax(), boxes[7].ymax(), boxes[7].zmax(), 30, 30, 30);
+  const std::vector<int> hits = sorted_query(index, corner);
+  CHECK(std::find(hits.begin(), hits.end(), 7) != hits.end());
+}
+
+TEST_CASE("point index: inserts alone never rebuild; erases count", "[search]") {
+  PointIndex index;
+  for (int i = 0; i < 5000; ++i) index.insert(i, Point(i % 17, (i / 17) % 17, i / 289));
+  CHECK(index.repacks() == 0u);
+  for (int i = 0; i < 5000; i += 2) index.erase(i, Point(i % 17, (i / 17) % 17, i / 289));
+  // Packed after 512 erases (5,512 changes, 4,488 held + 1,024); the other
+  // 1,988 stay below the packed tree's 4,488 + 1,024.
+  CHECK(index.repacks() == 1u);
+  std::vector<int> ids;
+  index.query(CGAL::Bbox_3(0, 0, 0, 16, 16, 20), ids);
+  CHECK(ids.size() == 2500u);
+  for (int id : ids) CHECK(id % 2 == 1);
+}
