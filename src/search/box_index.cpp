@@ -18,8 +18,7 @@ template <class Key, class Indexable, class Split, Indexable (*indexable)(const 
 void IdIndex<Key, Indexable, Split, indexable>::repack() {
   std::vector<Value> values(tree_.begin(), tree_.end());
   tree_.clear();  // before the packed tree is built: the two never coexist
-  Tree packed(values.begin(), values.end());
-  tree_ = std::move(packed);
+  tree_ = Tree(values.begin(), values.end());
   changes_ = 0;
   ++repacks_;
 }

@@ -58,9 +58,9 @@ TEST_CASE("box index: boxes that touch are hits", "[search]") {
 }
 
 TEST_CASE("box index: the packed rebuilds under churn answer as a scan does", "[search]") {
-  // 2,000 unit-ish boxes on a jittered grid, then 12,000 erases and inserts
-  // that move boxes about: far past the rebuild threshold (size + 1024
-  // operations), so the tree is packed several times between queries.
+  // 2,000 boxes up to 1 wide at random places in [0, 20]^3, then 6,000 moves
+  // (an erase and an insert each): far past the rebuild threshold (size +
+  // 1024 operations), so the tree is packed several times between queries.
   BoxIndex index;
   std::vector<CGAL::Bbox_3> boxes;
   unsigned state = 12345u;
@@ -104,9 +104,10 @@ TEST_CASE("box index: the packed rebuilds under churn answer as a scan does", "[
 
 TEST_CASE("point index: inserts alone never rebuild; erases count", "[search]") {
   PointIndex index;
-  for (int i = 0; i < 5000; ++i) index.insert(i, Point(i % 17, (i / 17) % 17, i / 289));
+  const auto grid_point = [](int i) { return Point(i % 17, (i / 17) % 17, i / 289); };
+  for (int i = 0; i < 5000; ++i) index.insert(i, grid_point(i));
   CHECK(index.repacks() == 0u);
-  for (int i = 0; i < 5000; i += 2) index.erase(i, Point(i % 17, (i / 17) % 17, i / 289));
+  for (int i = 0; i < 5000; i += 2) index.erase(i, grid_point(i));
   // Packed after 512 erases (5,512 changes, 4,488 held + 1,024); the other
   // 1,988 stay below the packed tree's 4,488 + 1,024.
   CHECK(index.repacks() == 1u);
