@@ -59,13 +59,15 @@ void Front::count_edges(const std::array<int, 3>& v, int delta) {
 }
 
 void Front::link_faces(int face, int delta) {
-  for (int x : faces_[face].v) {
-    std::vector<int>& around = star(x).faces;
+  const std::array<int, 3> v = faces_[face].v;
+  for (int x : v) {
+    std::vector<StarFace>& around = star(x).faces;
     if (delta > 0) {
       if (around.empty()) node_index_.insert(x, points_[x]);
-      around.push_back(face);
+      around.push_back({face, v});
     } else {
-      around.erase(std::find(around.begin(), around.end(), face));
+      around.erase(std::find_if(around.begin(), around.end(),
+                                [face](const StarFace& s) { return s.id == face; }));
       if (around.empty()) {
         node_index_.erase(x, points_[x]);
         nodes_left_log_.push_back(x);
@@ -107,11 +109,11 @@ void Front::remove(int face) {
 
 int Front::find(int a, int b, int c) const {
   if (a >= int(stars_.size())) return -1;
-  for (int f : stars_[a].faces) {
-    const auto& v = faces_[f].v;
+  for (const StarFace& f : stars_[a].faces) {
+    const auto& v = f.v;
     const bool has_b = v[0] == b || v[1] == b || v[2] == b;
     const bool has_c = v[0] == c || v[1] == c || v[2] == c;
-    if (has_b && has_c) return f;
+    if (has_b && has_c) return f.id;
   }
   return -1;
 }
