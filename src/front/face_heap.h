@@ -3,12 +3,15 @@
 // left the front are skipped lazily by the caller.
 //
 // A pass fills one heap (H_Rej) and then drains it as the next pass's H_Ω,
-// and most of what it holds are faces the retry filter skips, popped and
-// pushed again every pass. So this is a vector sorted once when popping
-// begins (a push after that sorts what is left again): the same order as a
-// binary heap's, at a fraction of its cost.
+// so what is pushed before popping begins is kept in a vector sorted once,
+// at the first pop: the same order as a binary heap's, at a fraction of its
+// cost. The few faces pushed while popping (a rejected face woken during a
+// pass, ahead of the pass's position) go to a binary heap beside it, and a
+// pop takes the smaller of the two fronts.
 #pragma once
 #include <algorithm>
+#include <functional>
+#include <queue>
 #include <utility>
 #include <vector>
 
@@ -17,29 +20,46 @@ namespace tetfront::front {
 class FaceHeap {
  public:
   void push(double key, int face) {
-    if (next_ > 0) {  // popping had begun: keep what is left, then sort again
-      entries_.erase(entries_.begin(), entries_.begin() + next_);
-      next_ = 0;
+    if (popping_) {
+      late_.emplace(key, face);
+    } else {
+      sorted_.emplace_back(key, face);
     }
-    entries_.emplace_back(key, face);
-    sorted_ = false;
   }
-  bool empty() const { return next_ == entries_.size(); }
-  std::size_t size() const { return entries_.size() - next_; }
+  bool empty() const { return size() == 0; }
+  std::size_t size() const { return sorted_.size() - next_ + late_.size(); }
   // The face of the smallest (key, face); the heap must not be empty.
   int pop() {
-    if (!sorted_) {
-      std::sort(entries_.begin(), entries_.end());
-      sorted_ = true;
+    if (!popping_) {
+      std::sort(sorted_.begin(), sorted_.end());
+      popping_ = true;
     }
-    return entries_[next_++].second;
+    const bool from_late =
+        next_ == sorted_.size() || (!late_.empty() && late_.top() < sorted_[next_]);
+    if (from_late) {
+      last_popped_ = late_.top();
+      late_.pop();
+    } else {
+      last_popped_ = sorted_[next_++];
+    }
+    popped_any_ = true;
+    return last_popped_.second;
+  }
+  // Whether (key, face) comes after the last entry popped (or nothing was
+  // popped yet): pushed now, it is popped in this heap's order, as if it had
+  // been pushed before popping began.
+  bool ahead(double key, int face) const {
+    return !popped_any_ || last_popped_ < Entry(key, face);
   }
 
  private:
   using Entry = std::pair<double, int>;
-  std::vector<Entry> entries_;
-  std::size_t next_ = 0;  // entries_[0, next_) were popped
-  bool sorted_ = true;
+  std::vector<Entry> sorted_;  // pushed before the first pop; [0, next_) popped
+  std::size_t next_ = 0;
+  bool popping_ = false;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> late_;
+  Entry last_popped_{0.0, -1};
+  bool popped_any_ = false;
 };
 
 }  // namespace tetfront::front

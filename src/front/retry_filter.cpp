@@ -119,6 +119,7 @@ const std::vector<CandidateVerdict>& RetryFilter::verdicts(int face) const {
 
 void RetryFilter::wake(int face) {
   ticket_[face] = 0;
+  woken_.push_back(face);
   const auto it = waiting_.find(face);
   live_links_ -= it->second.links;
   spheres_.erase(face, it->second.sphere.box());
@@ -164,6 +165,7 @@ void RetryFilter::next_level(const StillRejected& still_rejected) {
 }
 
 void RetryFilter::clear() {
+  for (const auto& [face, waiting] : waiting_) woken_.push_back(face);
   spheres_.clear();
   waiting_.clear();
   std::fill(ticket_.begin(), ticket_.end(), 0);

@@ -96,6 +96,11 @@ class RetryFilter {
 
   // True when the face was rejected and no event woke it since.
   bool unchanged(int face) const { return face < int(ticket_.size()) && ticket_[face] != 0; }
+  // The rejected faces woken since the last clear_woken(), by an event,
+  // next_level or clear: the mesher's passes hold only the awake faces, and
+  // put these back (a pass then never pops a face only to skip it).
+  const std::vector<int>& woken() const { return woken_; }
+  void clear_woken() { woken_.clear(); }
   // The verdicts of the face's last rejection (empty if none), in this
   // stage or, handed over (take_verdicts), an earlier one. They outlive a
   // level: a verdict says at which levels it holds.
@@ -171,6 +176,7 @@ class RetryFilter {
   void drop_stale_waiters();
 
   std::vector<int> ticket_;  // per face: 0, or the ticket of its current rejection
+  std::vector<int> woken_;
   // Per waiting face, its search sphere (whose box it is indexed by): a
   // map, since only rejected faces wait and a vector over all face ids ever
   // made was a third of the peak heap.

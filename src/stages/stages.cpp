@@ -39,9 +39,20 @@ void report_changes(BuildState& s, std::size_t points_before, front::RetryFilter
   s.front.clear_changes();
 }
 
+// Where the faces the retry filter woke go: with key 0, as rejected faces,
+// into the pass's own heap when that key comes after its last pop (they
+// would have been popped later in this pass), else into the next pass's.
+void requeue_woken(front::RetryFilter& retry, front::FaceHeap& active,
+                   front::FaceHeap& rejected) {
+  for (int face : retry.woken()) (active.ahead(0.0, face) ? active : rejected).push(0.0, face);
+  retry.clear_woken();
+}
+
 // One advancing-front pass (Alg. 3 / 4) over the faces of `active`. New
 // faces go to `rejected` keyed by area; a rejected base face goes there with
-// key 0, so the oldest faces lead the next pass (paper §2.4).
+// key 0, so the oldest faces lead the next pass (paper §2.4). A rejected
+// face sleeps in the retry filter instead until an event wakes it (it
+// would be popped and skipped meanwhile), then takes that place.
 int run_pass(BuildState& s, const LoopCriteria& k, front::FaceHeap& active,
              front::FaceHeap& rejected, front::RetryFilter& retry, PlacementWorkspace& ws,
              Progress& progress, int level, int loop) {
@@ -50,21 +61,17 @@ int run_pass(BuildState& s, const LoopCriteria& k, front::FaceHeap& active,
   Rejection why;
   while (!active.empty() && !progress.stopped()) {
     const int face = active.pop();
-    if (!s.front.alive(face)) continue;
-    if (retry.unchanged(face)) {
-      rejected.push(0.0, face);
-      continue;
-    }
+    if (!s.front.alive(face) || retry.unchanged(face)) continue;
     const std::size_t points_before = s.points.size();
     if (!place_tet(s, face, k, retry.verdicts(face), ws, new_faces, why)) {
       retry.rejected(face, s.front.face(face).v, why.sphere, why.tried, why.blockers,
-                     why.verdicts);
-      rejected.push(0.0, face);
+                     why.verdicts);  // asleep now
       progress.rejected();
       continue;
     }
     ++created;
     report_changes(s, points_before, retry);
+    requeue_woken(retry, active, rejected);
     for (int f : new_faces)
       if (f >= 0) rejected.push(s.front.face(f).area, f);
     progress.update(k.stage, level, loop, std::size_t(s.alive_tets()), s.front.size());
@@ -102,6 +109,7 @@ void run_levels(BuildState& s, const std::vector<LoopCriteria>& levels, front::R
       });
     else
       retry.clear();
+    requeue_woken(retry, active, active);  // between passes: all into the next one
     const bool stall_stops =
         levels[level].stage == 2 && level + 1 == int(levels.size()) &&
         s.params.last_level_stall_passes > 0;

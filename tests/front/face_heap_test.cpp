@@ -1,5 +1,6 @@
 // FaceHeap pops as a binary min-heap of (key, face) does: smallest key
-// first, ties by face id, also when faces are pushed after popping began.
+// first, ties by face id, also when faces are pushed after popping began;
+// and it tells whether an entry pushed now comes after the last pop.
 #include <catch2/catch.hpp>
 
 #include <functional>
@@ -66,5 +67,26 @@ TEST_CASE("face heap: empty, and one face pushed twice", "[front]") {
   CHECK(heap.pop() == 9);
   CHECK(heap.pop() == 3);
   CHECK(heap.pop() == 3);
+  CHECK(heap.empty());
+}
+
+TEST_CASE("face heap: an entry ahead of the last pop is popped in its place", "[front]") {
+  FaceHeap heap;
+  CHECK(heap.ahead(0.0, -5));  // nothing popped yet
+  heap.push(0.0, 1);
+  heap.push(0.0, 5);
+  heap.push(0.3, 2);
+  CHECK(heap.pop() == 1);
+  CHECK(heap.ahead(0.0, 3));
+  CHECK_FALSE(heap.ahead(0.0, 1));  // the entry just popped
+  CHECK_FALSE(heap.ahead(0.0, 0));
+  heap.push(0.0, 3);  // late: between the popped 1 and the waiting 5
+  CHECK(heap.size() == 3);
+  CHECK(heap.pop() == 3);
+  CHECK(heap.pop() == 5);
+  CHECK(heap.ahead(0.1, 9));
+  CHECK(heap.pop() == 2);
+  CHECK_FALSE(heap.ahead(0.0, 9));  // past the zero keys
+  CHECK(heap.ahead(0.3, 4));
   CHECK(heap.empty());
 }

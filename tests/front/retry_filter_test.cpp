@@ -244,3 +244,23 @@ TEST_CASE("retry filter: a measure rounds up to a float", "[front][retry_filter]
   }
   CHECK(rounded_up(0.5) == 0.5f);
 }
+
+TEST_CASE("retry filter: each woken face is logged once, by its event or a new level",
+          "[front][retry_filter]") {
+  RetryFilter filter;
+  for (int face : {5, 6, 7})
+    filter.rejected(face, {0, 1, 2}, kSearch, {}, {Blocker::face(10 + face)}, kNoVerdicts);
+  CHECK(filter.woken().empty());
+  filter.face_removed(15);
+  CHECK(filter.woken() == std::vector<int>{5});
+  filter.face_removed(15);  // its waits are gone: not logged again
+  CHECK(filter.woken() == std::vector<int>{5});
+  filter.clear_woken();
+  // A level that keeps face 6 asleep wakes face 7 alone.
+  filter.next_level([](int face, const std::vector<CandidateVerdict>&) { return face == 6; });
+  CHECK(filter.woken() == std::vector<int>{7});
+  filter.clear_woken();
+  filter.clear();  // every face still asleep wakes
+  CHECK(filter.woken() == std::vector<int>{6});
+  CHECK_FALSE(filter.unchanged(6));
+}
