@@ -59,15 +59,13 @@ void Front::count_edges(const std::array<int, 3>& v, int delta) {
 }
 
 void Front::link_faces(int face, int delta) {
-  const std::array<int, 3> v = faces_[face].v;
-  for (int x : v) {
-    std::vector<StarFace>& around = star(x).faces;
+  for (int x : faces_[face].v) {
+    std::vector<int>& around = star(x).faces;
     if (delta > 0) {
       if (around.empty()) node_index_.insert(x, points_[x]);
-      around.push_back({face, v});
+      around.push_back(face);
     } else {
-      around.erase(std::find_if(around.begin(), around.end(),
-                                [face](const StarFace& s) { return s.id == face; }));
+      around.erase(std::find(around.begin(), around.end(), face));
       if (around.empty()) {
         node_index_.erase(x, points_[x]);
         nodes_left_log_.push_back(x);
@@ -109,11 +107,11 @@ void Front::remove(int face) {
 
 int Front::find(int a, int b, int c) const {
   if (a >= int(stars_.size())) return -1;
-  for (const StarFace& f : stars_[a].faces) {
-    const auto& v = f.v;
+  for (int f : stars_[a].faces) {
+    const auto& v = faces_[f].v;
     const bool has_b = v[0] == b || v[1] == b || v[2] == b;
     const bool has_c = v[0] == c || v[1] == c || v[2] == c;
-    if (has_b && has_c) return f.id;
+    if (has_b && has_c) return f;
   }
   return -1;
 }

@@ -85,14 +85,8 @@ class Front {
   bool alive(int face) const { return faces_[face].alive; }
   // Whether the blocker's face, node or edge is on the front.
   bool on_front(const Blocker& b) const;
-  // An alive face around a vertex, with a copy of its vertices (as in
-  // face(id).v): the scans of a star then read no face record.
-  struct StarFace {
-    int id;
-    std::array<int, 3> v;
-  };
-  // The alive faces that have vertex v, in the order they were added.
-  const std::vector<StarFace>& faces_around(int v) const {
+  // The alive faces that have vertex v.
+  const std::vector<int>& faces_around(int v) const {
     return v < int(stars_.size()) ? stars_[v].faces : no_faces_;
   }
   const FrontFace& face(int id) const { return faces_[id]; }
@@ -133,7 +127,7 @@ class Front {
   // other end with the edge's face count: a front vertex has a dozen or so,
   // so a scan beats a hash lookup.
   struct Star {
-    std::vector<StarFace> faces;
+    std::vector<int> faces;
     std::vector<std::pair<int, int>> edges;  // (higher end, faces), higher ends only
   };
   Star& star(int v);
@@ -146,7 +140,7 @@ class Front {
   Point origin_ = CGAL::ORIGIN;
   ChunkedStore<FrontFace, 14> faces_;  // by id
   std::vector<Star> stars_;
-  const std::vector<StarFace> no_faces_;
+  const std::vector<int> no_faces_;
   search::BoxIndex index_;
   search::PointIndex node_index_;  // the vertices with alive faces
   std::size_t alive_count_ = 0;

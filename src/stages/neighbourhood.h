@@ -50,7 +50,6 @@ struct Neighbourhood {
   // these small numbers.
   struct IncidentFace {
     int id;
-    std::array<int, 3> v;  // as in Front::face(id).v
     std::array<int, 3> corner;
     int mask;  // the bits 1 << corner[j] of its vertices in E
   };
@@ -64,6 +63,8 @@ struct Neighbourhood {
     ValidityHints validity_hints;  // V2's, for this base face
     std::vector<int> node_stamp;  // per vertex: the last `stamp` that listed it
     int stamp = 0;
+    std::vector<int> face_stamp;  // per face: the last `face_stamp_now` that listed it
+    int face_stamp_now = 0;
   };
   mutable Scratch scratch;
 };

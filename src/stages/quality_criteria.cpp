@@ -104,28 +104,28 @@ class CriteriaCheck {
   }
 
   // The front faces with a vertex of E, base left out: the only ones that
-  // share a vertex or an edge with a new face, which Q6 and Q7 need. Each
-  // face once, in the order met: E's vertices in corner order, a face
-  // skipped in a later vertex's star when it has an earlier corner.
+  // share a vertex or an edge with a new face, which Q6 and Q7 need.
   const std::vector<IncidentFace>& incident_faces() const {
     std::vector<IncidentFace>& out = near_.scratch.incident;
     if (incident_ready_) return out;
     out.clear();
-    auto add_faces_around = [&](int x, int x_corner) {
-      for (const front::Front::StarFace& f : front_.faces_around(x)) {
-        if (f.id == near_.base) continue;
-        IncidentFace face{f.id, f.v, {}, 0};
-        bool met_before = false;
+    Neighbourhood::Scratch& s = near_.scratch;
+    ++s.face_stamp_now;  // each face once, in the order met (no sort)
+    auto add_faces_around = [&](int x) {
+      for (int f : front_.faces_around(x)) {
+        if (f >= int(s.face_stamp.size())) s.face_stamp.resize(2 * f + 16, 0);
+        if (s.face_stamp[f] == s.face_stamp_now || f == near_.base) continue;
+        s.face_stamp[f] = s.face_stamp_now;
+        IncidentFace face{f, {}, 0};
         for (int j = 0; j < 3; ++j) {
-          face.corner[j] = corner_of(f.v[j]);
+          face.corner[j] = corner_of(front_.face(f).v[j]);
           if (face.corner[j] >= 0) face.mask |= 1 << face.corner[j];
-          met_before |= face.corner[j] >= 0 && face.corner[j] < x_corner;
         }
-        if (!met_before) out.push_back(face);
+        out.push_back(face);
       }
     };
-    for (int i = 0; i < 3; ++i) add_faces_around(c_.base[i], i);
-    if (c_.apex >= 0) add_faces_around(c_.apex, 3);
+    for (int x : c_.base) add_faces_around(x);
+    if (c_.apex >= 0) add_faces_around(c_.apex);
     incident_ready_ = true;
     return out;
   }
@@ -274,7 +274,7 @@ class CriteriaCheck {
     for (const SideFace& s : open_sides())
       for (const IncidentFace& f : incident) {
         if ((f.mask & s.mask) == 0) continue;  // no edge from a vertex of s
-        const auto& v = f.v;
+        const auto& v = front_.face(f.id).v;
         for (int i = 0; i < 3; ++i) {
           const int cu = f.corner[i], cw = f.corner[(i + 1) % 3];
           const bool hu = cu >= 0 && (s.mask >> cu & 1), hw = cw >= 0 && (s.mask >> cw & 1);
@@ -314,7 +314,7 @@ class CriteriaCheck {
       for (const IncidentFace& f : incident) {
         const int shared = f.mask & s.mask;
         if ((shared & (shared - 1)) == 0 || closes(f.id)) continue;  // no edge of s
-        const auto& v = f.v;
+        const auto& v = front_.face(f.id).v;
         for (int i = 0; i < 3; ++i) {
           const int edge = (1 << s.corner[i]) | (1 << s.corner[(i + 1) % 3]);
           if ((f.mask & edge) != edge) continue;

@@ -97,8 +97,7 @@ bool is_valid(const std::vector<Point>& points, const front::Front& front,
   if (tree_answers_each_query(front, near)) {
     for (int x : {c.base[0], c.base[1], c.base[2], c.apex}) {
       if (x < 0) continue;  // a new node has no faces
-      for (const front::Front::StarFace& around : front.faces_around(x)) {
-        const int f = around.id;
+      for (int f : front.faces_around(x)) {
         if (f != near.base && face_conflicts(points, front, c, open, f)) {
           blocker = front::Blocker::face(f);
           hints.add(blocker);

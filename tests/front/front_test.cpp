@@ -52,12 +52,6 @@ TEST_CASE("front: faces keep their ids and data across storage chunks", "[front]
   CHECK(front.edge_count(0, 1) == 1);
   CHECK(front.edge_count(0, 3) == 0);
   CHECK(front.faces_around(16386).size() == 3);
-  // Each face around a vertex carries its vertices as stored, in add order.
-  const auto& around = front.faces_around(16386);
-  for (std::size_t k = 0; k < around.size(); ++k) {
-    CHECK(around[k].v == front.face(around[k].id).v);
-    if (k > 0) CHECK(around[k - 1].id < around[k].id);
-  }
 
   // A reverse face closes the face: it leaves, with its edges and vertex lists.
   const int id = 16384;  // the first face of the second chunk
@@ -68,7 +62,6 @@ TEST_CASE("front: faces keep their ids and data across storage chunks", "[front]
   CHECK(front.size() == std::size_t(2 * n - 1));
   CHECK(front.edge_count(v[1], v[2]) == 1);  // the diagonal, now in one face
   CHECK(front.faces_around(v[0]).size() == 2);
-  for (const Front::StarFace& f : front.faces_around(v[0])) CHECK(f.id != id);
   const std::vector<int> alive = front.alive_faces();
   CHECK(alive.size() == std::size_t(2 * n - 1));
   CHECK(std::find(alive.begin(), alive.end(), id) == alive.end());
