@@ -42,24 +42,22 @@ class FaceHeap {
     } else {
       last_popped_ = sorted_[next_++];
     }
-    popped_any_ = true;
     return last_popped_.second;
   }
   // Whether (key, face) comes after the last entry popped (or nothing was
   // popped yet): pushed now, it is popped in this heap's order, as if it had
   // been pushed before popping began.
   bool ahead(double key, int face) const {
-    return !popped_any_ || last_popped_ < Entry(key, face);
+    return !popping_ || last_popped_ < Entry(key, face);
   }
 
  private:
   using Entry = std::pair<double, int>;
   std::vector<Entry> sorted_;  // pushed before the first pop; [0, next_) popped
   std::size_t next_ = 0;
-  bool popping_ = false;
+  bool popping_ = false;  // from the first pop on
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> late_;
-  Entry last_popped_{0.0, -1};
-  bool popped_any_ = false;
+  Entry last_popped_{0.0, -1};  // read only once popping_
 };
 
 }  // namespace tetfront::front
