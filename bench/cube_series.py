@@ -237,7 +237,8 @@ def cell(row, key):
         return "—"
     value = row[key]
     if key in QUALITY_KEYS:
-        return "%.3f (%.0f%%)" % (value, 100.0 * row[key + "_frac"])
+        fraction = row[key + "_frac"]  # below 1, at most 99%: never a rounded-up 100%
+        return "%.3f (%.0f%%)" % (value, min(100.0 * fraction, 99.0) if fraction < 1 else 100.0)
     formats = dict(stage1_pct="%.1f", seconds="%.3f", tets_per_s="%.0f",
                    peak_rss_mb="%.1f", dihedral_min="%.2f")
     return formats[key] % value if key in formats else str(value)

@@ -71,12 +71,17 @@ def tetfront_row(tetfront, surface, tmp, timeout):
         row.update({
             "opt_pct": f"{100.0 * s['optimize'] / generation:.0f}",
             "eta": f"{b['eta_mean']:.3f} → {a['eta_mean']:.3f}",
-            "eta_half": f"{100 * b['eta_frac_above_half']:.2f} → {100 * a['eta_frac_above_half']:.2f}",
+            "eta_half": f"{percent(b['eta_frac_above_half'])} → {percent(a['eta_frac_above_half'])}",
             "dihedral_min": f"{b['dihedral_min']:.1f} → {a['dihedral_min']:.1f}",
             "below10": f"{pct_tets_below_10(b):.2f} → {pct_tets_below_10(a):.2f}",
             "worse": a["eta_mean"] < b["eta_mean"] or a["dihedral_min"] < b["dihedral_min"],
         })
     return row, None
+
+
+def percent(fraction):
+    """Two decimals; below 1 at most 99.99, so one poor tet never reads as 100.00."""
+    return f"{min(100.0 * fraction, 99.99) if fraction < 1 else 100.0 * fraction:.2f}"
 
 
 def netgen_cell(tetfront, surface, size, tmp, timeout):

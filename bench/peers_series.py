@@ -378,6 +378,8 @@ def cell(row, key):
         return "—"
     formats = dict(size="%.4g", edge_ratio="%.3f", seconds="%.3f", tets_per_s="%.0f",
                    peak_rss_mb="%.1f", eta_half_pct="%.1f", dihedral_min="%.2f")
+    if key == "eta_half_pct" and value < 100.0:
+        value = min(value, 99.9)  # one tet at or below 0.5 must not print as 100.0
     return formats[key] % value if key in formats else str(value).replace("|", "/")
 
 

@@ -27,7 +27,8 @@ std::string format_summary(const char* name, const QualitySummary& s) {
   std::snprintf(buffer, sizeof buffer,
                 "  %-7s %8d tets  η mean %.4f min %.4f  η>0.5 %.2f%%  dihedral %.2f..%.2f°  "
                 "%d below 10°\n",
-                name, s.tets, s.eta_mean, s.eta_min, 100.0 * s.eta_frac_above_half, s.dihedral_min,
+                name, s.tets, s.eta_mean, s.eta_min,
+                100.0 * quality::printable_fraction(s.eta_frac_above_half, 1e-4), s.dihedral_min,
                 s.dihedral_max, s.dihedrals_below_10);
   return buffer;
 }

@@ -202,9 +202,10 @@ std::string cell(double value) {
 }
 
 std::string table_row(const std::string& label, const Stats& s) {
+  // cell() prints four significant digits.
   return pad(label, 10) + cell(s.min) + cell(s.mean) + cell(s.max) + cell(s.std) + "  |" +
          cell(s.norm_min) + cell(s.norm_max) + cell(s.norm_std) + "  |" +
-         cell(s.frac_above_half) + "\n";
+         cell(printable_fraction(s.frac_above_half, 1e-4)) + "\n";
 }
 
 }  // namespace
@@ -243,6 +244,10 @@ QualityReport measure_quality(const TetMesh& mesh) {
 ShapeReport measure_shapes(const TetMesh& mesh) {
   check_indices(mesh);
   return measure_tet_shapes(mesh);
+}
+
+double printable_fraction(double fraction, double resolution) {
+  return fraction < 1.0 ? std::min(fraction, 1.0 - resolution) : fraction;
 }
 
 std::string format_table(const QualityReport& r) {

@@ -59,6 +59,11 @@ QualityReport measure_quality(const TetMesh& mesh);
 // η and the dihedral angles of every tet; throws like measure_quality.
 ShapeReport measure_shapes(const TetMesh& mesh);
 
+// A fraction as printed to `resolution` (e.g. 1e-4 for a percentage with two
+// decimals): below 1 it is at most 1 - resolution, so a mesh with one tet
+// below the threshold never reads as 100.00%; otherwise it is `fraction`.
+double printable_fraction(double fraction, double resolution);
+
 // The counts and the paper's Table 1 (plus a dihedral row), as text.
 std::string format_table(const QualityReport& report);
 

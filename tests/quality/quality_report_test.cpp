@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -295,4 +296,32 @@ TEST_CASE("JsonObject: escaping, nesting, numbers, order", "[json]") {
   CHECK_FALSE(o.contains("missing"));
   CHECK_THROWS_AS(o.add("count", 1), std::logic_error);
   CHECK(JsonObject().str() == "{}");
+}
+
+TEST_CASE("printable_fraction: a shortfall never prints as the whole") {
+  CHECK(q::printable_fraction(1.0, 1e-4) == 1.0);
+  CHECK(q::printable_fraction(0.5, 1e-4) == 0.5);
+  CHECK(q::printable_fraction(0.0, 1e-4) == 0.0);
+  CHECK(std::isnan(q::printable_fraction(std::nan(""), 1e-4)));
+  const double one_short = 1.0 - 1.0 / 37179;  // one tet of 37,179
+  char percent[16];
+  std::snprintf(percent, sizeof percent, "%.2f", 100.0 * one_short);
+  REQUIRE(std::string(percent) == "100.00");  // what plain rounding prints
+  std::snprintf(percent, sizeof percent, "%.2f", 100.0 * q::printable_fraction(one_short, 1e-4));
+  CHECK(std::string(percent) == "99.99");
+}
+
+TEST_CASE("format_table: one flat tet among 30,000 regular ones is not 100% above 0.5") {
+  TetMesh m;
+  m.points = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 1}, {0.4, 0.4, 0.2}};
+  for (int i = 0; i < 30000; ++i) m.tets.push_back({0, 1, 2, 3});  // regular
+  m.tets.push_back({0, 1, 2, 4});  // nearly on the plane x + y + z = 1
+  if (signed_volume(m, m.tets.back()) < 0) std::swap(m.tets.back()[1], m.tets.back()[2]);
+  const q::QualityReport r = q::measure_quality(m);
+  REQUIRE(r.eta.frac_above_half == Approx(30000.0 / 30001));
+  const std::string table = q::format_table(r);
+  const std::size_t row = table.find("\nη ");
+  REQUIRE(row != std::string::npos);
+  const std::string line = table.substr(row + 1, table.find('\n', row + 1) - row - 1);
+  CHECK(line.substr(line.size() - 10) == " 9.999e-01");
 }
