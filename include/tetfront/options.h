@@ -46,6 +46,13 @@ struct Options {
   // runs on the meshing thread.
   std::function<bool()> should_stop;
 
+  // Wall-clock seconds for the run; 0: no limit. Checked where should_stop is
+  // polled. Past it, generation stops (Status::not_converged, with
+  // MeshResult::time_limit_reached); once the front is empty, the
+  // optimisation stops before its next sweep (or does not start) and the mesh
+  // as it is then is certified and returned. Certifying it comes after the limit.
+  double time_limit = 0.0;
+
   // Restarts by size perturbation (paper §2): h_E <- h_E (1 + delta_k) for
   // the k-th restart, |delta_k| <= 0.15.
   std::array<double, 6> restart_deltas = {0.05, -0.05, 0.10, -0.10, 0.15, -0.15};

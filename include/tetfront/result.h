@@ -49,6 +49,7 @@ struct OptimizationReport {
   int faces_flipped = 0;   // 2-3 flips
   int edges_collapsed = 0; // short edges collapsed, each removing a Steiner vertex
   int edges_split = 0;     // edges split by a new Steiner vertex (last resort on a bad tet)
+  bool cut_by_time_limit = false;  // stopped (or skipped) at Options::time_limit
   QualitySummary before, after;
 };
 
@@ -74,6 +75,7 @@ struct MeshResult {
   double size_used = 0;              // h_E (uniform) or the cap (graded) of the last try
   SizeFieldReport size_field;
   int front_faces_left = 0;          // 0 when converged
+  bool time_limit_reached = false;   // Options::time_limit passed (see there)
   bool certified = false;            // true only if the certificate ran and passed
   std::vector<std::string> certificate_failures;
   OptimizationReport optimization;

@@ -3,6 +3,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include <cstdio>
 #include <functional>
 #include <optional>
 #include <string>
@@ -74,12 +75,16 @@ py::tuple mesh_surface_to_python(const SurfaceMesh& unchecked, const std::string
   if (raised) throw *raised;
   raise_pending_signals();
   const py::dict report = json_dict(json);
-  if (result.status == Status::not_converged && !k.partial)
+  if (result.status == Status::not_converged && !k.partial) {
+    char why[96] = "convergence deficiency: ";
+    if (result.time_limit_reached)
+      std::snprintf(why, sizeof why, "time limit of %g s reached with ", options.time_limit);
     raise_with_report(module.attr("ConvergenceError"),
-                      "convergence deficiency: " + std::to_string(result.front_faces_left) +
-                          " front faces left after " + std::to_string(result.restarts) +
+                      why + std::to_string(result.front_faces_left) + " front faces left after " +
+                          std::to_string(result.restarts) +
                           " restarts; no mesh returned (partial=True returns what was built)",
                       report);
+  }
   if (result.status == Status::certificate_failed) {
     std::string what = "certificate failed (a bug); no mesh returned";
     for (const std::string& failure : result.certificate_failures) what += "; " + failure;

@@ -34,14 +34,16 @@ std::string format_summary(const char* name, const QualitySummary& s) {
 }
 
 std::string format_optimization(const OptimizationReport& o, double seconds) {
+  if (!o.ran && o.cut_by_time_limit) return "optimisation: skipped, the time limit had passed\n";
   if (!o.ran) return "optimisation: off\n";
+  const std::string cut = o.cut_by_time_limit ? "optimisation: stopped at the time limit\n" : "";
   char buffer[256];
   std::snprintf(buffer, sizeof buffer,
                 "optimisation: %d sweeps in %.3f s: %d vertex moves, %d edge removals, %d 2-3 "
                 "flips, %d edge collapses, %d edge splits\n",
                 o.passes, seconds, o.vertices_moved, o.edges_removed, o.faces_flipped,
                 o.edges_collapsed, o.edges_split);
-  return buffer + format_summary("before", o.before) + format_summary("after", o.after);
+  return buffer + cut + format_summary("before", o.before) + format_summary("after", o.after);
 }
 
 io::JsonObject summary_json(const QualitySummary& s) {
@@ -77,7 +79,8 @@ io::JsonObject optimization_json(const OptimizationReport& o) {
       .add("edges_removed", o.edges_removed)
       .add("faces_flipped", o.faces_flipped)
       .add("edges_collapsed", o.edges_collapsed)
-      .add("edges_split", o.edges_split);
+      .add("edges_split", o.edges_split)
+      .add("cut_by_time_limit", o.cut_by_time_limit);
   if (o.ran) json.add("before", summary_json(o.before)).add("after", summary_json(o.after));
   return json;
 }
@@ -110,7 +113,8 @@ std::string format_mesh_report(const std::string& input, const SurfaceMesh& surf
                 r.seconds.total > 0 ? tets / r.seconds.total : 0.0);
   out += quality::format_table(q);
   if (!r.converged)
-    out += "NOT CONVERGED: " + std::to_string(r.front_faces_left) + " front faces left\n";
+    out += "NOT CONVERGED: " + std::to_string(r.front_faces_left) + " front faces left" +
+           (r.time_limit_reached ? " at the time limit\n" : "\n");
   else if (r.certificate_failures.empty() && r.certified)
     out += format("certified (%.3f s)\n", r.seconds.certify);
   else if (!r.certified && r.certificate_failures.empty())
@@ -135,6 +139,7 @@ std::string mesh_report_json(const MeshResult& r, const quality::QualityReport& 
       .add("certified", r.certified)
       .add("status", status_name(r.status))
       .add("partial", !r.converged)
+      .add("time_limit_reached", r.time_limit_reached)
       .add("stage1_tets", r.stage1_tets)
       .add("stage2_tets", r.stage2_tets)
       .add("generated_tets", r.stage1_tets + r.stage2_tets)

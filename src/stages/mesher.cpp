@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <memory>
 
 #include "certify/certificate.h"
@@ -10,6 +11,7 @@
 #include "quality/quality_report.h"
 #include "size/size_field.h"
 #include "stages/build_state.h"
+#include "stages/mesher.h"
 #include "stages/retreat.h"
 #include "stages/stages.h"
 #include "stages/stall_counter.h"
@@ -189,13 +191,11 @@ void run_optimization(const Options& o, const SurfaceMesh& surface, stages::Prog
   result.seconds.optimize = seconds_since(t);
 }
 
-}  // namespace
-
-MeshResult mesh_surface(const SurfaceMesh& surface, const Options& options) {
-  const Clock::time_point start = Clock::now();
-  MeshResult result;
+// Stage 1, Stage 2 and the fallbacks, restarted by size perturbation while
+// the front is not empty; the size field of the last try.
+size::SizeField generate(const SurfaceMesh& surface, const Options& options,
+                         stages::Progress& progress, MeshResult& result) {
   const size::SizeField base_field = make_size_field(surface, options);
-  stages::Progress progress(options.progress, options.should_stop);
   std::unique_ptr<stages::BuildState> state;
   for (int k = 0; k <= options.max_restarts; ++k) {
     result.restarts = k;
@@ -221,16 +221,41 @@ MeshResult mesh_surface(const SurfaceMesh& surface, const Options& options) {
   result.stage1_tets = state->stage1_tets;  // alive tets only
   result.stage2_tets = state->stage2_tets;
   result.mesh = to_tet_mesh(*state, surface);
-  const size::SizeField field = state->field;
-  state.reset();  // the front and its indexes: freed before the optimiser's copy
+  return state->field;  // the front and its indexes are freed before the optimiser's copy
+}
+
+// Whether the run's time limit has passed, by `seconds`; empty without one.
+std::function<bool()> time_limit_check(const Options& options,
+                                       const std::function<double()>& seconds) {
+  if (!(options.time_limit > 0)) return {};
+  const double deadline = seconds() + options.time_limit;
+  return [&seconds, deadline] { return seconds() > deadline; };
+}
+
+}  // namespace
+
+namespace stages {
+
+MeshResult mesh_surface_with_clock(const SurfaceMesh& surface, const Options& options,
+                                   const std::function<double()>& seconds) {
+  const Clock::time_point start = Clock::now();
+  MeshResult result;
+  stages::Progress progress(options.progress, options.should_stop,
+                            time_limit_check(options, seconds));
+  const size::SizeField field = generate(surface, options, progress, result);
   result.status = result.converged ? Status::ok : Status::not_converged;
-  if (result.converged && options.optimize && options.optimize_passes > 0 && !progress.stopped())
-    run_optimization(options, surface, progress, result);
-  if (progress.stopped()) result.status = Status::cancelled;
+  if (result.converged && options.optimize && options.optimize_passes > 0 &&
+      !progress.cancelled()) {
+    // Out of time already: no sweep; else the sweeps stop at the limit.
+    if (!progress.out_of_time()) run_optimization(options, surface, progress, result);
+    result.optimization.cut_by_time_limit = progress.out_of_time();
+  }
+  result.time_limit_reached = progress.out_of_time();
+  if (progress.cancelled()) result.status = Status::cancelled;
   result.size_field = measure_size_field(result.mesh, field, int(surface.points.size()));
   result.size_field.graded = !field.is_uniform();
   if (result.size_field.graded) result.size_field.gradation = options.gradation;
-  if (result.converged && options.certify && !progress.stopped()) {
+  if (result.converged && options.certify && !progress.cancelled()) {
     const Clock::time_point t = Clock::now();
     const certify::Certificate c = certify::certify_mesh(result.mesh, surface.triangles);
     result.seconds.certify = seconds_since(t);
@@ -240,6 +265,13 @@ MeshResult mesh_surface(const SurfaceMesh& surface, const Options& options) {
   }
   result.seconds.total = seconds_since(start);
   return result;
+}
+
+}  // namespace stages
+
+MeshResult mesh_surface(const SurfaceMesh& surface, const Options& options) {
+  const Clock::time_point start = Clock::now();
+  return stages::mesh_surface_with_clock(surface, options, [start] { return seconds_since(start); });
 }
 
 }  // namespace tetfront

@@ -7,17 +7,21 @@
 
 namespace tetfront::stages {
 
-Progress::Progress(bool enabled, std::function<bool()> should_stop)
+Progress::Progress(bool enabled, std::function<bool()> should_stop,
+                   std::function<bool()> out_of_time)
     : enabled_(enabled && isatty(STDERR_FILENO)),
       start_(std::chrono::steady_clock::now()),
       last_(start_),
       last_poll_(start_),
-      should_stop_(std::move(should_stop)) {}
+      should_stop_(std::move(should_stop)),
+      out_of_time_check_(std::move(out_of_time)) {}
 
 bool Progress::poll() {
   last_poll_ = std::chrono::steady_clock::now();
-  if (!stopped_ && should_stop_ && should_stop_()) stopped_ = true;
-  return stopped_;
+  if (stopped()) return true;
+  cancelled_ = should_stop_ && should_stop_();
+  out_of_time_ = !cancelled_ && out_of_time_check_ && out_of_time_check_();
+  return stopped();
 }
 
 void Progress::tick() {

@@ -12,7 +12,10 @@ namespace tetfront::stages {
 
 class Progress {
  public:
-  Progress(bool enabled, std::function<bool()> should_stop);
+  // `out_of_time` (may be empty) says whether the run's time limit passed;
+  // it is asked with should_stop.
+  Progress(bool enabled, std::function<bool()> should_stop,
+           std::function<bool()> out_of_time = {});
   ~Progress();
   // A tet was made. It and rejected() ask should_stop every 256 calls, or
   // after a second since it was last asked.
@@ -31,16 +34,18 @@ class Progress {
   // a needle's search sphere may hold thousands of nodes).
   void rejected() { tick(); }
 
-  // Asks should_stop now; true once it has returned true.
+  // Asks should_stop and out_of_time now; true once either has returned true.
   bool poll();
-  bool stopped() const { return stopped_; }
+  bool stopped() const { return cancelled_ || out_of_time_; }
+  bool cancelled() const { return cancelled_; }      // by should_stop
+  bool out_of_time() const { return out_of_time_; }  // by the time limit
 
  private:
   bool enabled_;
   bool shown_ = false;
   std::chrono::steady_clock::time_point start_, last_, last_poll_;
-  std::function<bool()> should_stop_;
-  bool stopped_ = false;
+  std::function<bool()> should_stop_, out_of_time_check_;
+  bool cancelled_ = false, out_of_time_ = false;
   unsigned events_ = 0;  // tets made and base faces rejected
   int restart_ = 0;
 

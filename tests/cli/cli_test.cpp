@@ -89,6 +89,7 @@ TEST_CASE("cli: usage errors exit 2", "[cli]") {
        "--optimize-min-gain needs a number in [0, 1]"},
       {{"mesh", kCube, "-o", mesh, "--optimize-min-gain", "1.5"},
        "--optimize-min-gain needs a number in [0, 1]"},
+      {{"mesh", kCube, "-o", mesh, "--time-limit", "0"}, "--time-limit needs a positive number"},
       {{"quality"}, "no MESH given"},
       {{"quality", mesh, "--frobnicate"}, "unknown option --frobnicate"},
   };
@@ -228,6 +229,31 @@ TEST_CASE("cli: two runs write byte-identical meshes", "[cli]") {
   CHECK(!ta.empty());
   CHECK(ta.size() == tb.size());
   CHECK((ta == tb));
+}
+
+TEST_CASE("cli: a time limit passed in generation exits 4 and writes no mesh", "[cli]") {
+  TempDir scratch, out;
+  // The limit is first checked after 256 tets: cube_h5 (about 1,200) is then unfinished.
+  const Run r = run_cli({"mesh", kCube, "-o", out.file("x.mesh"), "--quiet", "--time-limit",
+                         "1e-9", "--report", out.file("x.json")},
+                        scratch);
+  INFO(r.out << r.err);
+  CHECK(r.exit_code == 4);
+  CHECK_THAT(r.err, StartsWith("tetfront: error: time limit of 1e-09 s reached with ") &&
+                        Contains("no mesh written"));
+  CHECK_THAT(r.out, Contains("front faces left at the time limit"));
+  CHECK_FALSE(fs::exists(out.file("x.mesh")));
+  const std::string json = read_text(out.file("x.json"));
+  CHECK(value_of(json, "time_limit_reached") == "true");
+  CHECK(value_of(json, "converged") == "false");
+  // A limit it never reaches changes nothing.
+  const Run roomy = run_cli({"mesh", kCube, "-o", out.file("y.mesh"), "--quiet",
+                             "--time-limit", "1e6"},
+                            scratch);
+  const Run plain = run_cli({"mesh", kCube, "-o", out.file("z.mesh"), "--quiet"}, scratch);
+  REQUIRE(roomy.exit_code == 0);
+  REQUIRE(plain.exit_code == 0);
+  CHECK(read_text(out.file("y.mesh")) == read_text(out.file("z.mesh")));
 }
 
 TEST_CASE("cli: output into a missing directory exits 6 and writes nothing", "[cli]") {

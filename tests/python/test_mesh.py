@@ -149,3 +149,14 @@ sys.exit(1)
     run = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True,
                          timeout=120)
     assert run.returncode == 0 and run.stdout.strip() == "interrupted", run.stdout + run.stderr
+
+
+def test_time_limit_raises_or_returns_the_partial_mesh(cube):
+    # The limit is first checked after 256 tets; cube_h5 has about 1,200.
+    with pytest.raises(tetfront.ConvergenceError, match="time limit of 1e-09 s reached") as caught:
+        tetfront.mesh(*cube, time_limit=1e-9)
+    assert caught.value.report["time_limit_reached"] is True
+    points, tets, report = tetfront.mesh(*cube, time_limit=1e-9, partial=True)
+    assert report["partial"] is True and report["converged"] is False
+    with pytest.raises(ValueError, match="time_limit must be >= 0"):
+        tetfront.mesh(*cube, time_limit=-1.0)

@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <functional>
 #include <string>
 
 #include "graded_shell.h"
 #include "quality/quality_report.h"
 #include "stages/mesh_result_checks.h"
+#include "stages/mesher.h"
 #include "test_paths.h"
 #include "tetfront/tetfront.h"
 
@@ -94,6 +96,57 @@ TEST_CASE("mesher: should_stop cancels, in generation and in optimisation", "[st
   CHECK(r.status == tetfront::Status::ok);
   CHECK(polls > 40);
   CHECK(identical(r.mesh, tetfront::mesh_surface(surface).mesh));
+}
+
+TEST_CASE("mesher: a time limit stops generation, or the optimisation and keeps its mesh",
+          "[stages][mesher]") {
+  const SurfaceMesh surface = tetfront::read_surface(tetfront_test::data_path("cube_h5.off"));
+  // A clock that advances one second per reading: the limit passes at a
+  // chosen poll of the run, whatever the machine's speed.
+  int readings = 0;
+  const std::function<double()> clock = [&] { return double(readings++); };
+  tetfront::Options options;
+  options.time_limit = 1e9;
+  const MeshResult roomy = tetfront::stages::mesh_surface_with_clock(surface, options, clock);
+  REQUIRE(roomy.status == tetfront::Status::ok);
+  CHECK_FALSE(roomy.time_limit_reached);
+  CHECK(identical(roomy.mesh, tetfront::mesh_surface(surface).mesh));
+  const int all_readings = readings;
+  bool cut_generation = false, cut_optimisation = false;
+  for (int limit = 1; limit < all_readings; ++limit) {
+    INFO("time limit " << limit << " of " << all_readings << " readings");
+    readings = 0;
+    options.time_limit = limit - 0.5;
+    const MeshResult r = tetfront::stages::mesh_surface_with_clock(surface, options, clock);
+    CHECK(r.time_limit_reached);
+    if (!r.converged) {
+      cut_generation = true;
+      CHECK(r.status == tetfront::Status::not_converged);
+      CHECK_FALSE(r.certified);
+      CHECK(r.front_faces_left > 0);
+    } else {
+      // The mesh as the optimisation left it: whole, certified, not yet as good.
+      cut_optimisation = true;
+      CHECK(r.status == tetfront::Status::ok);
+      CHECK(r.certified);
+      CHECK(r.optimization.cut_by_time_limit);
+      CHECK(r.optimization.passes < roomy.optimization.passes);
+      if (r.optimization.passes > 0) CHECK(r.optimization.after.eta_mean > r.optimization.before.eta_mean);
+    }
+  }
+  CHECK(cut_generation);
+  CHECK(cut_optimisation);
+}
+
+TEST_CASE("mesher: a time limit of a nanosecond stops Stage 1", "[stages][mesher]") {
+  const SurfaceMesh surface = tetfront::read_surface(tetfront_test::data_path("cube_h12.off"));
+  tetfront::Options options;
+  options.time_limit = 1e-9;
+  const MeshResult r = tetfront::mesh_surface(surface, options);
+  CHECK(r.status == tetfront::Status::not_converged);
+  CHECK(r.time_limit_reached);
+  CHECK(r.restarts == 0);  // no restart after the limit
+  CHECK(r.stage2_tets == 0);
 }
 
 TEST_CASE("mesher: cube_h12", "[stages][mesher]") { check_mesh("cube_h12.off", 1.0, 0.0); }
