@@ -118,7 +118,10 @@ TEST_CASE("mesher: a time limit stops generation, or the optimisation and keeps 
     readings = 0;
     options.time_limit = limit - 0.5;
     const MeshResult r = tetfront::stages::mesh_surface_with_clock(surface, options, clock);
-    CHECK(r.time_limit_reached);
+    // Reading k (from 0) says k seconds: the limit passed if the run read `limit`. (A poll a
+    // second after the last one depends on the machine: the count may differ by run.)
+    REQUIRE(r.time_limit_reached == (readings > limit));
+    if (!r.time_limit_reached) continue;
     if (!r.converged) {
       cut_generation = true;
       CHECK(r.status == tetfront::Status::not_converged);
