@@ -2,7 +2,8 @@
 // optimisation sweep), tets, front size, rate, and the restart after the
 // first try. Shown only when enabled and stderr is a terminal; it never
 // affects the mesh.
-// It also polls the caller's stop request (Options::should_stop).
+// It also polls the caller's stop request (Options::should_stop) and the
+// run's time limit (Options::time_limit).
 #pragma once
 #include <chrono>
 #include <functional>
