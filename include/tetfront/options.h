@@ -53,6 +53,12 @@ struct Options {
   // as it is then is certified and returned. Certifying it comes after the limit.
   double time_limit = 0.0;
 
+  // Threads: 1, or 2 to search faces ahead in the generation and smooth
+  // the two halves of the mesh at once in the optimisation; 0: 2 on a
+  // machine with two cores or more, else 1. More than 2 counts as 2. The
+  // mesh is the same, bit for bit, whatever the value.
+  int threads = 0;
+
   // Restarts by size perturbation (paper §2): h_E <- h_E (1 + delta_k) for
   // the k-th restart, |delta_k| <= 0.15.
   std::array<double, 6> restart_deltas = {0.05, -0.05, 0.10, -0.10, 0.15, -0.15};

@@ -81,6 +81,7 @@ bool set_option(Options& o, const std::string& key, const py::handle& v) {
     o.time_limit = to_number(key, v);
     if (!(o.time_limit >= 0)) throw py::value_error("time_limit must be >= 0 (seconds; 0: none)");
   }
+  else if (key == "threads") o.threads = to_count(key, v);
   else if (key == "max_restarts") o.max_restarts = to_count(key, v);
   else if (key == "fallback_rounds") o.fallback_rounds = to_count(key, v);
   else if (key == "steiner_fills_per_round") o.steiner_fills_per_round = to_count(key, v);
@@ -108,7 +109,7 @@ bool set_option(Options& o, const std::string& key, const py::handle& v) {
 
 const char* mesh_keyword_names() {
   return "orient, certify, progress, optimize, optimize_passes, optimize_min_gain, size_mode, "
-         "gradation, time_limit, max_restarts, "
+         "gradation, time_limit, threads, max_restarts, "
          "fallback_rounds, steiner_fills_per_round, steiner_fill_max_faces, "
          "max_passes_per_level, last_level_stall_passes, "
          "restart_deltas, stage1_min_quality, stage2_min_quality, min_face_point_distance, "

@@ -11,7 +11,7 @@ const char* const kUsage =
     "  tetfront mesh SURFACE -o MESH [-s H] [--uniform | --graded] [--gradation G]\n"
     "                [--orient] [--no-certify]\n"
     "                [--optimize-passes N] [--optimize-min-gain G] [--no-optimize]\n"
-    "                [--time-limit SECONDS]\n"
+    "                [--time-limit SECONDS] [--threads N]\n"
     "                [--report FILE.json] [--partial FILE] [--quiet] [PICTURES]\n"
     "  tetfront quality MESH [--json] [PICTURES]\n"
     "  tetfront check MESH [--surface SURFACE] [--json] [--mark BAD.vtu]\n"
@@ -135,6 +135,7 @@ MeshArguments parse_mesh_arguments(const std::vector<std::string>& args) {
     else if (a == "--optimize-passes") m.options.optimize_passes = count(a, r.value_of(a));
     else if (a == "--optimize-min-gain") m.options.optimize_min_gain = fraction(a, r.value_of(a));
     else if (a == "--time-limit") m.options.time_limit = positive_number(a, r.value_of(a));
+    else if (a == "--threads") m.options.threads = count(a, r.value_of(a));
     else if (a == "--report") m.report_json = r.value_of(a);
     else if (a == "--partial") m.partial = r.value_of(a);
     else if (a == "--quiet" || a == "-q") m.quiet = true;

@@ -44,6 +44,13 @@ class FaceHeap {
     }
     return last_popped_.second;
   }
+  // Appends to `out` up to n of the faces next in the sorted part, in order
+  // (what was pushed while popping is left out): the lookahead's guess at
+  // what pops next.
+  void peek_sorted(std::size_t n, std::vector<int>& out) const {
+    for (std::size_t i = next_; i < sorted_.size() && n > 0; ++i, --n)
+      out.push_back(sorted_[i].second);
+  }
   // Whether (key, face) comes after the last entry popped (or nothing was
   // popped yet): pushed now, it is popped in this heap's order, as if it had
   // been pushed before popping began.

@@ -182,9 +182,10 @@ int flip_sweep(TetComplex& m, FailedAt& failed_at, FailedMoves& failed_moves,
 }  // namespace
 
 TetMesh optimize_mesh(const TetMesh& mesh, int fixed_vertices, int max_passes, double min_gain,
-                      const std::function<bool()>& should_stop, OptimizeCounts& counts) {
+                      const std::function<bool()>& should_stop, OptimizeCounts& counts,
+                      int threads) {
   TetComplex m(mesh, fixed_vertices);
-  Smoother smoother(m);
+  Smoother smoother(m, threads);
   FailedAt failed_at;
   FailedMoves failed_moves;  // scratch of each flip sweep
   MeanAndPoor before = mean_and_poor(m);

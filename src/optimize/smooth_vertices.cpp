@@ -245,7 +245,8 @@ Point ideal_apex(const Point& p, const Point& q, const Point& r, const Point& si
   return CGAL::centroid(p, q, r) + normal * (std::sqrt(2.0 / 3.0) * mean_edge / length);
 }
 
-Smoother::Smoother(const TetComplex& mesh) : visited_at_(mesh.vertex_count(), 0) {}
+Smoother::Smoother(const TetComplex& mesh, int threads)
+    : visited_at_(mesh.vertex_count(), 0), threads_(threads) {}
 
 int Smoother::sweep(TetComplex& mesh) {
   visited_at_.resize(mesh.vertex_count(), 0);
@@ -253,7 +254,7 @@ int Smoother::sweep(TetComplex& mesh) {
   HalfSweep lower, upper;
   std::future<void> lower_done;  // its destructor waits, should the upper half throw
   if (!halves.lower.empty())
-    lower_done = std::async(std::launch::async,
+    lower_done = std::async(threads_ > 1 ? std::launch::async : std::launch::deferred,
                             [&] { sweep_half(mesh, halves.lower, visited_at_, lower); });
   if (!halves.upper.empty()) sweep_half(mesh, halves.upper, visited_at_, upper);
   if (lower_done.valid()) lower_done.get();

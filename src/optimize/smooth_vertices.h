@@ -22,14 +22,16 @@ namespace tetfront::optimize {
 // neighbour above it, which are swept after both (in index order each). The
 // halves share no tet and read no vertex the other moves, and each keeps its
 // change stamps until both are done: the result does not depend on timing,
-// nor on the machine's cores.
+// nor on the machine's cores. With threads = 1 the halves run one after
+// the other, with the same result.
 class Smoother {
  public:
-  explicit Smoother(const TetComplex& mesh);
+  explicit Smoother(const TetComplex& mesh, int threads = 2);
   int sweep(TetComplex& mesh);  // returns the number of vertices moved
 
  private:
   std::vector<long> visited_at_;  // per vertex, mesh.changes() after its last visit
+  int threads_;
 };
 
 // Below this many free vertices a sweep runs on one thread: the split and

@@ -180,7 +180,7 @@ void run_optimization(const Options& o, const SurfaceMesh& surface, stages::Prog
   };
   result.mesh = optimize::optimize_mesh(result.mesh, int(surface.points.size()),
                                         o.optimize_passes, o.optimize_min_gain, before_sweep,
-                                        counts);
+                                        counts, stages::resolved_threads(o.threads));
   report.passes = counts.passes;
   report.vertices_moved = counts.vertices_moved;
   report.edges_removed = counts.edges_removed;

@@ -22,8 +22,10 @@ void make_due_fetch(const front::Front& front, const Neighbourhood& near) {
   if (!near.due || near.fetched) return;
   near.fetched_faces.clear();
   front.faces_near(near.fetched_box, near.fetched_faces);
+  note_read(near, near.fetched_box);
   auto& f = near.fetched_faces;
   f.erase(std::remove(f.begin(), f.end(), near.base), f.end());
+  std::sort(f.begin(), f.end());
   near.fetched = true;
 }
 
@@ -39,6 +41,7 @@ void forget_faces(Neighbourhood& near) {
   near.fetched = false;
   near.due = false;
   near.scratch.validity_hints.clear();
+  near.read_box = CGAL::Bbox_3();
 }
 
 void ValidityHints::add(front::Blocker b) {
@@ -68,7 +71,9 @@ void faces_meeting(const front::Front& front, const Neighbourhood& near,
     return;
   }
   front.faces_near(box, out);
+  note_read(near, box);
   out.erase(std::remove(out.begin(), out.end(), near.base), out.end());
+  std::sort(out.begin(), out.end());
 }
 
 CGAL::Bbox_3 grown(const CGAL::Bbox_3& b, double m) {

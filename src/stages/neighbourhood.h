@@ -34,9 +34,10 @@ struct Neighbourhood {
   int base = -1;  // the base face, never a neighbour of itself
 
   // When `fetched`, the front faces whose boxes meet `fetched_box`, base
-  // left out, in the R-tree's order. The tree lists a smaller box's faces in
-  // the same relative order, so filtering this list answers a query inside
-  // fetched_box exactly as the tree would, verdicts and blockers alike.
+  // left out, by id. Queries of the tree are sorted by id too, so filtering
+  // this list answers a query inside fetched_box exactly as the tree would,
+  // verdicts and blockers alike; and the answer does not depend on the
+  // tree's shape, which changes wherever the front does.
   // When `due`, fetched_box is fetched at the first query (faces_meeting):
   // a base face whose candidates all fail the tests that need no
   // neighbourhood (or fail again) never pays for it. Mutable: a cache.
@@ -67,7 +68,16 @@ struct Neighbourhood {
     int face_stamp_now = 0;
   };
   mutable Scratch scratch;
+
+  // The union of every box whose front this base face's tries have read
+  // (queries, blockers looked up): a change outside it cannot change them.
+  mutable CGAL::Bbox_3 read_box;
 };
+
+// Adds `box` to what near's tries have read.
+inline void note_read(const Neighbourhood& near, const CGAL::Bbox_3& box) {
+  near.read_box += box;
+}
 
 // Makes the faces of `box` due in near, to be fetched at the first query
 // (see Neighbourhood::due); nothing is fetched before.
@@ -75,9 +85,9 @@ void fetch_faces_when_needed(const CGAL::Bbox_3& box, Neighbourhood& near);
 // A new base face: nothing fetched (every query asks the tree), no V2 hint.
 void forget_faces(Neighbourhood& near);
 
-// The alive front faces whose boxes meet `box`, the base face left out, in
-// the R-tree's order: filtered from the fetched faces when box lies inside
-// the fetched box, else from the tree. A due fetch is made first.
+// The alive front faces whose boxes meet `box`, the base face left out, by
+// id: filtered from the fetched faces when box lies inside the fetched box,
+// else from the tree. A due fetch is made first.
 void faces_meeting(const front::Front& front, const Neighbourhood& near,
                    const CGAL::Bbox_3& box, std::vector<int>& out);
 

@@ -1,6 +1,8 @@
 #include "stages/parameters.h"
 
+#include <algorithm>
 #include <cmath>
+#include <thread>
 
 namespace tetfront::stages {
 namespace {
@@ -28,8 +30,14 @@ std::vector<double> shrinking_heights(const Options& o) {
 
 }  // namespace
 
+int resolved_threads(int requested) {
+  if (requested <= 0) requested = int(std::thread::hardware_concurrency());
+  return std::clamp(requested, 1, 2);
+}
+
 Parameters derive_parameters(const Options& o, double size) {
   Parameters p;
+  p.threads = resolved_threads(o.threads);
   p.size = size;
   p.max_passes_per_level = o.max_passes_per_level;
   p.last_level_stall_passes = o.last_level_stall_passes;

@@ -28,7 +28,11 @@ struct Parameters {
   std::vector<LoopCriteria> stage1, stage2;
   int max_passes_per_level = 0;
   int last_level_stall_passes = 0;  // Options::last_level_stall_passes
+  int threads = 1;                  // 1 or 2, from Options::threads
 };
+
+// Options::threads resolved: 0 gives 2 on a machine with two cores or more.
+int resolved_threads(int requested);
 
 // Stage 1: min Q_E per level as given; Q2-Q7 start at the paper's values and
 // drop by `criteria_decay` per level. Stage 2 continues that decay, zeroes

@@ -21,6 +21,7 @@ void rank_nodes(const BuildState& s, const std::array<int, 3>& base,
   ws.nodes.clear();
   ws.ranked.clear();
   s.front.nodes_near(sphere_box, ws.nodes);
+  std::sort(ws.nodes.begin(), ws.nodes.end());  // by id, whatever the tree's shape
   const quality::SigmaMinThreshold q1(sphere.min_quality);
   for (int q : ws.nodes) {
     if (q == base[0] || q == base[1] || q == base[2]) continue;
@@ -90,13 +91,31 @@ const front::CandidateVerdict* verdict_for(const std::vector<front::CandidateVer
   return it != ws.verdict_index.end() && it->first == key ? &before[it->second] : nullptr;
 }
 
+// Where a blocker is: its face's, node's or edge's box.
+CGAL::Bbox_3 blocker_box(const std::vector<Point>& points, const front::Front& front,
+                         const front::Blocker& b) {
+  switch (b.kind) {
+    case front::Blocker::Kind::face: {
+      const auto& v = front.face(b.a).v;
+      return points[v[0]].bbox() + points[v[1]].bbox() + points[v[2]].bbox();
+    }
+    case front::Blocker::Kind::node: return points[b.a].bbox();
+    case front::Blocker::Kind::edge: return points[b.a].bbox() + points[b.b].bbox();
+    case front::Blocker::Kind::none: break;
+  }
+  return CGAL::Bbox_3();
+}
+
 // The candidate failed at the face's last rejection and must fail again: its
 // blocker is still on the front, nothing about its sides changed and this
 // level's bound on the failed test still exceeds what it measured.
-const front::CandidateVerdict* fails_again(const front::Front& front,
+const front::CandidateVerdict* fails_again(const std::vector<Point>& points,
+                                           const front::Front& front, const Neighbourhood& near,
                                            const front::CandidateVerdict* v, const Candidate& c,
                                            int key, const LoopCriteria& k, double length) {
-  if (v == nullptr || !v->blocker.some() || !front.on_front(v->blocker)) return nullptr;
+  if (v == nullptr || !v->blocker.some()) return nullptr;
+  note_read(near, blocker_box(points, front, v->blocker));
+  if (!front.on_front(v->blocker)) return nullptr;
   if (!still_fails(k, length, v->test, v->measure)) return nullptr;
   const front::CandidateVerdict now = verdict_of(front, c, key, {v->blocker});
   return now.closes == v->closes && now.front_edges == v->front_edges ? v : nullptr;
@@ -109,7 +128,8 @@ bool passes(const BuildState& s, PlacementWorkspace& ws, const Candidate& c, int
             const std::vector<front::CandidateVerdict>& before, Rejection& why) {
   Failure failure;
   if (const front::CandidateVerdict* old =
-          fails_again(s.front, verdict_for(before, ws, key), c, key, k, length)) {
+          fails_again(s.points, s.front, ws.near, verdict_for(before, ws, key), c, key, k,
+                      length)) {
     failure = {old->blocker, old->test, old->measure};
   } else {
     if (is_suitable(s.points, s.front, ws.near, c, k, length, ws.nodes, failure) &&
@@ -130,9 +150,9 @@ bool could_be_candidate(const Point& a, const Point& b, const Point& c,
          CGAL::orientation(a, b, c, p) == CGAL::POSITIVE && q1.reached_by(a, b, c, p);
 }
 
-bool place_tet(BuildState& s, int base_face, const LoopCriteria& k,
-               const std::vector<front::CandidateVerdict>& before, PlacementWorkspace& ws,
-               std::array<int, 3>& new_faces, Rejection& why) {
+bool choose_tet(const BuildState& s, int base_face, const LoopCriteria& k,
+                const std::vector<front::CandidateVerdict>& before, PlacementWorkspace& ws,
+                Choice& choice, Rejection& why) {
   const std::array<int, 3> base = s.front.face(base_face).v;
   const Point& a = s.points[base[0]];
   const Point& b = s.points[base[1]];
@@ -146,6 +166,9 @@ bool place_tet(BuildState& s, int base_face, const LoopCriteria& k,
   why.blockers.clear();
   why.verdicts.clear();
   forget_faces(ws.near);
+  // The base face's own vertices and edges are read too (candidates' sides).
+  note_read(ws.near, sphere_box + a.bbox() + b.bbox() + c.bbox());
+  choice = Choice{};
   rank_nodes(s, base, why.sphere, sphere_box, ws);  // Q1
   rank_ideal_points(a, b, c, ideal, k, ws);
   // Q1 depends on E alone: with no candidate left the front is not needed.
@@ -163,7 +186,8 @@ bool place_tet(BuildState& s, int base_face, const LoopCriteria& k,
       continue;
     }
     if (!passes(s, ws, cand, q, k, size, before, why)) continue;
-    new_faces = s.add_tet(base_face, q, k.stage);
+    choice.found = true;
+    choice.apex = q;
     return true;
   }
   for (int i = 0; i < int(ws.ideal_points.size()); ++i) {
@@ -171,10 +195,24 @@ bool place_tet(BuildState& s, int base_face, const LoopCriteria& k,
     int unused = -1;
     make_candidate(s.front, base, -1, p, cand, unused);  // a new node closes nothing
     if (!passes(s, ws, cand, ws.ideal_keys[i], k, size, before, why)) continue;
-    new_faces = s.add_tet(base_face, s.add_point(p), k.stage);
+    choice.found = true;
+    choice.apex = -1;
+    choice.new_point = p;
     return true;
   }
   return false;
+}
+
+CGAL::Bbox_3 chosen_tet_box(const BuildState& s, int base_face, const Choice& choice) {
+  const auto& v = s.front.face(base_face).v;
+  const Point& apex = choice.apex >= 0 ? s.points[choice.apex] : choice.new_point;
+  return s.points[v[0]].bbox() + s.points[v[1]].bbox() + s.points[v[2]].bbox() + apex.bbox();
+}
+
+std::array<int, 3> build_chosen_tet(BuildState& s, int base_face, const LoopCriteria& k,
+                                    const Choice& choice) {
+  const int apex = choice.apex >= 0 ? choice.apex : s.add_point(choice.new_point);
+  return s.add_tet(base_face, apex, k.stage);
 }
 
 }  // namespace tetfront::stages

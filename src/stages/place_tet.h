@@ -38,16 +38,33 @@ bool could_be_candidate(const Point& a, const Point& b, const Point& c,
                         const front::SearchSphere& sphere, const quality::SigmaMinThreshold& q1,
                         const Point& p);
 
+// What choose_tet found: an existing front node, or a new point.
+struct Choice {
+  bool found = false;
+  int apex = -1;    // the front node, or -1 for new_point
+  Point new_point;  // P_ideal at the height that passed
+};
+
 // Steps 3-8: computes P_ideal and the search sphere, ranks the front nodes
-// in it by Q_E, and builds the tet with the best node that passes Q1-Q7 and
-// V1-V2; failing that, with P_ideal, lowered through criteria.ideal_heights.
-// Returns false when the face is rejected; otherwise new_faces holds the
-// ids of the tet's new front faces (-1 where a face closed).
-// On rejection, `why` says what the verdict depended on. `before` holds the
-// verdicts of the face's last rejection in this stage: the candidates that
-// must fail again (at this level's bounds) are not tested.
-bool place_tet(BuildState& state, int base_face, const LoopCriteria& criteria,
-               const std::vector<front::CandidateVerdict>& before, PlacementWorkspace& ws,
-               std::array<int, 3>& new_faces, Rejection& why);
+// in it by Q_E, and chooses the best node that passes Q1-Q7 and V1-V2;
+// failing that, P_ideal, lowered through criteria.ideal_heights. Returns
+// false when the face is rejected; `why` then says what the verdict depended
+// on. `before` holds the verdicts of the face's last rejection in this
+// stage: the candidates that must fail again (at this level's bounds) are
+// not tested.
+// It reads the state and never changes it, so several faces may be searched
+// at once (lookahead.h). ws.near.read_box ends up holding every part of the
+// front it read: a tet built outside that box changes nothing of its answer.
+bool choose_tet(const BuildState& state, int base_face, const LoopCriteria& criteria,
+                const std::vector<front::CandidateVerdict>& before, PlacementWorkspace& ws,
+                Choice& choice, Rejection& why);
+
+// The box of the tet a choice makes on base_face: all that building it changes.
+CGAL::Bbox_3 chosen_tet_box(const BuildState& state, int base_face, const Choice& choice);
+
+// Builds the tet of a choice on base_face (and its new node, if any).
+// Returns the ids of the tet's new front faces (-1 where a face closed).
+std::array<int, 3> build_chosen_tet(BuildState& state, int base_face,
+                                    const LoopCriteria& criteria, const Choice& choice);
 
 }  // namespace tetfront::stages

@@ -6,6 +6,7 @@
 #include "front/face_heap.h"
 #include "front/retry_filter.h"
 #include "stages/candidate.h"
+#include "stages/lookahead.h"
 #include "stages/place_tet.h"
 #include "stages/stall_counter.h"
 
@@ -54,21 +55,23 @@ void requeue_woken(front::RetryFilter& retry, front::FaceHeap& active,
 // face sleeps in the retry filter instead until an event wakes it (it
 // would be popped and skipped meanwhile), then takes that place.
 int run_pass(BuildState& s, const LoopCriteria& k, front::FaceHeap& active,
-             front::FaceHeap& rejected, front::RetryFilter& retry, PlacementWorkspace& ws,
+             front::FaceHeap& rejected, front::RetryFilter& retry, Lookahead& ahead,
              Progress& progress, int level, int loop) {
   int created = 0;
-  std::array<int, 3> new_faces;
   Rejection why;
+  Choice choice;
   while (!active.empty() && !progress.stopped()) {
     const int face = active.pop();
     if (!s.front.alive(face) || retry.unchanged(face)) continue;
     const std::size_t points_before = s.points.size();
-    if (!place_tet(s, face, k, retry.verdicts(face), ws, new_faces, why)) {
+    if (!ahead.choose(s, face, active, k, retry, choice, why)) {
       retry.rejected(face, s.front.face(face).v, why.sphere, why.tried, why.blockers,
                      why.verdicts);  // asleep now
       progress.rejected();
       continue;
     }
+    ahead.built(chosen_tet_box(s, face, choice));
+    const std::array<int, 3> new_faces = build_chosen_tet(s, face, k, choice);
     ++created;
     report_changes(s, points_before, retry);
     requeue_woken(retry, active, rejected);
@@ -98,7 +101,7 @@ bool still_rejected(const LoopCriteria& k, double length,
 // The levels of one stage, in order, each while it creates tets.
 void run_levels(BuildState& s, const std::vector<LoopCriteria>& levels, front::RetryFilter& retry,
                 Progress& progress) {
-  PlacementWorkspace ws;
+  Lookahead ahead(s.params.threads);
   front::FaceHeap active;
   for (int f : s.front.alive_faces()) active.push(s.front.face(f).area, f);
   s.front.clear_changes();  // what happened before this stage is in the faces read now
@@ -117,7 +120,7 @@ void run_levels(BuildState& s, const std::vector<LoopCriteria>& levels, front::R
     for (int loop = 0; loop < s.params.max_passes_per_level && s.front.size() > 0; ++loop) {
       if (progress.poll()) return;
       front::FaceHeap rejected;
-      const int created = run_pass(s, levels[level], active, rejected, retry, ws, progress,
+      const int created = run_pass(s, levels[level], active, rejected, retry, ahead, progress,
                                    level + 1, loop + 1);
       active = std::move(rejected);  // F_Ω <- F_Rej
       if (created == 0) break;

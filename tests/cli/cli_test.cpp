@@ -256,6 +256,27 @@ TEST_CASE("cli: a time limit passed in generation exits 4 and writes no mesh", "
   CHECK(read_text(out.file("y.mesh")) == read_text(out.file("z.mesh")));
 }
 
+TEST_CASE("cli: --threads changes no byte of the mesh", "[cli]") {
+  TempDir scratch, out;
+  std::vector<std::string> meshes;
+  for (const char* n : {"1", "2", "0"}) {
+    const std::string file = out.file(std::string("t") + n + ".mesh");
+    const Run r = run_cli({"mesh", kCube, "-o", file, "--quiet", "--threads", n}, scratch);
+    INFO(r.out << r.err);
+    REQUIRE(r.exit_code == 0);
+    meshes.push_back(read_text(file));
+  }
+  CHECK(meshes[0] == meshes[1]);
+  CHECK(meshes[0] == meshes[2]);
+  for (const char* bad : {"-1", "two", "1.5"}) {
+    const Run r = run_cli({"mesh", kCube, "-o", out.file("bad.mesh"), "--threads", bad}, scratch);
+    INFO(bad << ": " << r.err);
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Contains("--threads needs a whole number"));
+  }
+  CHECK_FALSE(fs::exists(out.file("bad.mesh")));
+}
+
 TEST_CASE("cli: output into a missing directory exits 6 and writes nothing", "[cli]") {
   TempDir scratch, out;
   const fs::path missing = out.path / "no_such_dir";

@@ -90,3 +90,25 @@ TEST_CASE("face heap: an entry ahead of the last pop is popped in its place", "[
   CHECK(heap.ahead(0.3, 4));
   CHECK(heap.empty());
 }
+
+TEST_CASE("FaceHeap::peek_sorted: the next faces in pop order, late pushes left out",
+          "[front][face_heap]") {
+  tetfront::front::FaceHeap heap;
+  heap.push(3.0, 30);
+  heap.push(1.0, 10);
+  heap.push(2.0, 20);
+  heap.push(2.0, 5);  // ties break on the id
+  REQUIRE(heap.pop() == 10);
+  std::vector<int> next;
+  heap.peek_sorted(2, next);
+  CHECK(next == std::vector<int>{5, 20});
+  heap.push(0.5, 7);  // while popping: beside the sorted part, popped first
+  next.clear();
+  heap.peek_sorted(10, next);
+  CHECK(next == std::vector<int>{5, 20, 30});
+  CHECK(heap.pop() == 7);
+  CHECK(heap.pop() == 5);
+  next.clear();
+  heap.peek_sorted(0, next);
+  CHECK(next.empty());
+}

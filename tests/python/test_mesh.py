@@ -160,3 +160,11 @@ def test_time_limit_raises_or_returns_the_partial_mesh(cube):
     assert report["partial"] is True and report["converged"] is False
     with pytest.raises(ValueError, match="time_limit must be >= 0"):
         tetfront.mesh(*cube, time_limit=-1.0)
+
+
+def test_threads_change_no_bit_of_the_mesh(cube):
+    one = tetfront.mesh(*cube, threads=1)
+    two = tetfront.mesh(*cube, threads=2)
+    assert one[0].tobytes() == two[0].tobytes() and one[1].tobytes() == two[1].tobytes()
+    with pytest.raises(ValueError, match="threads must be in"):
+        tetfront.mesh(*cube, threads=-1)

@@ -1,0 +1,170 @@
+#include "stages/lookahead.h"
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <functional>
+#include <mutex>
+#include <thread>
+#include <utility>
+
+namespace tetfront::stages {
+
+// A second thread that runs the jobs of a batch beside the caller. Batches
+// come every few hundred microseconds, so both sides spin a while before
+// they sleep or yield: a condition variable's wake-up took as long as a
+// batch (the cube at h = 1/20 gained 9% with it, 19% with the spin).
+class Lookahead::Helper {
+ public:
+  Helper() : thread_([this] { loop(); }) {}
+  ~Helper() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      quit_.store(true);
+    }
+    wake_.notify_one();
+    thread_.join();
+  }
+  // Runs job(i, thread) for every i < n on both threads; returns when done,
+  // with whether this thread waited for the helper longer than it worked.
+  bool run(int n, const std::function<void(int, int)>& job) {
+    const auto start = std::chrono::steady_clock::now();
+    job_ = &job;
+    n_ = n;
+    next_.store(0);
+    busy_.store(true);
+    round_.fetch_add(1);  // publishes job_ and n_
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (sleeping_) wake_.notify_one();
+    }
+    work(0);
+    const auto worked = std::chrono::steady_clock::now();
+    for (int spin = 0; busy_.load(); ++spin) pause(spin);
+    job_ = nullptr;
+    return std::chrono::steady_clock::now() - worked > worked - start;
+  }
+
+ private:
+  // Spins, yielding the core after the first few: another process (ctest
+  // -j2, two meshes at once) or a machine with one core then gets it.
+  static constexpr int kSpins = 20000;
+  static void pause(int spin) {
+    if (spin >= 64) std::this_thread::yield();
+  }
+  void work(int thread) {
+    for (int i = next_.fetch_add(1); i < n_; i = next_.fetch_add(1)) (*job_)(i, thread);
+  }
+  void loop() {
+    long seen = 0;
+    for (;;) {
+      for (int spin = 0; spin < kSpins && round_.load() == seen && !quit_.load(); ++spin)
+        pause(spin);
+      if (round_.load() == seen) {
+        std::unique_lock<std::mutex> lock(mutex_);
+        sleeping_ = true;
+        wake_.wait(lock, [&] { return quit_.load() || round_.load() != seen; });
+        sleeping_ = false;
+      }
+      if (quit_.load()) return;
+      seen = round_.load();
+      work(1);
+      busy_.store(false);  // publishes the searches
+    }
+  }
+
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  bool sleeping_ = false;  // under mutex_
+  const std::function<void(int, int)>* job_ = nullptr;
+  int n_ = 0;
+  std::atomic<int> next_{0};
+  std::atomic<bool> busy_{false}, quit_{false};
+  std::atomic<long> round_{0};
+  std::thread thread_;
+};
+
+Lookahead::Lookahead(int threads, bool pause_when_lagging)
+    : workspaces_(threads > 1 ? 2 : 1), pause_when_lagging_(pause_when_lagging) {
+  if (threads > 1) helper_ = std::make_unique<Helper>();
+}
+
+Lookahead::~Lookahead() = default;
+
+bool Lookahead::search_now(const BuildState& s, int face, const LoopCriteria& k,
+                           const front::RetryFilter& retry, Choice& choice, Rejection& why) {
+  return choose_tet(s, face, k, retry.verdicts(face), workspaces_[0], choice, why);
+}
+
+bool Lookahead::stands(const Search& search) const {
+  for (const CGAL::Bbox_3& box : built_)
+    if (CGAL::do_overlap(box, search.read)) return false;
+  return true;
+}
+
+// Whether a search ahead is still to be taken (its face may yet pop).
+bool Lookahead::any_left(const BuildState& s) const {
+  for (const Search& search : searches_)
+    if (search.face >= 0 && s.front.alive(search.face)) return true;
+  return false;
+}
+
+void Lookahead::search_batch(const BuildState& s, const LoopCriteria& k,
+                             const front::RetryFilter& retry) {
+  const std::function<void(int, int)> job = [&](int i, int thread) {
+    Search& search = searches_[i];
+    PlacementWorkspace& ws = workspaces_[thread];
+    search.found = choose_tet(s, search.face, k, retry.verdicts(search.face), ws,
+                              search.choice, search.why);
+    search.read = ws.near.read_box;
+  };
+  // A helper that keeps this thread waiting has no core of its own (another
+  // process has it): the next faces are searched as they pop, then batches
+  // are tried again. Timing decides only where a search is made, not its
+  // answer.
+  const bool lagged = helper_->run(int(searches_.size()), job);
+  if (lagged && pause_when_lagging_) sequential_faces_ = kPauseFaces;
+  built_.clear();
+  ++counts_.batches;
+  counts_.searched_ahead += long(searches_.size());
+}
+
+bool Lookahead::choose(const BuildState& s, int face, const front::FaceHeap& active,
+                       const LoopCriteria& k, const front::RetryFilter& retry, Choice& choice,
+                       Rejection& why) {
+  if (!helper_) return search_now(s, face, k, retry, choice, why);
+  if (sequential_faces_ > 0) {
+    --sequential_faces_;
+    searches_.clear();
+    return search_now(s, face, k, retry, choice, why);
+  }
+  for (Search& search : searches_) {
+    if (search.face != face) continue;
+    search.face = -1;
+    if (!stands(search)) {
+      ++counts_.searched_again;
+      return search_now(s, face, k, retry, choice, why);
+    }
+    ++counts_.stood;
+    choice = search.choice;
+    std::swap(why, search.why);
+    return search.found;
+  }
+  // Popped out of the order guessed (a face woken meanwhile): searched alone
+  // while searches ahead are left.
+  if (any_left(s)) return search_now(s, face, k, retry, choice, why);
+  searches_.clear();
+  searches_.push_back(Search{face, false, {}, {}, {}});
+  std::vector<int> next;
+  active.peek_sorted(kBatch - 1, next);
+  for (int f : next)
+    if (s.front.alive(f)) searches_.push_back(Search{f, false, {}, {}, {}});
+  search_batch(s, k, retry);
+  Search& first = searches_.front();
+  first.face = -1;
+  choice = first.choice;
+  std::swap(why, first.why);
+  return first.found;
+}
+
+}  // namespace tetfront::stages
