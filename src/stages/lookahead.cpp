@@ -84,12 +84,23 @@ class Lookahead::Helper {
   std::thread thread_;
 };
 
-Lookahead::Lookahead(int threads, bool pause_when_lagging)
-    : workspaces_(threads > 1 ? 2 : 1), pause_when_lagging_(pause_when_lagging) {
+Lookahead::Lookahead(int threads, bool pause)
+    : workspaces_(threads > 1 ? 2 : 1), pause_(pause) {
   if (threads > 1) helper_ = std::make_unique<Helper>();
 }
 
 Lookahead::~Lookahead() = default;
+
+// Where tets meet most searches' reads (a thin plate: every needle's box
+// holds the plate), searching ahead is work thrown away: the next faces are
+// searched as they pop for a while.
+void Lookahead::note_taken(bool stood) {
+  ++window_taken_;
+  if (!stood) ++window_stale_;
+  if (window_taken_ < kWindow) return;
+  if (2 * window_stale_ > window_taken_ && pause_) sequential_faces_ = kPauseFaces;
+  window_taken_ = window_stale_ = 0;
+}
 
 bool Lookahead::search_now(const BuildState& s, int face, const LoopCriteria& k,
                            const front::RetryFilter& retry, Choice& choice, Rejection& why) {
@@ -123,7 +134,7 @@ void Lookahead::search_batch(const BuildState& s, const LoopCriteria& k,
   // are tried again. Timing decides only where a search is made, not its
   // answer.
   const bool lagged = helper_->run(int(searches_.size()), job);
-  if (lagged && pause_when_lagging_) sequential_faces_ = kPauseFaces;
+  if (lagged && pause_) sequential_faces_ = kPauseFaces;
   built_.clear();
   ++counts_.batches;
   counts_.searched_ahead += long(searches_.size());
@@ -133,6 +144,9 @@ bool Lookahead::choose(const BuildState& s, int face, const front::FaceHeap& act
                        const LoopCriteria& k, const front::RetryFilter& retry, Choice& choice,
                        Rejection& why) {
   if (!helper_) return search_now(s, face, k, retry, choice, why);
+  // Searches ahead answer for the criteria they were made with (a pass
+  // drains its heap, so none is left when the level changes; this keeps it so).
+  if (&k != searched_with_) searches_.clear();
   if (sequential_faces_ > 0) {
     --sequential_faces_;
     searches_.clear();
@@ -141,7 +155,9 @@ bool Lookahead::choose(const BuildState& s, int face, const front::FaceHeap& act
   for (Search& search : searches_) {
     if (search.face != face) continue;
     search.face = -1;
-    if (!stands(search)) {
+    const bool stood = stands(search);
+    note_taken(stood);
+    if (!stood) {
       ++counts_.searched_again;
       return search_now(s, face, k, retry, choice, why);
     }
@@ -160,6 +176,7 @@ bool Lookahead::choose(const BuildState& s, int face, const front::FaceHeap& act
   for (int f : next)
     if (s.front.alive(f)) searches_.push_back(Search{f, false, {}, {}, {}});
   search_batch(s, k, retry);
+  searched_with_ = &k;
   Search& first = searches_.front();
   first.face = -1;
   choice = first.choice;

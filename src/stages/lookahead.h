@@ -23,10 +23,10 @@ class Lookahead {
  public:
   // threads 1: every face is searched when it pops, on this thread;
   // 2 (or more): faces are searched ahead in batches on two threads, and,
-  // if `pause_when_lagging`, as they pop for a while after a batch whose
-  // helper thread kept this one waiting (which depends on timing: tests
-  // that count the searches turn it off).
-  explicit Lookahead(int threads, bool pause_when_lagging = true);
+  // if `pause`, as they pop for a while after a batch whose helper thread
+  // kept this one waiting (which depends on timing: tests that count the
+  // searches turn it off) or after mostly stale searches.
+  explicit Lookahead(int threads, bool pause = true);
   ~Lookahead();
   Lookahead(const Lookahead&) = delete;
   Lookahead& operator=(const Lookahead&) = delete;
@@ -52,8 +52,10 @@ class Lookahead {
   // Faces per batch. (On the cube at h = 1/20: 16 and 64 were no faster;
   // a larger batch makes more searches stale before their face pops.)
   static constexpr std::size_t kBatch = 32;
-  // Faces searched as they pop after a batch whose helper thread lagged.
+  // Faces searched as they pop after a batch whose helper thread lagged, or
+  // after kWindow searches ahead of which more than half were stale.
   static constexpr int kPauseFaces = 1024;
+  static constexpr int kWindow = 64;
 
  private:
   struct Search {
@@ -68,15 +70,18 @@ class Lookahead {
   void search_batch(const BuildState& s, const LoopCriteria& k, const front::RetryFilter& retry);
   bool stands(const Search& search) const;
   bool any_left(const BuildState& s) const;
+  void note_taken(bool stood);
 
   class Helper;
   std::unique_ptr<Helper> helper_;              // null with one thread
   std::vector<PlacementWorkspace> workspaces_;  // one per thread
   std::vector<Search> searches_;
+  const LoopCriteria* searched_with_ = nullptr;  // the criteria of searches_
   std::vector<CGAL::Bbox_3> built_;  // boxes of the tets built since searches_ were made
   Counts counts_;
-  bool pause_when_lagging_;
+  bool pause_;
   int sequential_faces_ = 0;  // to search as they pop before the next batch
+  int window_taken_ = 0, window_stale_ = 0;  // searches ahead taken, and stale, lately
 };
 
 }  // namespace tetfront::stages
