@@ -1,92 +1,15 @@
 #include "stages/lookahead.h"
 
-#include <atomic>
-#include <chrono>
-#include <condition_variable>
 #include <functional>
-#include <mutex>
-#include <thread>
 #include <utility>
+
+#include "stages/batch_helper.h"
 
 namespace tetfront::stages {
 
-// A second thread that runs the jobs of a batch beside the caller. Batches
-// come every few hundred microseconds, so both sides spin a while before
-// they sleep or yield: a condition variable's wake-up took as long as a
-// batch (the cube at h = 1/20 gained 9% with it, 19% with the spin).
-class Lookahead::Helper {
- public:
-  Helper() : thread_([this] { loop(); }) {}
-  ~Helper() {
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      quit_.store(true);
-    }
-    wake_.notify_one();
-    thread_.join();
-  }
-  // Runs job(i, thread) for every i < n on both threads; returns when done,
-  // with whether this thread waited for the helper longer than it worked.
-  bool run(int n, const std::function<void(int, int)>& job) {
-    const auto start = std::chrono::steady_clock::now();
-    job_ = &job;
-    n_ = n;
-    next_.store(0);
-    busy_.store(true);
-    round_.fetch_add(1);  // publishes job_ and n_
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      if (sleeping_) wake_.notify_one();
-    }
-    work(0);
-    const auto worked = std::chrono::steady_clock::now();
-    for (int spin = 0; busy_.load(); ++spin) pause(spin);
-    job_ = nullptr;
-    return std::chrono::steady_clock::now() - worked > worked - start;
-  }
-
- private:
-  // Spins, yielding the core after the first few: another process (ctest
-  // -j2, two meshes at once) or a machine with one core then gets it.
-  static constexpr int kSpins = 20000;
-  static void pause(int spin) {
-    if (spin >= 64) std::this_thread::yield();
-  }
-  void work(int thread) {
-    for (int i = next_.fetch_add(1); i < n_; i = next_.fetch_add(1)) (*job_)(i, thread);
-  }
-  void loop() {
-    long seen = 0;
-    for (;;) {
-      for (int spin = 0; spin < kSpins && round_.load() == seen && !quit_.load(); ++spin)
-        pause(spin);
-      if (round_.load() == seen) {
-        std::unique_lock<std::mutex> lock(mutex_);
-        sleeping_ = true;
-        wake_.wait(lock, [&] { return quit_.load() || round_.load() != seen; });
-        sleeping_ = false;
-      }
-      if (quit_.load()) return;
-      seen = round_.load();
-      work(1);
-      busy_.store(false);  // publishes the searches
-    }
-  }
-
-  std::mutex mutex_;
-  std::condition_variable wake_;
-  bool sleeping_ = false;  // under mutex_
-  const std::function<void(int, int)>* job_ = nullptr;
-  int n_ = 0;
-  std::atomic<int> next_{0};
-  std::atomic<bool> busy_{false}, quit_{false};
-  std::atomic<long> round_{0};
-  std::thread thread_;
-};
-
 Lookahead::Lookahead(int threads, bool pause)
     : workspaces_(threads > 1 ? 2 : 1), pause_(pause) {
-  if (threads > 1) helper_ = std::make_unique<Helper>();
+  if (threads > 1) helper_ = std::make_unique<BatchHelper>();
 }
 
 Lookahead::~Lookahead() = default;

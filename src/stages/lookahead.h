@@ -19,6 +19,8 @@
 
 namespace tetfront::stages {
 
+class BatchHelper;
+
 class Lookahead {
  public:
   // threads 1: every face is searched when it pops, on this thread;
@@ -72,8 +74,7 @@ class Lookahead {
   bool any_left(const BuildState& s) const;
   void note_taken(bool stood);
 
-  class Helper;
-  std::unique_ptr<Helper> helper_;              // null with one thread
+  std::unique_ptr<BatchHelper> helper_;         // null with one thread
   std::vector<PlacementWorkspace> workspaces_;  // one per thread
   std::vector<Search> searches_;
   const LoopCriteria* searched_with_ = nullptr;  // the criteria of searches_
