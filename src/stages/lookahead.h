@@ -40,7 +40,10 @@ class Lookahead {
               const LoopCriteria& k, const front::RetryFilter& retry, Choice& choice,
               Rejection& why);
   // A tet was built in `box`: the searches ahead that read it no longer stand.
-  void built(const CGAL::Bbox_3& box) { built_.push_back(box); }
+  // (With one thread there are none, and nothing to keep.)
+  void built(const CGAL::Bbox_3& box) {
+    if (helper_) built_.push_back(box);
+  }
 
   // How the faces were searched (with two threads).
   struct Counts {

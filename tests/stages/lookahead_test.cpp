@@ -2,8 +2,6 @@
 // get when searched as they pop, so the mesh depends on no thread count.
 #include <catch2/catch.hpp>
 
-#include <cstring>
-
 #include "front/face_heap.h"
 #include "front/retry_filter.h"
 #include "stages/build_state.h"
@@ -19,8 +17,7 @@ using tetfront::SurfaceMesh;
 namespace {
 
 bool same_bits(const tetfront::Point& a, const tetfront::Point& b) {
-  const double x[3] = {a.x(), a.y(), a.z()}, y[3] = {b.x(), b.y(), b.z()};
-  return std::memcmp(x, y, sizeof x) == 0;
+  return tetfront_test::same_bits({a.x(), a.y(), a.z()}, {b.x(), b.y(), b.z()});
 }
 
 }  // namespace
