@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <limits>
 #include <stdexcept>
+#include <unordered_map>
 #include <vector>
 
 #include "quality/tet_metrics.h"
@@ -208,6 +209,20 @@ std::string table_row(const std::string& label, const Stats& s) {
          cell(printable_fraction(s.frac_above_half, 1e-4)) + "\n";
 }
 
+struct TriangleHash {
+  std::size_t operator()(const std::array<int, 3>& t) const {
+    std::uint64_t h = std::uint32_t(t[0]);
+    h = h * 0x9E3779B97F4A7C15ULL + std::uint32_t(t[1]);
+    h = h * 0x9E3779B97F4A7C15ULL + std::uint32_t(t[2]);
+    return std::size_t(h ^ (h >> 29));
+  }
+};
+
+std::array<int, 3> sorted(std::array<int, 3> t) {
+  std::sort(t.begin(), t.end());
+  return t;
+}
+
 }  // namespace
 
 std::vector<std::pair<int, int>> unique_edge_list(const TetMesh& mesh) {
@@ -218,6 +233,47 @@ std::vector<std::pair<int, int>> unique_edge_list(const TetMesh& mesh) {
     for (std::size_t k = edges.offsets[u]; k < edges.offsets[u + 1]; ++k)
       list.emplace_back(int(u), edges.rest[k]);
   return list;
+}
+
+BoundaryFaceReport measure_boundary_faces(const TetMesh& mesh) {
+  check_indices(mesh);
+  BoundaryFaceReport r;
+  r.triangles = mesh.boundary.size();
+  // Per boundary triangle (sorted vertices): its first tet, -1 for none yet.
+  std::unordered_map<std::array<int, 3>, int, TriangleHash> tet_on;
+  const auto n = static_cast<std::int64_t>(mesh.points.size());
+  for (std::size_t i = 0; i < mesh.boundary.size(); ++i) {
+    for (const int v : mesh.boundary[i])
+      if (v < 0 || v >= n)
+        throw std::invalid_argument("measure_quality: boundary triangle " + std::to_string(i) +
+                                    " has vertex " + std::to_string(v) + " of " +
+                                    std::to_string(n));
+    tet_on.emplace(sorted(mesh.boundary[i]), -1);
+  }
+  for (int t = 0; t < int(mesh.tets.size()); ++t) {
+    const Tet& v = mesh.tets[t];
+    for (int skip = 0; skip < 4; ++skip) {
+      std::array<int, 3> face{};
+      for (int k = 0, j = 0; k < 4; ++k)
+        if (k != skip) face[j++] = v[k];
+      const auto it = tet_on.find(sorted(face));
+      if (it != tet_on.end() && it->second < 0) it->second = t;
+    }
+  }
+  double eta_sum = 0, bound_sum = 0;
+  for (const auto& [triangle, t] : tet_on) {
+    if (t < 0) continue;
+    const Tet& v = mesh.tets[t];
+    ++r.tets;
+    eta_sum += mean_ratio(to_point(mesh.points[v[0]]), to_point(mesh.points[v[1]]),
+                          to_point(mesh.points[v[2]]), to_point(mesh.points[v[3]]));
+    bound_sum += best_mean_ratio_on_triangle(to_point(mesh.points[triangle[0]]),
+                                             to_point(mesh.points[triangle[1]]),
+                                             to_point(mesh.points[triangle[2]]));
+  }
+  r.eta_mean = r.tets > 0 ? eta_sum / double(r.tets) : kNaN;
+  r.eta_bound_mean = r.tets > 0 ? bound_sum / double(r.tets) : kNaN;
+  return r;
 }
 
 QualityReport measure_quality(const TetMesh& mesh) {
@@ -238,6 +294,7 @@ QualityReport measure_quality(const TetMesh& mesh) {
   report.dihedral = shapes.dihedral;
   report.dihedrals_below_10_deg = shapes.dihedrals_below_10_deg;
   report.tets_with_dihedral_below_10_deg = shapes.tets_with_dihedral_below_10_deg;
+  report.boundary_faces = measure_boundary_faces(mesh);
   return report;
 }
 
@@ -266,6 +323,15 @@ std::string format_table(const QualityReport& r) {
   out += "dihedral angles in degrees; " + std::to_string(r.dihedrals_below_10_deg) +
          " below 10°, in " + std::to_string(r.tets_with_dihedral_below_10_deg) + " tets\n";
   out += "normalised = value / μ; frac>0.5 is of x/μ for ℓ, V and dihedral, of x for the rest\n";
+  const BoundaryFaceReport& b = r.boundary_faces;
+  if (b.tets > 0) {
+    char line[200];
+    std::snprintf(line, sizeof line,
+                  "boundary: %zu tets on its %zu triangles, η mean %.4f; the best tet on each "
+                  "triangle would give %.4f\n",
+                  b.tets, b.triangles, b.eta_mean, b.eta_bound_mean);
+    out += line;
+  }
   return out;
 }
 
@@ -280,6 +346,11 @@ io::JsonObject to_json_object(const QualityReport& r) {
   object.add("rho", stats_json(r.rho));
   object.add("eta", stats_json(r.eta));
   object.add("dihedral", stats_json(r.dihedral));
+  io::JsonObject boundary;
+  boundary.add("triangles", r.boundary_faces.triangles).add("tets", r.boundary_faces.tets);
+  boundary.add("eta_mean", r.boundary_faces.eta_mean);
+  boundary.add("eta_bound_mean", r.boundary_faces.eta_bound_mean);
+  object.add("boundary_faces", boundary);
   return object;
 }
 

@@ -26,6 +26,18 @@ struct Stats {
   double frac_above_half = 0;
 };
 
+// The tets on the mesh's boundary triangles (TetMesh::boundary; the first
+// tet in order with the triangle as a face): their mean η, and the mean of
+// each such triangle's best_mean_ratio_on_triangle, a bound that no mesh
+// keeping those triangles can pass. Both NaN when no triangle has a tet.
+struct BoundaryFaceReport {
+  std::size_t triangles = 0;  // boundary triangles
+  std::size_t tets = 0;       // triangles with a tet on them
+  double eta_mean = 0;        // of those tets
+  double eta_bound_mean = 0;  // of their triangles' bounds
+};
+BoundaryFaceReport measure_boundary_faces(const TetMesh& mesh);
+
 struct QualityReport {
   std::size_t vertices = 0, edges = 0, faces = 0, tets = 0;  // unique edges and triangles
   Stats edge_length;  // ℓ, over unique edges
@@ -36,6 +48,7 @@ struct QualityReport {
   Stats dihedral;     // interior dihedral angles in degrees, all six per tet
   std::size_t dihedrals_below_10_deg = 0;          // angles
   std::size_t tets_with_dihedral_below_10_deg = 0;  // tets with at least one
+  BoundaryFaceReport boundary_faces;
 };
 
 // The shape measures alone: η and the dihedral angles, the same values as
@@ -69,9 +82,10 @@ std::string format_table(const QualityReport& report);
 
 // {"vertices", "edges", "faces", "tets", "dihedrals_below_10_deg",
 //  "tets_with_dihedral_below_10_deg",
-//  "edge_length", "volume", "sigma_min", "rho", "eta", "dihedral"}, each
-// measure an object {"min", "mean", "max", "std", "frac_above_half",
-// "norm_min", "norm_max", "norm_std"}. The object form lets a caller add keys.
+//  "edge_length", "volume", "sigma_min", "rho", "eta", "dihedral",
+//  "boundary_faces"}, each measure an object {"min", "mean", "max", "std", "frac_above_half",
+// "norm_min", "norm_max", "norm_std"}, "boundary_faces" {"triangles", "tets",
+// "eta_mean", "eta_bound_mean"}. The object form lets a caller add keys.
 io::JsonObject to_json_object(const QualityReport& report);
 std::string to_json(const QualityReport& report);
 

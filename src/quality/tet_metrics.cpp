@@ -93,6 +93,15 @@ double mean_ratio(const Point& a, const Point& b, const Point& c, const Point& d
   return std::min(1.0, 12.0 * std::cbrt(9.0 * volume * volume) / sum_sq);
 }
 
+double best_mean_ratio_on_triangle(const Point& a, const Point& b, const Point& c) {
+  const double area = std::sqrt(CGAL::cross_product(b - a, c - a).squared_length()) / 2.0;
+  const double sum_sq =
+      (a - b).squared_length() + (b - c).squared_length() + (c - a).squared_length();
+  if (!(area > 0) || !(sum_sq > 0)) return 0.0;
+  const double height = std::sqrt(2.0 * sum_sq / 9.0);
+  return std::min(1.0, 6.0 * std::cbrt(area * height * area * height) / sum_sq);
+}
+
 std::array<double, 6> dihedral_angles_deg(const Point& a, const Point& b, const Point& c,
                                           const Point& d) {
   const Point p[4] = {a, b, c, d};

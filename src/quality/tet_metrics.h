@@ -37,6 +37,15 @@ double radius_ratio(const Point& a, const Point& b, const Point& c, const Point&
 // eta = 12 (3V)^(2/3) / sum of squared edge lengths (mean ratio).
 double mean_ratio(const Point& a, const Point& b, const Point& c, const Point& d);
 
+// The largest η of any tet on triangle (a, b, c), whatever its apex: with
+// apex at height z over a point q of the plane, V = A z / 3 and the sum of
+// squared edges is (4/3) E + 3 |q - G|² + 3 z² (E: the triangle's sum of
+// squared edges, G its centroid), so the best apex is at q = G, z² = 2E/9,
+// and η = 6 (A z)^(2/3) / E. 1 for an equilateral triangle, 0 for a
+// degenerate one. No mesh that keeps the triangle on its boundary can have a
+// better tet on it.
+double best_mean_ratio_on_triangle(const Point& a, const Point& b, const Point& c);
+
 // The six interior dihedral angles, in degrees.
 std::array<double, 6> dihedral_angles_deg(const Point& a, const Point& b, const Point& c,
                                           const Point& d);

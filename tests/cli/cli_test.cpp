@@ -167,12 +167,24 @@ TEST_CASE("cli: mesh writes the mesh and the report", "[cli]") {
   REQUIRE(m.points.size() >= surface.points.size());
   CHECK(same_bits(m.points, surface.points, surface.points.size()));
   CHECK(m.boundary.size() == surface.triangles.size());
+  // One tet on each boundary triangle, no better than the triangle allows.
+  const std::string boundary = object_of(json, "boundary_faces");
+  INFO("boundary_faces: " << boundary);
+  const std::string triangles = std::to_string(surface.triangles.size());
+  CHECK(value_of(boundary, "triangles") == triangles);
+  CHECK(value_of(boundary, "tets") == triangles);
+  CHECK(std::atof(value_of(boundary, "eta_mean").c_str()) > 0.5);
+  CHECK(std::atof(value_of(boundary, "eta_mean").c_str()) <=
+        std::atof(value_of(boundary, "eta_bound_mean").c_str()));
+  CHECK_THAT(r.out, Contains("boundary: " + triangles + " tets on its " + triangles));
 
   SECTION("quality reads it") {
     const Run q = run_cli({"quality", mesh}, scratch);
     INFO(q.err);
     CHECK(q.exit_code == 0);
     CHECK_THAT(q.out, Contains("tets " + std::to_string(tets)));
+    CHECK_THAT(q.out, Contains("boundary: " + triangles + " tets on its " + triangles +
+                               " triangles, η mean "));
     const Run qj = run_cli({"quality", mesh, "--json"}, scratch);
     INFO(qj.err);
     CHECK(qj.exit_code == 0);

@@ -325,3 +325,38 @@ TEST_CASE("format_table: one flat tet among 30,000 regular ones is not 100% abov
   const std::string line = table.substr(row + 1, table.find('\n', row + 1) - row - 1);
   CHECK(line.substr(line.size() - 10) == " 9.999e-01");
 }
+
+TEST_CASE("boundary faces: the tet on each boundary triangle against its best", "[quality]") {
+  TetMesh m = two_tets();
+  // The right corner's three faces at the origin are on the boundary, the
+  // slanted face is shared, and two faces of the regular tet are boundary too.
+  m.boundary = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 4}, {2, 3, 4}};
+  const q::BoundaryFaceReport b = q::measure_boundary_faces(m);
+  CHECK(b.triangles == 5);
+  CHECK(b.tets == 5);
+  const auto p = [&](int v) { return tetfront::Point(m.points[v][0], m.points[v][1], m.points[v][2]); };
+  const double corner = q::mean_ratio(p(0), p(1), p(2), p(3));
+  CHECK(b.eta_mean == Approx((3 * corner + 2 * 1.0) / 5));
+  const double right_face = q::best_mean_ratio_on_triangle(p(0), p(1), p(2));
+  CHECK(b.eta_bound_mean == Approx((3 * right_face + 2 * 1.0) / 5));
+  CHECK(b.eta_bound_mean >= b.eta_mean);
+  // Also in the report, its table and its JSON.
+  const q::QualityReport r = q::measure_quality(m);
+  CHECK(r.boundary_faces.tets == 5);
+  CHECK(q::format_table(r).find("boundary: 5 tets on its 5 triangles") != std::string::npos);
+  CHECK(q::to_json(r).find("\"boundary_faces\": {") != std::string::npos);
+}
+
+TEST_CASE("boundary faces: none without triangles; a triangle of no tet is not counted",
+          "[quality]") {
+  TetMesh m = two_tets();
+  CHECK(q::measure_boundary_faces(m).tets == 0);
+  CHECK(std::isnan(q::measure_boundary_faces(m).eta_mean));
+  CHECK(q::format_table(q::measure_quality(m)).find("boundary:") == std::string::npos);
+  m.boundary = {{0, 2, 1}, {0, 1, 4}};  // the second is no face of a tet
+  const q::BoundaryFaceReport b = q::measure_boundary_faces(m);
+  CHECK(b.triangles == 2);
+  CHECK(b.tets == 1);
+  m.boundary.push_back({0, 1, 9});
+  CHECK_THROWS_AS(q::measure_boundary_faces(m), std::invalid_argument);
+}

@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <random>
+#include <vector>
 
 using tetfront::Point;
 namespace q = tetfront::quality;
@@ -191,4 +192,73 @@ TEST_CASE("SigmaMinThreshold says whether sigma_min reaches q", "[metrics]") {
   }
   CHECK(reached > 100);
   CHECK(missed > 100);
+}
+
+namespace {
+
+// The best η over a grid of apexes above (a, b, c), refined twice around the
+// best: a search that knows nothing of the closed form.
+double best_eta_by_search(const Point& a, const Point& b, const Point& c) {
+  const tetfront::Vector n0 = CGAL::cross_product(b - a, c - a);
+  const tetfront::Vector n = n0 / std::sqrt(n0.squared_length());
+  const tetfront::Vector u0 = b - a;
+  const tetfront::Vector u = u0 / std::sqrt(u0.squared_length());
+  const tetfront::Vector w = CGAL::cross_product(n, u);
+  const Point g = CGAL::centroid(a, b, c);
+  const double l = std::sqrt(u0.squared_length());
+  double best = 0, bx = 0, by = 0, bz = l;
+  for (double span : {1.0 * l, 0.1 * l, 0.01 * l}) {
+    const double cx = bx, cy = by, cz = bz;
+    for (int i = -10; i <= 10; ++i)
+      for (int j = -10; j <= 10; ++j)
+        for (int k = -10; k <= 10; ++k) {
+          const double x = cx + span * i / 10, y = cy + span * j / 10, z = cz + span * k / 10;
+          if (z <= 0) continue;
+          const double e = q::mean_ratio(a, b, c, g + x * u + y * w + z * n);
+          if (e > best) best = e, bx = x, by = y, bz = z;
+        }
+  }
+  return best;
+}
+
+}  // namespace
+
+TEST_CASE("best_mean_ratio_on_triangle: the regular tet's face gives 1", "[quality]") {
+  const Tet4 t = regular_tet();
+  CHECK(q::best_mean_ratio_on_triangle(t[0], t[1], t[2]) == Approx(1.0).epsilon(1e-12));
+  CHECK(q::best_mean_ratio_on_triangle(t[1], t[3], t[2]) == Approx(1.0).epsilon(1e-12));
+}
+
+TEST_CASE("best_mean_ratio_on_triangle: no apex found by search beats it", "[quality]") {
+  const std::vector<std::array<Point, 3>> triangles = {
+      {Point(0, 0, 0), Point(1, 0, 0), Point(0, 1, 0)},       // right isosceles
+      {Point(0, 0, 0), Point(1, 0, 0), Point(0.5, 0.1, 0)},   // obtuse, flat
+      {Point(0, 0, 0), Point(3, 0, 0), Point(0.2, 0.3, 0.1)},  // long, tilted
+      {Point(2, 1, -1), Point(2.5, 1.2, -0.4), Point(1.7, 1.9, -0.8)}};
+  for (const auto& t : triangles) {
+    const double closed_form = q::best_mean_ratio_on_triangle(t[0], t[1], t[2]);
+    const double searched = best_eta_by_search(t[0], t[1], t[2]);
+    CAPTURE(closed_form, searched);
+    CHECK(closed_form >= searched - 1e-12);
+    CHECK(closed_form == Approx(searched).margin(1e-4));
+  }
+  // The right isosceles triangle's best: 6 (A z)^(2/3) / E with A = 1/2,
+  // E = 4, z = sqrt(8/9).
+  CHECK(q::best_mean_ratio_on_triangle(Point(0, 0, 0), Point(1, 0, 0), Point(0, 1, 0)) ==
+        Approx(6.0 * std::cbrt(std::pow(0.5 * std::sqrt(8.0 / 9.0), 2)) / 4.0));
+}
+
+TEST_CASE("best_mean_ratio_on_triangle: invariant, and 0 on degenerate triangles",
+          "[quality]") {
+  const Point a(0.1, 0.2, 0.3), b(1.4, 0.1, 0.2), c(0.5, 1.1, -0.2);
+  const double base = q::best_mean_ratio_on_triangle(a, b, c);
+  CHECK(base > 0);
+  CHECK(base < 1);
+  const auto moved = [](const Point& p) { return Point(1e6 * p.x() + 3, 1e6 * p.y() - 2, 1e6 * p.z()); };
+  CHECK(q::best_mean_ratio_on_triangle(moved(a), moved(b), moved(c)) == Approx(base).epsilon(1e-9));
+  CHECK(q::best_mean_ratio_on_triangle(b, c, a) == Approx(base).epsilon(1e-12));
+  CHECK(q::best_mean_ratio_on_triangle(a, c, b) == Approx(base).epsilon(1e-12));
+  CHECK(q::best_mean_ratio_on_triangle(Point(0, 0, 0), Point(1, 1, 1), Point(2, 2, 2)) == 0.0);
+  CHECK(q::best_mean_ratio_on_triangle(a, a, c) == 0.0);
+  CHECK(q::best_mean_ratio_on_triangle(a, a, a) == 0.0);
 }
