@@ -53,8 +53,9 @@ struct Options {
   // as it is then is certified and returned. Certifying it comes after the limit.
   double time_limit = 0.0;
 
-  // Threads: 1, or 2 to search faces ahead in the generation and smooth
-  // the two halves of the mesh at once in the optimisation; 0: 2 on a
+  // Threads: 1, or 2 to search faces ahead in the generation, and in the
+  // optimisation to smooth the two halves of the mesh at once and plan the
+  // flips of 64 tets at a time; 0: 2 on a
   // machine with two cores or more, else 1. More than 2 counts as 2. The
   // mesh is the same, bit for bit, whatever the value.
   int threads = 0;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include "optimize/objective.h"
@@ -100,12 +101,13 @@ bool is_short_edge(const TetComplex& m, int u, int v) {
 
 }  // namespace
 
-bool collapse_edge(TetComplex& m, int u, int v, double mean_eta, bool any_length) {
-  if (m.is_fixed(u)) return false;
-  if (!any_length && !is_short_edge(m, u, v)) return false;
+std::optional<Replacement> plan_edge_collapse(const TetComplex& m, int u, int v,
+                                              double mean_eta, bool any_length) {
+  if (m.is_fixed(u)) return std::nullopt;
+  if (!any_length && !is_short_edge(m, u, v)) return std::nullopt;
   const std::vector<int> star = m.tets_around(u);
   const std::vector<int> ring = m.tets_around_edge(u, v);
-  if (ring.empty()) return false;
+  if (ring.empty()) return std::nullopt;
   // The merged vertex's tets: u's outside the ring with v for u, and v's
   // outside the ring; they replace the union of both stars.
   std::vector<Tet> fresh;
@@ -134,12 +136,16 @@ bool collapse_edge(TetComplex& m, int u, int v, double mean_eta, bool any_length
         score_with_vertex_at(m, merged, v, x, acceptable_floor(old_worst));
     if (!move_pays(old_worst, old_eta_sum, score, added, mean_eta)) continue;
     // The topology test last: it costs more than the shapes, which reject most.
-    if (!link_condition(m, u, v, ring)) return false;
-    m.replace(star, fresh, kOptimizedStage);
-    if (!(x == m.point(v))) m.move_vertex(v, x);
-    return true;
+    if (!link_condition(m, u, v, ring)) return std::nullopt;
+    return Replacement{star, fresh, v, x};
   }
-  return false;
+  return std::nullopt;
+}
+
+bool collapse_edge(TetComplex& m, int u, int v, double mean_eta, bool any_length) {
+  const std::optional<Replacement> r = plan_edge_collapse(m, u, v, mean_eta, any_length);
+  if (r) m.apply(*r, kOptimizedStage);
+  return bool(r);
 }
 
 }  // namespace tetfront::optimize

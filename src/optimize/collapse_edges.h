@@ -3,6 +3,8 @@
 // place of u. This thins the clusters of vertices that the advancing front's
 // last loops leave, whose small tets no smoothing can fix.
 #pragma once
+#include <optional>
+
 #include "optimize/tet_complex.h"
 
 namespace tetfront::optimize {
@@ -20,5 +22,10 @@ constexpr double kShortEdge = 0.7;
 // short: for the last resort on a tet no other move improves. Returns true
 // when collapsed.
 bool collapse_edge(TetComplex& mesh, int u, int v, double mean_eta, bool any_length = false);
+
+// The same test, the mesh left as it is: the collapse when it would be made
+// (moved_vertex v, to where it goes).
+std::optional<Replacement> plan_edge_collapse(const TetComplex& mesh, int u, int v,
+                                              double mean_eta, bool any_length = false);
 
 }  // namespace tetfront::optimize

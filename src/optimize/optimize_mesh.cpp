@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <memory>
+#include <optional>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -13,11 +15,15 @@
 #include "optimize/smooth_vertices.h"
 #include "optimize/split_edges.h"
 #include "optimize/tet_complex.h"
+#include "stages/batch_helper.h"
 
 namespace tetfront::optimize {
 namespace {
 
 constexpr int kTetEdges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+// Tets planned at once in a flip sweep with two threads (a plan takes some
+// microseconds; most find nothing and change nothing).
+constexpr std::size_t kFlipBatch = 64;
 
 // Tet t's edges, shortest first.
 std::vector<std::array<int, 2>> edges_by_length(const TetComplex& m, int t) {
@@ -43,14 +49,15 @@ class FailedMoves {
   bool removal_fails(const TetComplex& m, int a, int b) const {
     return fails(m, removals_, edge_key(std::min(a, b), std::max(a, b)), a, b);
   }
-  void removal_failed(const TetComplex& m, int a, int b) {
-    removals_[edge_key(std::min(a, b), std::max(a, b))] = m.changes();
+  // The move failed when the mesh's changes() was `at`.
+  void removal_failed(int a, int b, long at) {
+    removals_[edge_key(std::min(a, b), std::max(a, b))] = at;
   }
   bool collapse_fails(const TetComplex& m, int u, int v, bool any_length) const {
     return fails(m, collapses_[any_length], edge_key(u, v), u, v);
   }
-  void collapse_failed(const TetComplex& m, int u, int v, bool any_length) {
-    collapses_[any_length][edge_key(u, v)] = m.changes();
+  void collapse_failed(int u, int v, bool any_length, long at) {
+    collapses_[any_length][edge_key(u, v)] = at;
   }
   void clear() {
     removals_.clear();
@@ -72,47 +79,76 @@ class FailedMoves {
   FailedAt collapses_[2];  // by any_length
 };
 
-bool try_removal(TetComplex& m, int a, int b, double mean_eta, FailedMoves& failed) {
-  if (failed.removal_fails(m, a, b)) return false;
-  if (remove_edge(m, a, b, mean_eta)) return true;
-  failed.removal_failed(m, a, b);
-  return false;
-}
+// What improve_tet does on t, found with the mesh left as it is (so two
+// threads may plan at once): the first edge removal, 2-3 flip or collapse
+// that pays, with the removals and collapses that failed before it.
+struct TetPlan {
+  enum class Kind { none, removal, flip, collapse };
+  Kind kind = Kind::none;
+  std::optional<Replacement> move;
+  bool then_split = false;  // nothing paid and t is uncomfortable: splits are next
+  struct Failure {
+    bool removal;  // else a collapse
+    int u, v;
+    bool any_length;
+  };
+  std::vector<Failure> failures;
+  long planned_at = 0;  // mesh.changes() then
+};
 
-bool try_collapse(TetComplex& m, int u, int v, double mean_eta, bool any_length,
-                  FailedMoves& failed) {
-  if (failed.collapse_fails(m, u, v, any_length)) return false;
-  if (collapse_edge(m, u, v, mean_eta, any_length)) return true;
-  failed.collapse_failed(m, u, v, any_length);
-  return false;
-}
-
-// Tries the flips, then the collapses, on tet t; true when one was made (t is then dead).
-bool improve_tet(TetComplex& m, int t, double mean_eta, FailedMoves& failed,
-                 OptimizeCounts& counts) {
+TetPlan plan_improvement(const TetComplex& m, int t, double mean_eta, const FailedMoves& failed) {
+  TetPlan plan;
+  plan.planned_at = m.changes();
   for (const auto& e : kTetEdges) {
-    if (try_removal(m, m.tet(t)[e[0]], m.tet(t)[e[1]], mean_eta, failed)) {
-      ++counts.edges_removed;
-      return true;
+    const int a = m.tet(t)[e[0]], b = m.tet(t)[e[1]];
+    if (failed.removal_fails(m, a, b)) continue;
+    if ((plan.move = plan_edge_removal(m, a, b, mean_eta))) {
+      plan.kind = TetPlan::Kind::removal;
+      return plan;
     }
+    plan.failures.push_back({true, a, b, false});
   }
   for (int corner = 0; corner < 4; ++corner) {
-    if (flip_face_2_3(m, t, corner, mean_eta)) {
-      ++counts.faces_flipped;
-      return true;
+    if ((plan.move = plan_face_flip_2_3(m, t, corner, mean_eta))) {
+      plan.kind = TetPlan::Kind::flip;
+      return plan;
     }
   }
   // An uncomfortable tet may lose any of its edges, not only a short one.
   const bool any_length = m.objective(t) < kComfortableObjective;
-  for (const auto& e : edges_by_length(m, t)) {
-    if (try_collapse(m, e[0], e[1], mean_eta, any_length, failed) ||
-        try_collapse(m, e[1], e[0], mean_eta, any_length, failed)) {
-      ++counts.edges_collapsed;
-      return true;
+  for (const auto& e : edges_by_length(m, t))
+    for (const auto& [u, v] : {std::pair(e[0], e[1]), std::pair(e[1], e[0])}) {
+      if (failed.collapse_fails(m, u, v, any_length)) continue;
+      if ((plan.move = plan_edge_collapse(m, u, v, mean_eta, any_length))) {
+        plan.kind = TetPlan::Kind::collapse;
+        return plan;
+      }
+      plan.failures.push_back({false, u, v, any_length});
     }
+  plan.then_split = any_length;
+  return plan;
+}
+
+// Makes t's plan: its failures noted, its move made, else (last resort) a
+// new vertex on one of t's edges, longest first. True when t was changed
+// (it is then dead).
+bool carry_out(TetComplex& m, int t, const TetPlan& plan, FailedMoves& failed,
+               OptimizeCounts& counts) {
+  for (const TetPlan::Failure& f : plan.failures) {
+    if (f.removal) failed.removal_failed(f.u, f.v, plan.planned_at);
+    else failed.collapse_failed(f.u, f.v, f.any_length, plan.planned_at);
   }
-  if (!any_length) return false;
-  // Last resort: a new vertex on an edge, longest first.
+  if (plan.move) {
+    m.apply(*plan.move, kOptimizedStage);
+    switch (plan.kind) {
+      case TetPlan::Kind::removal: ++counts.edges_removed; break;
+      case TetPlan::Kind::flip: ++counts.faces_flipped; break;
+      case TetPlan::Kind::collapse: ++counts.edges_collapsed; break;
+      case TetPlan::Kind::none: break;
+    }
+    return true;
+  }
+  if (!plan.then_split) return false;
   const std::vector<std::array<int, 2>> edges = edges_by_length(m, t);
   for (auto e = edges.rbegin(); e != edges.rend(); ++e) {
     if (split_edge(m, (*e)[0], (*e)[1])) {
@@ -123,7 +159,7 @@ bool improve_tet(TetComplex& m, int t, double mean_eta, FailedMoves& failed,
   return false;
 }
 
-// Per tet slot, mesh.changes() when improve_tet last failed on it (-1:
+// Per tet slot, mesh.changes() when its plan last failed (-1:
 // never). Every move it tries reads only tets around t's vertices, so it
 // fails again until one of their stars changes (but for unnoticed smoothing
 // moves and the small drift of the mean η between sweeps).
@@ -155,9 +191,20 @@ MeanAndPoor mean_and_poor(const TetComplex& m) {
   return r;
 }
 
-// One sweep of flips over the tets below kFlipObjective, worst first.
+// Whether a vertex of t changed after `stamp`: a plan made then reads only
+// the stars of t's vertices, so it still holds when none did.
+bool changed_since(const TetComplex& m, int t, long stamp) {
+  for (int v : m.tet(t))
+    if (m.changed_at(v) > stamp) return true;
+  return false;
+}
+
+// One sweep of flips over the tets below kFlipObjective, worst first. With
+// a helper, kFlipBatch tets at a time are planned on two threads, then
+// carried out in order, each plan made again first if an earlier tet's move
+// touched its tet's vertices: the same moves as planning each tet in turn.
 int flip_sweep(TetComplex& m, FailedAt& failed_at, FailedMoves& failed_moves,
-               OptimizeCounts& counts) {
+               OptimizeCounts& counts, stages::BatchHelper* helper) {
   failed_moves.clear();
   std::vector<std::pair<double, int>> worst;
   const double mean_eta = mean_and_poor(m).mean_eta;
@@ -166,14 +213,30 @@ int flip_sweep(TetComplex& m, FailedAt& failed_at, FailedMoves& failed_moves,
       worst.push_back({m.objective(t), t});
   std::sort(worst.begin(), worst.end());
   int flips = 0;
-  for (const auto& [objective, t] : worst) {
-    if (!m.alive(t)) continue;
-    const long now = m.changes();
-    if (improve_tet(m, t, mean_eta, failed_moves, counts)) {
-      ++flips;
-    } else {
-      failed_at.resize(m.tet_slots(), -1);
-      failed_at[t] = now;
+  std::vector<TetPlan> plans;
+  for (std::size_t start = 0; start < worst.size(); start += kFlipBatch) {
+    const std::size_t n = std::min(kFlipBatch, worst.size() - start);
+    const long planned_at = m.changes();
+    if (helper != nullptr) {
+      plans.assign(n, TetPlan{});
+      helper->run(int(n), [&](int i, int) {
+        const int t = worst[start + i].second;
+        if (m.alive(t)) plans[i] = plan_improvement(m, t, mean_eta, failed_moves);
+      });
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      const int t = worst[start + i].second;
+      if (!m.alive(t)) continue;
+      const long now = m.changes();
+      const TetPlan plan = helper != nullptr && !changed_since(m, t, planned_at)
+                               ? std::move(plans[i])
+                               : plan_improvement(m, t, mean_eta, failed_moves);
+      if (carry_out(m, t, plan, failed_moves, counts)) {
+        ++flips;
+      } else {
+        failed_at.resize(m.tet_slots(), -1);
+        failed_at[t] = now;
+      }
     }
   }
   return flips;
@@ -186,6 +249,8 @@ TetMesh optimize_mesh(const TetMesh& mesh, int fixed_vertices, int max_passes, d
                       int threads) {
   TetComplex m(mesh, fixed_vertices);
   Smoother smoother(m, threads);
+  std::unique_ptr<stages::BatchHelper> helper;
+  if (threads > 1) helper = std::make_unique<stages::BatchHelper>();
   FailedAt failed_at;
   FailedMoves failed_moves;  // scratch of each flip sweep
   MeanAndPoor before = mean_and_poor(m);
@@ -193,7 +258,7 @@ TetMesh optimize_mesh(const TetMesh& mesh, int fixed_vertices, int max_passes, d
     ++counts.passes;
     const int moved = smoother.sweep(m);
     counts.vertices_moved += moved;
-    if (moved + flip_sweep(m, failed_at, failed_moves, counts) == 0) break;
+    if (moved + flip_sweep(m, failed_at, failed_moves, counts, helper.get()) == 0) break;
     const MeanAndPoor after = mean_and_poor(m);
     if (after.poor >= before.poor && after.mean_eta - before.mean_eta < min_gain) break;
     before = after;

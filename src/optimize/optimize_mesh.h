@@ -30,7 +30,8 @@ constexpr double kFlipObjective = 0.75;
 // than `min_gain` and leaves no fewer tets below kComfortableObjective.
 // `should_stop` is asked before each sweep; the mesh returned is valid
 // whenever it stops. `threads` (1 or 2) runs the smoothing's halves at
-// once or in turn: the same mesh either way.
+// once or in turn, and plans the flip sweeps' moves on two threads or one:
+// the same mesh either way.
 TetMesh optimize_mesh(const TetMesh& mesh, int fixed_vertices, int max_passes, double min_gain,
                       const std::function<bool()>& should_stop, OptimizeCounts& counts,
                       int threads = 2);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <optional>
 #include <vector>
 
 #include "optimize/objective.h"
@@ -99,11 +100,12 @@ Triangulation best_triangulation(const ShapeTable& table, double floor) {
 
 }  // namespace
 
-bool remove_edge(TetComplex& m, int a, int b, double mean_eta) {
+std::optional<Replacement> plan_edge_removal(const TetComplex& m, int a, int b,
+                                             double mean_eta) {
   const std::vector<int> ring = m.tets_around_edge(a, b);
-  if (ring.size() < 3 || int(ring.size()) > kMaxEdgeRing) return false;
+  if (ring.size() < 3 || int(ring.size()) > kMaxEdgeRing) return std::nullopt;
   const std::vector<int> link = closed_edge_link(m, a, b, ring);
-  if (link.empty()) return false;
+  if (link.empty()) return std::nullopt;
   double old_worst = 2.0, old_eta_sum = 0;
   for (int t : ring) old_worst = std::min(old_worst, m.objective(t)), old_eta_sum += m.eta(t);
   ShapeTable table;
@@ -115,20 +117,27 @@ bool remove_edge(TetComplex& m, int a, int b, double mean_eta) {
     // when the η sum gains more than mean_eta per added tet.
     tri = best_triangulation(table, acceptable_floor(old_worst));
     const double added = double(2 * (int(ring.size()) - 2)) - double(ring.size());
-    if (!mean_gains(old_worst, old_eta_sum, tri.worst, tri.eta_sum, added, mean_eta)) return false;
+    if (!mean_gains(old_worst, old_eta_sum, tri.worst, tri.eta_sum, added, mean_eta))
+      return std::nullopt;
   }
   // No triangulation of the link has all its tets positive. (Its scores
   // are then -1, which mean_gains can still accept when the ring holds a tet
   // too flat for its inexact shape, objective -1: the ring would be removed
   // and nothing put in its place.)
-  if (tri.triangles.empty()) return false;
-  std::vector<Tet> fresh;
+  if (tri.triangles.empty()) return std::nullopt;
+  Replacement r;
+  r.old = ring;
   for (const auto& [i, j, k] : tri.triangles) {
-    fresh.push_back({link[i], link[j], link[k], b});
-    fresh.push_back({link[k], link[j], link[i], a});
+    r.fresh.push_back({link[i], link[j], link[k], b});
+    r.fresh.push_back({link[k], link[j], link[i], a});
   }
-  m.replace(ring, fresh, kOptimizedStage);
-  return true;
+  return r;
+}
+
+bool remove_edge(TetComplex& m, int a, int b, double mean_eta) {
+  const std::optional<Replacement> r = plan_edge_removal(m, a, b, mean_eta);
+  if (r) m.apply(*r, kOptimizedStage);
+  return bool(r);
 }
 
 }  // namespace tetfront::optimize

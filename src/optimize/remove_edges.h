@@ -3,6 +3,8 @@
 // triangulation of its link polygon r_0 .. r_{n-1}, each triangle
 // (r_i, r_j, r_k) giving the tets (r_i, r_j, r_k, b) and (r_k, r_j, r_i, a).
 #pragma once
+#include <optional>
+
 #include "optimize/tet_complex.h"
 
 namespace tetfront::optimize {
@@ -17,5 +19,9 @@ constexpr int kMaxEdgeRing = 7;
 // of a mesh whose mean is `mean_eta`. Every new tet is positively oriented
 // (exact). Returns true when the edge was removed.
 bool remove_edge(TetComplex& mesh, int a, int b, double mean_eta);
+
+// The same test, the mesh left as it is: the removal when it would be made.
+std::optional<Replacement> plan_edge_removal(const TetComplex& mesh, int a, int b,
+                                             double mean_eta);
 
 }  // namespace tetfront::optimize

@@ -128,6 +128,12 @@ void TetComplex::move_vertex_deferred(int v, const Point& p, bool noticed,
   }
 }
 
+void TetComplex::apply(const Replacement& r, std::uint8_t stage) {
+  replace(r.old, r.fresh, stage);
+  if (r.moved_vertex >= 0 && !(r.moved_to == points_[r.moved_vertex]))
+    move_vertex(r.moved_vertex, r.moved_to);
+}
+
 void TetComplex::replace(const std::vector<int>& old, const std::vector<Tet>& fresh,
                          std::uint8_t stage) {
   for (int t : old) {

@@ -12,6 +12,15 @@
 
 namespace tetfront::optimize {
 
+// A move found but not made yet: the tets it kills, those it adds, and
+// where a vertex then goes (a collapse's merged vertex; -1: none).
+struct Replacement {
+  std::vector<int> old;
+  std::vector<Tet> fresh;
+  int moved_vertex = -1;
+  Point moved_to;
+};
+
 class TetComplex {
  public:
   // The first `fixed_vertices` points (the input surface) never move.
@@ -52,6 +61,8 @@ class TetComplex {
 
   // Kills the tets `old` and adds `fresh` (positively oriented) with `stage`.
   void replace(const std::vector<int>& old, const std::vector<Tet>& fresh, std::uint8_t stage);
+  // Makes the move: replace(r.old, r.fresh, stage), then the vertex move.
+  void apply(const Replacement& r, std::uint8_t stage);
 
   // Change stamps: a count of the star changes so far, and per vertex the
   // count at its star's last change. A move that failed on some vertices'

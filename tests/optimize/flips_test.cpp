@@ -2,6 +2,7 @@
 // (3-2, 4-4) keep the volume exactly, keep every tet positive, and are
 // refused where they would not improve the worst tet or would be invalid.
 #include <catch2/catch.hpp>
+#include <optional>
 #include <cmath>
 
 #include "optimize/complex_support.h"
@@ -58,10 +59,22 @@ TEST_CASE("3-2 edge removal of a tall bipyramid split around its axis", "[optimi
   }
   REQUIRE(all_positive(m));
   const Exact before = six_volume(m);
+  // Planning leaves the mesh as it is and finds the move remove_edge makes.
+  const std::optional<optimize::Replacement> plan = optimize::plan_edge_removal(m, 3, 4, 0.0);
+  REQUIRE(plan);
+  CHECK(alive_tets(m) == 3);
+  CHECK(plan->old.size() == 3);
+  CHECK(plan->fresh.size() == 2);
+  TetComplex applied = m;
+  applied.apply(*plan, optimize::kOptimizedStage);
   REQUIRE(optimize::remove_edge(m, 3, 4, 0.0));
   CHECK(alive_tets(m) == 2);
   CHECK(all_positive(m));
   CHECK(six_volume(m) == before);
+  for (int t = 0; t < m.tet_slots(); ++t) {
+    CHECK(applied.alive(t) == m.alive(t));
+    CHECK(applied.tet(t) == m.tet(t));
+  }
 }
 
 TEST_CASE("2-3 flip is refused when the new edge misses the shared face", "[optimize]") {
