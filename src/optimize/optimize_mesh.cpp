@@ -79,9 +79,9 @@ class FailedMoves {
   FailedAt collapses_[2];  // by any_length
 };
 
-// What improve_tet does on t, found with the mesh left as it is (so two
-// threads may plan at once): the first edge removal, 2-3 flip or collapse
-// that pays, with the removals and collapses that failed before it.
+// The move a flip sweep makes on tet t, found with the mesh left as it is
+// (so two threads may plan at once): the first edge removal, 2-3 flip or
+// collapse that pays, with the removals and collapses that failed before it.
 struct TetPlan {
   enum class Kind { none, removal, flip, collapse };
   Kind kind = Kind::none;
