@@ -242,16 +242,23 @@ BoundaryFaceReport measure_boundary_faces(const TetMesh& mesh) {
   // Per boundary triangle (sorted vertices): its first tet, -1 for none yet.
   std::unordered_map<std::array<int, 3>, int, TriangleHash> tet_on;
   const auto n = static_cast<std::int64_t>(mesh.points.size());
+  std::vector<bool> on_boundary(mesh.points.size(), false);
   for (std::size_t i = 0; i < mesh.boundary.size(); ++i) {
-    for (const int v : mesh.boundary[i])
+    for (const int v : mesh.boundary[i]) {
       if (v < 0 || v >= n)
         throw std::invalid_argument("measure_quality: boundary triangle " + std::to_string(i) +
                                     " has vertex " + std::to_string(v) + " of " +
                                     std::to_string(n));
+      on_boundary[v] = true;
+    }
     tet_on.emplace(sorted(mesh.boundary[i]), -1);
   }
   for (int t = 0; t < int(mesh.tets.size()); ++t) {
     const Tet& v = mesh.tets[t];
+    // Most tets have at most two boundary vertices, hence no boundary face.
+    int boundary_vertices = 0;
+    for (const int u : v) boundary_vertices += on_boundary[u];
+    if (boundary_vertices < 3) continue;
     for (int skip = 0; skip < 4; ++skip) {
       std::array<int, 3> face{};
       for (int k = 0, j = 0; k < 4; ++k)
