@@ -15,7 +15,7 @@
 #include "optimize/smooth_vertices.h"
 #include "optimize/split_edges.h"
 #include "optimize/tet_complex.h"
-#include "stages/batch_helper.h"
+#include "parallel/batch_helper.h"
 
 namespace tetfront::optimize {
 namespace {
@@ -204,7 +204,7 @@ bool changed_since(const TetComplex& m, int t, long stamp) {
 // carried out in order, each plan made again first if an earlier tet's move
 // touched its tet's vertices: the same moves as planning each tet in turn.
 int flip_sweep(TetComplex& m, FailedAt& failed_at, FailedMoves& failed_moves,
-               OptimizeCounts& counts, stages::BatchHelper* helper) {
+               OptimizeCounts& counts, parallel::BatchHelper* helper) {
   failed_moves.clear();
   std::vector<std::pair<double, int>> worst;
   const double mean_eta = mean_and_poor(m).mean_eta;
@@ -249,8 +249,8 @@ TetMesh optimize_mesh(const TetMesh& mesh, int fixed_vertices, int max_passes, d
                       int threads) {
   TetComplex m(mesh, fixed_vertices);
   Smoother smoother(m, threads);
-  std::unique_ptr<stages::BatchHelper> helper;
-  if (threads > 1) helper = std::make_unique<stages::BatchHelper>();
+  std::unique_ptr<parallel::BatchHelper> helper;
+  if (threads > 1) helper = std::make_unique<parallel::BatchHelper>();
   FailedAt failed_at;
   FailedMoves failed_moves;  // scratch of each flip sweep
   MeanAndPoor before = mean_and_poor(m);

@@ -3,13 +3,13 @@
 #include <functional>
 #include <utility>
 
-#include "stages/batch_helper.h"
+#include "parallel/batch_helper.h"
 
 namespace tetfront::stages {
 
 Lookahead::Lookahead(int threads, bool pause)
     : workspaces_(threads > 1 ? 2 : 1), pause_(pause) {
-  if (threads > 1) helper_ = std::make_unique<BatchHelper>();
+  if (threads > 1) helper_ = std::make_unique<parallel::BatchHelper>();
 }
 
 Lookahead::~Lookahead() = default;

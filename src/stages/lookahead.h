@@ -17,9 +17,11 @@
 #include "stages/parameters.h"
 #include "stages/place_tet.h"
 
-namespace tetfront::stages {
-
+namespace tetfront::parallel {
 class BatchHelper;
+}
+
+namespace tetfront::stages {
 
 class Lookahead {
  public:
@@ -77,7 +79,7 @@ class Lookahead {
   bool any_left(const BuildState& s) const;
   void note_taken(bool stood);
 
-  std::unique_ptr<BatchHelper> helper_;         // null with one thread
+  std::unique_ptr<parallel::BatchHelper> helper_;         // null with one thread
   std::vector<PlacementWorkspace> workspaces_;  // one per thread
   std::vector<Search> searches_;
   const LoopCriteria* searched_with_ = nullptr;  // the criteria of searches_

@@ -6,11 +6,11 @@
 #include <stdexcept>
 #include <vector>
 
-#include "stages/batch_helper.h"
+#include "parallel/batch_helper.h"
 
-using tetfront::stages::BatchHelper;
+using tetfront::parallel::BatchHelper;
 
-TEST_CASE("BatchHelper: every job of every batch runs once", "[stages][batch_helper]") {
+TEST_CASE("BatchHelper: every job of every batch runs once", "[parallel][batch_helper]") {
   BatchHelper helper;
   for (int batch = 0; batch < 200; ++batch) {
     const int n = batch % 40;  // empty batches too
@@ -27,7 +27,7 @@ TEST_CASE("BatchHelper: every job of every batch runs once", "[stages][batch_hel
 }
 
 TEST_CASE("BatchHelper: a job that throws on either thread throws from run",
-          "[stages][batch_helper]") {
+          "[parallel][batch_helper]") {
   BatchHelper helper;
   SECTION("on the helper: the caller's job waits until the helper's has thrown") {
     std::atomic<bool> thrown{false};

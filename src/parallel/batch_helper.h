@@ -1,5 +1,7 @@
-// The lookahead's second thread (lookahead.h). A result that must not
-// depend on timing needs jobs whose results do not depend on the thread.
+// A second thread for batches of independent jobs: the generation's
+// lookahead (stages/lookahead.h) and the optimisation's flip plans
+// (optimize/optimize_mesh.cpp). A result that must not depend on timing
+// needs jobs whose results do not depend on the thread.
 #pragma once
 #include <atomic>
 #include <chrono>
@@ -10,7 +12,7 @@
 #include <thread>
 #include <utility>
 
-namespace tetfront::stages {
+namespace tetfront::parallel {
 
 // A second thread that runs the jobs of a batch beside the caller. Batches
 // come every few hundred microseconds, so both sides spin a while before
@@ -101,4 +103,4 @@ class BatchHelper {
   std::thread thread_;
 };
 
-}  // namespace tetfront::stages
+}  // namespace tetfront::parallel
