@@ -239,8 +239,10 @@ BoundaryFaceReport measure_boundary_faces(const TetMesh& mesh) {
   check_indices(mesh);
   BoundaryFaceReport r;
   r.triangles = mesh.boundary.size();
-  // Per boundary triangle (sorted vertices): its first tet, -1 for none yet.
-  std::unordered_map<std::array<int, 3>, int, TriangleHash> tet_on;
+  // Each distinct boundary triangle (sorted vertices) by its first index, and
+  // per index its first tet (-1: none yet); sums in triangle order.
+  std::unordered_map<std::array<int, 3>, int, TriangleHash> index_of;
+  std::vector<int> tet_on(mesh.boundary.size(), -1);
   const auto n = static_cast<std::int64_t>(mesh.points.size());
   std::vector<bool> on_boundary(mesh.points.size(), false);
   for (std::size_t i = 0; i < mesh.boundary.size(); ++i) {
@@ -251,7 +253,7 @@ BoundaryFaceReport measure_boundary_faces(const TetMesh& mesh) {
                                     std::to_string(n));
       on_boundary[v] = true;
     }
-    tet_on.emplace(sorted(mesh.boundary[i]), -1);
+    index_of.emplace(sorted(mesh.boundary[i]), int(i));
   }
   for (int t = 0; t < int(mesh.tets.size()); ++t) {
     const Tet& v = mesh.tets[t];
@@ -263,14 +265,15 @@ BoundaryFaceReport measure_boundary_faces(const TetMesh& mesh) {
       std::array<int, 3> face{};
       for (int k = 0, j = 0; k < 4; ++k)
         if (k != skip) face[j++] = v[k];
-      const auto it = tet_on.find(sorted(face));
-      if (it != tet_on.end() && it->second < 0) it->second = t;
+      const auto it = index_of.find(sorted(face));
+      if (it != index_of.end() && tet_on[it->second] < 0) tet_on[it->second] = t;
     }
   }
   double eta_sum = 0, bound_sum = 0;
-  for (const auto& [triangle, t] : tet_on) {
-    if (t < 0) continue;
-    const Tet& v = mesh.tets[t];
+  for (std::size_t i = 0; i < mesh.boundary.size(); ++i) {
+    if (tet_on[i] < 0) continue;
+    const Tet& v = mesh.tets[tet_on[i]];
+    const Triangle& triangle = mesh.boundary[i];
     ++r.tets;
     eta_sum += mean_ratio(to_point(mesh.points[v[0]]), to_point(mesh.points[v[1]]),
                           to_point(mesh.points[v[2]]), to_point(mesh.points[v[3]]));
