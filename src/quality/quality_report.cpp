@@ -223,20 +223,8 @@ std::array<int, 3> sorted(std::array<int, 3> t) {
   return t;
 }
 
-}  // namespace
-
-std::vector<std::pair<int, int>> unique_edge_list(const TetMesh& mesh) {
-  const GroupedKeys<int> edges = unique_edges(mesh);
-  std::vector<std::pair<int, int>> list;
-  list.reserve(edges.rest.size());
-  for (std::size_t u = 0; u + 1 < edges.offsets.size(); ++u)
-    for (std::size_t k = edges.offsets[u]; k < edges.offsets[u + 1]; ++k)
-      list.emplace_back(int(u), edges.rest[k]);
-  return list;
-}
-
-BoundaryFaceReport measure_boundary_faces(const TetMesh& mesh) {
-  check_indices(mesh);
+// measure_boundary_faces of a mesh whose tets' indices are checked.
+BoundaryFaceReport boundary_faces_of(const TetMesh& mesh) {
   BoundaryFaceReport r;
   r.triangles = mesh.boundary.size();
   // Each distinct boundary triangle (sorted vertices) by its first index, and
@@ -286,6 +274,23 @@ BoundaryFaceReport measure_boundary_faces(const TetMesh& mesh) {
   return r;
 }
 
+}  // namespace
+
+std::vector<std::pair<int, int>> unique_edge_list(const TetMesh& mesh) {
+  const GroupedKeys<int> edges = unique_edges(mesh);
+  std::vector<std::pair<int, int>> list;
+  list.reserve(edges.rest.size());
+  for (std::size_t u = 0; u + 1 < edges.offsets.size(); ++u)
+    for (std::size_t k = edges.offsets[u]; k < edges.offsets[u + 1]; ++k)
+      list.emplace_back(int(u), edges.rest[k]);
+  return list;
+}
+
+BoundaryFaceReport measure_boundary_faces(const TetMesh& mesh) {
+  check_indices(mesh);
+  return boundary_faces_of(mesh);
+}
+
 QualityReport measure_quality(const TetMesh& mesh) {
   check_indices(mesh);
   QualityReport report;
@@ -304,7 +309,7 @@ QualityReport measure_quality(const TetMesh& mesh) {
   report.dihedral = shapes.dihedral;
   report.dihedrals_below_10_deg = shapes.dihedrals_below_10_deg;
   report.tets_with_dihedral_below_10_deg = shapes.tets_with_dihedral_below_10_deg;
-  report.boundary_faces = measure_boundary_faces(mesh);
+  report.boundary_faces = boundary_faces_of(mesh);  // indices checked above
   return report;
 }
 
