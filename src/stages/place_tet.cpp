@@ -11,7 +11,8 @@ namespace tetfront::stages {
 namespace {
 
 // Front nodes in the search sphere on the unmeshed side that pass Q1, best
-// Q_E first (ties by index, so the order is deterministic).
+// Q_E first (ties by index, so the order is deterministic). ws.nodes stays in
+// the tree's order: its users do not depend on it.
 void rank_nodes(const BuildState& s, const std::array<int, 3>& base,
                 const front::SearchSphere& sphere, const CGAL::Bbox_3& sphere_box,
                 PlacementWorkspace& ws) {
@@ -21,7 +22,6 @@ void rank_nodes(const BuildState& s, const std::array<int, 3>& base,
   ws.nodes.clear();
   ws.ranked.clear();
   s.front.nodes_near(sphere_box, ws.nodes);
-  std::sort(ws.nodes.begin(), ws.nodes.end());  // by id, whatever the tree's shape
   const quality::SigmaMinThreshold q1(sphere.min_quality);
   for (int q : ws.nodes) {
     if (q == base[0] || q == base[1] || q == base[2]) continue;

@@ -199,17 +199,23 @@ class CriteriaCheck {
     return distance < bound;
   }
 
-  // Q3 on the search sphere's nodes (blocker: the node).
+  // Q3 on the search sphere's nodes (blocker: the node of least index, as
+  // the list comes in the R-tree's order: sorting it cost more than the scan
+  // on thin parts, whose spheres hold thousands of nodes).
   bool sphere_nodes_edge_point_ok() const {
     const double bound = k_.min_edge_point * length_;
     if (bound <= 0) return true;
     for (int x : c_.base) {
       if (!is_new_edge(x)) continue;
       const CGAL::Bbox_3 edge_box = point(x).bbox() + c_.apex_point.bbox();
-      double distance = 0;
+      int blocker = -1;
+      double blocker_distance = 0, distance = 0;
       for (int q : sphere_nodes_)
-        if (!in_tet(q) && closer_than(q, x, c_.apex, edge_box, bound, distance))
-          return blocked_by_node(q, front::FailedTest::edge_point, distance);
+        if ((blocker < 0 || q < blocker) && !in_tet(q) &&
+            closer_than(q, x, c_.apex, edge_box, bound, distance))
+          blocker = q, blocker_distance = distance;
+      if (blocker >= 0)
+        return blocked_by_node(blocker, front::FailedTest::edge_point, blocker_distance);
     }
     return true;
   }

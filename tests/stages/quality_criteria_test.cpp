@@ -82,3 +82,46 @@ TEST_CASE("is_suitable: a node near a new edge fails Q3 with its distance",
     CHECK(suitable == !still_fails(k, 1.0, failure.test, failure.measure));
   }
 }
+
+TEST_CASE("is_suitable: of the sphere's nodes that fail Q3, the least index blocks, in any order",
+          "[stages][quality_criteria]") {
+  // As above, with a second face whose node 6 is nearer the new edge a-p
+  // than node 3: the blocker is node 3 all the same, whatever the order of
+  // the sphere's nodes (they come in the R-tree's order).
+  std::vector<Point> points{{0, 0, 0},      {1, 0, 0},      {0, 1, 0},
+                            {0.22, 0.08, 0.4}, {0.6, 0.1, 0.9}, {0.2, 0.6, 0.9},
+                            {0.18, 0.12, 0.4}, {0.9, 0.9, 0.2}, {0.9, 0.2, 0.9}};
+  const Point p(0.3, 0.3, 0.8);
+  Front front(points);
+  const int base = front.add_or_close(0, 1, 2);
+  front.add_or_close(3, 4, 5);
+  front.add_or_close(6, 7, 8);
+  Neighbourhood near;
+  near.base = base;
+  Candidate cand;
+  int blocker = -1;
+  REQUIRE(tetfront::stages::make_candidate(front, {0, 1, 2}, -1, p, cand, blocker));
+  using tetfront::quality::point_segment_distance;
+  const double d3 = point_segment_distance(points[3], points[0], p);
+  const double d6 = point_segment_distance(points[6], points[0], p);
+  REQUIRE(d6 < d3);
+  REQUIRE(d3 < 0.5);
+  for (const std::vector<int>& sphere_nodes : {std::vector<int>{3, 6}, std::vector<int>{6, 3},
+                                               std::vector<int>{6, 4, 3, 5}}) {
+    Failure failure;
+    REQUIRE_FALSE(tetfront::stages::is_suitable(points, front, near, cand, edge_point_only(0.5),
+                                                1.0, sphere_nodes, failure));
+    CHECK(failure.test == FailedTest::edge_point);
+    CHECK(failure.blocker.kind == tetfront::front::Blocker::Kind::node);
+    CHECK(failure.blocker.a == 3);
+    CHECK(failure.measure == d3);
+  }
+  // Without nodes 3, 4 and 5 (also within 0.5), node 6 blocks, with its
+  // distance; node 8 is farther than the bound.
+  REQUIRE(point_segment_distance(points[8], points[0], p) > 0.5);
+  Failure failure;
+  REQUIRE_FALSE(tetfront::stages::is_suitable(points, front, near, cand, edge_point_only(0.5),
+                                              1.0, {8, 6}, failure));
+  CHECK(failure.blocker.a == 6);
+  CHECK(failure.measure == d6);
+}
