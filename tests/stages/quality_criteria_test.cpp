@@ -1,7 +1,9 @@
 // Q2-Q7 report which test failed and what it measured, and still_fails
 // reads that back at another level: it must agree with the test itself on
 // both sides of the measured value, or a face would be skipped wrongly.
+#include <array>
 #include <catch2/catch.hpp>
+#include <utility>
 #include <vector>
 
 #include "quality/distances.h"
@@ -24,6 +26,30 @@ LoopCriteria edge_point_only(double bound) {
   k.min_edge_point = bound;
   return k;
 }
+
+// Base face (0, 1, 2) of `points` on the front with the faces `others`, and
+// its candidate with the new apex `apex`. (Built in place: the front keeps a
+// reference to the points.)
+struct NewApexCase {
+  std::vector<Point> points;
+  Front front{points};
+  Neighbourhood near;
+  Candidate cand;
+  Point apex;
+
+  NewApexCase(std::vector<Point> p, const std::vector<std::array<int, 3>>& others,
+              const Point& new_apex)
+      : points(std::move(p)), apex(new_apex) {
+    near.base = front.add_or_close(0, 1, 2);
+    for (const auto& f : others) front.add_or_close(f[0], f[1], f[2]);
+    int blocker = -1;
+    REQUIRE(tetfront::stages::make_candidate(front, {0, 1, 2}, -1, apex, cand, blocker));
+  }
+  bool suitable(const LoopCriteria& k, const std::vector<int>& sphere_nodes, Failure& failure) {
+    return tetfront::stages::is_suitable(points, front, near, cand, k, 1.0, sphere_nodes,
+                                         failure);
+  }
+};
 
 }  // namespace
 
@@ -50,24 +76,17 @@ TEST_CASE("is_suitable: a node near a new edge fails Q3 with its distance",
           "[stages][quality_criteria]") {
   // Base face (a, b, c) in z = 0, unmeshed above; the apex p is new. Front
   // node q lies 0.099 from new edge a-p, in the face (q, r, t) above.
-  std::vector<Point> points{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.22, 0.08, 0.4},
-                            {0.6, 0.1, 0.9}, {0.2, 0.6, 0.9}};
-  const Point p(0.3, 0.3, 0.8);
-  Front front(points);
-  const int base = front.add_or_close(0, 1, 2);
-  front.add_or_close(3, 4, 5);
-  Neighbourhood near;
-  near.base = base;
-  Candidate cand;
-  int blocker = -1;
-  REQUIRE(tetfront::stages::make_candidate(front, {0, 1, 2}, -1, p, cand, blocker));
+  NewApexCase test({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.22, 0.08, 0.4}, {0.6, 0.1, 0.9},
+                    {0.2, 0.6, 0.9}},
+                   {{3, 4, 5}}, Point(0.3, 0.3, 0.8));
+  const std::vector<Point>& points = test.points;
+  const Point& p = test.apex;
   const double distance = tetfront::quality::point_segment_distance(points[3], points[0], p);
   REQUIRE(distance == Approx(0.07 * std::sqrt(2.0)));
   const std::vector<int> sphere_nodes{3};
 
   Failure failure;
-  REQUIRE_FALSE(tetfront::stages::is_suitable(points, front, near, cand, edge_point_only(0.5),
-                                              1.0, sphere_nodes, failure));
+  REQUIRE_FALSE(test.suitable(edge_point_only(0.5), sphere_nodes, failure));
   CHECK(failure.test == FailedTest::edge_point);
   CHECK(failure.measure == distance);
   // q blocks while it is a front node, whichever of its faces leave.
@@ -77,9 +96,8 @@ TEST_CASE("is_suitable: a node near a new edge fails Q3 with its distance",
     INFO("bound = " << factor << " x the distance");
     const LoopCriteria k = edge_point_only(factor * distance);
     Failure again;
-    const bool suitable =
-        tetfront::stages::is_suitable(points, front, near, cand, k, 1.0, sphere_nodes, again);
-    CHECK(suitable == !still_fails(k, 1.0, failure.test, failure.measure));
+    CHECK(test.suitable(k, sphere_nodes, again) ==
+          !still_fails(k, 1.0, failure.test, failure.measure));
   }
 }
 
@@ -88,19 +106,11 @@ TEST_CASE("is_suitable: of the sphere's nodes that fail Q3, the least index bloc
   // As above, with a second face whose node 6 is nearer the new edge a-p
   // than node 3: the blocker is node 3 all the same, whatever the order of
   // the sphere's nodes (they come in the R-tree's order).
-  std::vector<Point> points{{0, 0, 0},      {1, 0, 0},      {0, 1, 0},
-                            {0.22, 0.08, 0.4}, {0.6, 0.1, 0.9}, {0.2, 0.6, 0.9},
-                            {0.18, 0.12, 0.4}, {0.9, 0.9, 0.2}, {0.9, 0.2, 0.9}};
-  const Point p(0.3, 0.3, 0.8);
-  Front front(points);
-  const int base = front.add_or_close(0, 1, 2);
-  front.add_or_close(3, 4, 5);
-  front.add_or_close(6, 7, 8);
-  Neighbourhood near;
-  near.base = base;
-  Candidate cand;
-  int blocker = -1;
-  REQUIRE(tetfront::stages::make_candidate(front, {0, 1, 2}, -1, p, cand, blocker));
+  NewApexCase test({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.22, 0.08, 0.4}, {0.6, 0.1, 0.9},
+                    {0.2, 0.6, 0.9}, {0.18, 0.12, 0.4}, {0.9, 0.9, 0.2}, {0.9, 0.2, 0.9}},
+                   {{3, 4, 5}, {6, 7, 8}}, Point(0.3, 0.3, 0.8));
+  const std::vector<Point>& points = test.points;
+  const Point& p = test.apex;
   using tetfront::quality::point_segment_distance;
   const double d3 = point_segment_distance(points[3], points[0], p);
   const double d6 = point_segment_distance(points[6], points[0], p);
@@ -109,8 +119,7 @@ TEST_CASE("is_suitable: of the sphere's nodes that fail Q3, the least index bloc
   for (const std::vector<int>& sphere_nodes : {std::vector<int>{3, 6}, std::vector<int>{6, 3},
                                                std::vector<int>{6, 4, 3, 5}}) {
     Failure failure;
-    REQUIRE_FALSE(tetfront::stages::is_suitable(points, front, near, cand, edge_point_only(0.5),
-                                                1.0, sphere_nodes, failure));
+    REQUIRE_FALSE(test.suitable(edge_point_only(0.5), sphere_nodes, failure));
     CHECK(failure.test == FailedTest::edge_point);
     CHECK(failure.blocker.kind == tetfront::front::Blocker::Kind::node);
     CHECK(failure.blocker.a == 3);
@@ -120,8 +129,7 @@ TEST_CASE("is_suitable: of the sphere's nodes that fail Q3, the least index bloc
   // distance; node 8 is farther than the bound.
   REQUIRE(point_segment_distance(points[8], points[0], p) > 0.5);
   Failure failure;
-  REQUIRE_FALSE(tetfront::stages::is_suitable(points, front, near, cand, edge_point_only(0.5),
-                                              1.0, {8, 6}, failure));
+  REQUIRE_FALSE(test.suitable(edge_point_only(0.5), {8, 6}, failure));
   CHECK(failure.blocker.a == 6);
   CHECK(failure.measure == d6);
 }
