@@ -51,9 +51,10 @@ bool is_valid(const std::vector<Point>& points, const front::Front& front,
 double criteria_reach(const LoopCriteria& criteria, double length);
 
 // Q2-Q7 with lengths x `length` (h_E); Q1 is checked by the caller.
-// `sphere_nodes` (any front nodes) are tested for Q3 first, before the
-// reach is gathered: one within min d_lp of a new edge is in the reach, so
-// the verdict is the same.
+// `sphere_nodes` (any front nodes, in any order) are tested for Q3 first,
+// before the reach is gathered: one within min d_lp of a new edge is in the
+// reach, so the verdict is the same; of those that fail, the least index
+// blocks.
 // On failure, `failure` says which test failed and what it measured.
 bool is_suitable(const std::vector<Point>& points, const front::Front& front,
                  const Neighbourhood& near, const Candidate& c, const LoopCriteria& criteria,

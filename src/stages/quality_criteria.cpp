@@ -199,9 +199,9 @@ class CriteriaCheck {
     return distance < bound;
   }
 
-  // Q3 on the search sphere's nodes (blocker: the node of least index, as
-  // the list comes in the R-tree's order: sorting it cost more than the scan
-  // on thin parts, whose spheres hold thousands of nodes).
+  // Q3 on the search sphere's nodes (blocker: the failing node of least
+  // index, where a scan in index order stops; the list comes in the R-tree's
+  // order, as sorting it per base face took 8% of a thin CAD part's time).
   bool sphere_nodes_edge_point_ok() const {
     const double bound = k_.min_edge_point * length_;
     if (bound <= 0) return true;
