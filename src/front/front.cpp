@@ -37,6 +37,11 @@ CompactBox Front::compact(const CGAL::Bbox_3& box) const {
   return b;
 }
 
+void Front::use_grid(const CGAL::Bbox_3& domain, double node_cell, double face_cell) {
+  node_index_.use_grid(domain, node_cell);
+  index_.use_grid(domain, face_cell);
+}
+
 Front::Star& Front::star(int v) {
   if (v >= int(stars_.size())) stars_.resize(2 * v + 16);
   return stars_[v];

@@ -13,7 +13,7 @@
 
 #include "front/chunked_store.h"
 #include "kernel.h"
-#include "search/box_index.h"
+#include "search/tree_or_grid.h"
 
 namespace tetfront::front {
 
@@ -65,6 +65,11 @@ class Front {
   // Where the faces' compact boxes are measured from; set before the first
   // face is added (the centre of the surface's box, say).
   void set_origin(const Point& origin) { origin_ = origin; }
+  // Index the nodes and faces in grids over `domain`, of cells `node_cell`
+  // and `face_cell` wide, instead of R-trees (search/grid_index.h: for a
+  // uniform size). Call before the first face is added. The answers are the
+  // same.
+  void use_grid(const CGAL::Bbox_3& domain, double node_cell, double face_cell);
 
   // Adds face (a, b, c), or, when its reverse is on the front, removes that
   // reverse instead (the two close on each other). Returns the new face's id,
@@ -141,8 +146,8 @@ class Front {
   ChunkedStore<FrontFace, 14> faces_;  // by id
   std::vector<Star> stars_;
   const std::vector<int> no_faces_;
-  search::BoxIndex index_;
-  search::PointIndex node_index_;  // the vertices with alive faces
+  search::FaceIndex index_;
+  search::NodeIndex node_index_;  // the vertices with alive faces
   std::size_t alive_count_ = 0;
   std::vector<int> added_log_, removed_log_, nodes_left_log_;
   std::vector<std::pair<int, int>> edges_left_log_;

@@ -148,6 +148,10 @@ void RetryFilter::face_added(const std::array<int, 3>& vertices) {
   }
 }
 
+void RetryFilter::use_grid(const CGAL::Bbox_3& domain, double cell) {
+  spheres_.use_grid(domain, cell);
+}
+
 void RetryFilter::node_added(const CGAL::Bbox_3& node_box, const CouldUse& could_use) {
   hits_.clear();
   spheres_.query(node_box, hits_);

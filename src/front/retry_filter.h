@@ -32,7 +32,7 @@
 #include "front/flat_key_map.h"
 #include "front/front.h"
 #include "kernel.h"
-#include "search/box_index.h"
+#include "search/tree_or_grid.h"
 
 namespace tetfront::front {
 
@@ -93,6 +93,10 @@ class RetryFilter {
   void edge_left(int a, int b);
   void face_added(const std::array<int, 3>& vertices);
   void node_added(const CGAL::Bbox_3& node_box, const CouldUse& could_use);
+  // Index the search spheres in a grid over `domain` of cells `cell` wide
+  // instead of an R-tree (search/grid_index.h: for a uniform size), before
+  // the first rejection. The same faces wake.
+  void use_grid(const CGAL::Bbox_3& domain, double cell);
 
   // True when the face was rejected and no event woke it since.
   bool unchanged(int face) const { return face < int(ticket_.size()) && ticket_[face] != 0; }
@@ -202,7 +206,7 @@ class RetryFilter {
   WaiterLists waiters_;
   VerdictsByFace verdicts_;
   const std::vector<CandidateVerdict> none_;
-  search::LinearBoxIndex spheres_;
+  search::SphereIndex spheres_;
   std::vector<int> hits_;
   int next_ticket_ = 1;
 };

@@ -12,6 +12,15 @@
 
 namespace tetfront::stages {
 
+// With a uniform size the front's nodes and faces and the retry filter's
+// search spheres are indexed in grids (search/grid_index.h) of cells this
+// many h_E wide (spheres: times the stage's search radius factor), measured
+// on the cube at h = 1/30 with one thread: nodes 1 and 1.5 alike, 2.5
+// slower; faces 2 best of 1 to 3; spheres 3 better than 2, like 4.
+constexpr double kNodeCell = 1.5;
+constexpr double kFaceCell = 2.0;
+constexpr double kSphereCell = 3.0;
+
 class BuildState {
  public:
   BuildState(const SurfaceMesh& surface, Parameters params, size::SizeField field);
@@ -49,6 +58,7 @@ class BuildState {
   const Parameters params;
   const size::SizeField field;
   std::vector<double> point_size;  // h at each point (graded fields only)
+  CGAL::Bbox_3 domain;             // the input vertices' box
   // The retry filter's verdicts, from one run_stage to the next (Stage 1 to
   // Stage 2, and the Stage 2 runs after fallback retreats): a face that Stage 1
   // rejected need not test again the candidates that fail again.

@@ -127,3 +127,40 @@ TEST_CASE("front: a face's box holds its double box, and is tight, far from the 
     }
   }
 }
+
+TEST_CASE("front: grids answer the nodes and faces near a box as the R-trees do", "[front]") {
+  // The same strip on two fronts, one on grids of cells 1.5 and 2 wide;
+  // every third face closed again, so nodes leave the index too.
+  const int n = 300;
+  std::vector<Point> points = grid_points(n);
+  for (Point& p : points) p = Point(p.x() * 0.37, p.y(), std::sin(p.x()));
+  Front trees(points), grids(points);
+  CGAL::Bbox_3 domain;
+  for (const Point& p : points) domain += p.bbox();
+  grids.use_grid(domain, 1.5, 2.0);
+  for (Front* front : {&trees, &grids})
+    for (int i = 0; i < n; ++i) {
+      const int a = 2 * i, b = 2 * i + 1, c = 2 * i + 2, d = 2 * i + 3;
+      front->add_or_close(a, c, b);
+      const int face = front->add_or_close(b, c, d);
+      if (i % 3 == 0) front->remove(face);
+    }
+  const auto sorted = [](std::vector<int> ids) {
+    std::sort(ids.begin(), ids.end());
+    return ids;
+  };
+  int hits = 0;
+  for (int q = 0; q < 200; ++q) {
+    const double x = 0.37 * (q * 1.7), s = 0.05 + 0.02 * (q % 50);
+    const CGAL::Bbox_3 box(x, -0.5, -s, x + s, 0.5 + s, s);
+    std::vector<int> faces_t, faces_g, nodes_t, nodes_g;
+    trees.faces_near(box, faces_t);
+    grids.faces_near(box, faces_g);
+    trees.nodes_near(box, nodes_t);
+    grids.nodes_near(box, nodes_g);
+    CHECK(sorted(faces_g) == sorted(faces_t));
+    CHECK(sorted(nodes_g) == sorted(nodes_t));
+    hits += int(faces_t.size() + nodes_t.size());
+  }
+  CHECK(hits > 200);  // the queries found things
+}

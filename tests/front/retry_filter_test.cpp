@@ -264,3 +264,37 @@ TEST_CASE("retry filter: each woken face is logged once, by its event or a new l
   CHECK(filter.woken() == std::vector<int>{6});
   CHECK_FALSE(filter.unchanged(6));
 }
+
+TEST_CASE("retry filter: with its spheres in a grid, the same nodes wake the same faces",
+          "[front][retry_filter]") {
+  // 400 faces with spheres of radius 0.3 to 1 along a line, some asleep on
+  // a blocker that leaves; then new nodes at the corners of unit steps,
+  // each waking what its box meets. One filter on an R-tree, one on a grid
+  // of cells 1.5 wide (most spheres in one cell, the widest in several).
+  RetryFilter trees, grids;
+  grids.use_grid(CGAL::Bbox_3(0, 0, 0, 40, 2, 2), 1.5);
+  for (RetryFilter* filter : {&trees, &grids})
+    for (int face = 0; face < 400; ++face) {
+      const SearchSphere sphere{tetfront::Point(0.1 * face, 1, 1), 0.3 + 0.7 * (face % 8) / 7.0,
+                                0.4};
+      filter->rejected(face, {0, 1, 2}, sphere, {}, {Blocker::face(1000 + face % 3)},
+                       kNoVerdicts);
+    }
+  trees.face_removed(1000);
+  grids.face_removed(1000);  // faces 0, 3, 6, ... wake
+  const auto awake = [](const RetryFilter& filter) {
+    std::vector<int> faces;
+    for (int face = 0; face < 400; ++face)
+      if (!filter.unchanged(face)) faces.push_back(face);
+    return faces;
+  };
+  CHECK(awake(grids) == awake(trees));
+  for (int step = 0; step < 40; step += 3) {
+    const CGAL::Bbox_3 node(step, 0.5 * (step % 5), 1, step, 0.5 * (step % 5), 1);
+    trees.node_added(node, kAnyNode);
+    grids.node_added(node, kAnyNode);
+    CHECK(awake(grids) == awake(trees));
+  }
+  CHECK(awake(trees).size() > 150u);  // the nodes woke faces
+  CHECK(awake(trees).size() < 400u);  // and not all
+}

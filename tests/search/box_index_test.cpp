@@ -5,22 +5,11 @@
 #include <vector>
 
 #include "search/box_index.h"
+#include "sorted_query.h"
 
 using tetfront::Point;
 using tetfront::search::BoxIndex;
 using tetfront::search::PointIndex;
-
-namespace {
-
-template <class Index>
-std::vector<int> sorted_query(const Index& index, const CGAL::Bbox_3& box) {
-  std::vector<int> ids;
-  index.query(box, ids);
-  std::sort(ids.begin(), ids.end());
-  return ids;
-}
-
-}  // namespace
 
 TEST_CASE("point index: closed boxes, erase, many points", "[search]") {
   PointIndex index;

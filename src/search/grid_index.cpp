@@ -1,0 +1,140 @@
+#include "search/grid_index.h"
+
+#include <algorithm>
+#include <cmath>
+#include <type_traits>
+
+namespace tetfront::search {
+namespace {
+
+bool meets(const CGAL::Bbox_3& key, const CGAL::Bbox_3& box) {
+  for (int a = 0; a < 3; ++a)
+    if (key.max(a) < box.min(a) || box.max(a) < key.min(a)) return false;
+  return true;
+}
+
+bool meets(const Point& key, const CGAL::Bbox_3& box) {
+  for (int a = 0; a < 3; ++a)
+    if (key[a] < box.min(a) || box.max(a) < key[a]) return false;
+  return true;
+}
+
+}  // namespace
+
+template <class Key>
+GridIndex<Key>::GridIndex(const CGAL::Bbox_3& domain, double cell) : side_(cell) {
+  for (;;) {
+    std::size_t cells = 1;
+    for (int a = 0; a < 3; ++a) {
+      const double extent = std::max(domain.max(a) - domain.min(a), 0.0);
+      count_[a] = int(std::min(std::ceil(extent / side_), double(kMaxCells)));
+      count_[a] = std::max(count_[a], 1);
+      cells *= std::size_t(count_[a]);
+    }
+    if (cells <= kMaxCells) break;
+    side_ *= 1.25;
+  }
+  for (int a = 0; a < 3; ++a) low_[a] = domain.min(a);
+  inverse_side_ = 1.0 / side_;
+  cells_.resize(std::size_t(count_[0]) * std::size_t(count_[1]) * std::size_t(count_[2]));
+}
+
+template <class Key>
+int GridIndex<Key>::coordinate(int axis, double x) const {
+  // Monotone in x: a rounded difference, a positive factor, floor, clamp.
+  const double t = std::floor((x - low_[axis]) * inverse_side_);
+  if (!(t > 0)) return 0;
+  if (t >= double(count_[axis] - 1)) return count_[axis] - 1;
+  return int(t);
+}
+
+template <>
+bool GridIndex<CGAL::Bbox_3>::small(const CGAL::Bbox_3& key) const {
+  for (int a = 0; a < 3; ++a)
+    if (key.max(a) - side_ > key.min(a)) return false;
+  return true;
+}
+
+template <>
+bool GridIndex<Point>::small(const Point&) const {
+  return true;
+}
+
+template <>
+void GridIndex<CGAL::Bbox_3>::key_cells(const CGAL::Bbox_3& key, Cell& low, Cell& high) const {
+  low = cell_of(key.xmin(), key.ymin(), key.zmin());
+  high = small(key) ? low : cell_of(key.xmax(), key.ymax(), key.zmax());
+}
+
+template <>
+void GridIndex<Point>::key_cells(const Point& key, Cell& low, Cell& high) const {
+  low = high = cell_of(key.x(), key.y(), key.z());
+}
+
+template <class Key>
+void GridIndex<Key>::insert(int id, const Key& key) {
+  Cell low, high;
+  key_cells(key, low, high);
+  for (int k = low[2]; k <= high[2]; ++k)
+    for (int j = low[1]; j <= high[1]; ++j)
+      for (int i = low[0]; i <= high[0]; ++i)
+        cells_[slot({i, j, k})].push_back({key, id, low == high});
+  ++size_;
+}
+
+template <class Key>
+void GridIndex<Key>::erase(int id, const Key& key) {
+  Cell low, high;
+  key_cells(key, low, high);
+  bool found = false;
+  for (int k = low[2]; k <= high[2]; ++k)
+    for (int j = low[1]; j <= high[1]; ++j)
+      for (int i = low[0]; i <= high[0]; ++i) {
+        std::vector<Entry>& entries = cells_[slot({i, j, k})];
+        const auto it = std::find_if(entries.begin(), entries.end(),
+                                     [id](const Entry& e) { return e.id == id; });
+        if (it == entries.end()) continue;
+        *it = entries.back();
+        entries.pop_back();
+        found = true;
+      }
+  size_ -= found;
+}
+
+template <class Key>
+void GridIndex<Key>::query(const CGAL::Bbox_3& box, std::vector<int>& ids) const {
+  // A small box lies in the cell of its low corner, which is no lower than
+  // box.min - side_ when it meets the box; a point's box is its cell.
+  const double reach = std::is_same_v<Key, Point> ? 0.0 : side_;
+  const Cell low = cell_of(box.xmin() - reach, box.ymin() - reach, box.zmin() - reach);
+  const Cell high = cell_of(box.xmax(), box.ymax(), box.zmax());
+  for (int k = low[2]; k <= high[2]; ++k)
+    for (int j = low[1]; j <= high[1]; ++j)
+      for (int i = low[0]; i <= high[0]; ++i)
+        for (const Entry& e : cells_[slot({i, j, k})]) {
+          if (!meets(e.key, box)) continue;
+          if constexpr (std::is_same_v<Key, CGAL::Bbox_3>) {
+            // A large box, in several cells, answers only in the cell of
+            // the low corner of its overlap with the query, which it is
+            // in and the query reads.
+            if (!e.single) {
+              const Cell first = cell_of(std::max(e.key.xmin(), box.xmin()),
+                                         std::max(e.key.ymin(), box.ymin()),
+                                         std::max(e.key.zmin(), box.zmin()));
+              if (first != Cell{i, j, k}) continue;
+            }
+          }
+          ids.push_back(e.id);
+        }
+}
+
+template <class Key>
+void GridIndex<Key>::clear() {
+  for (std::vector<Entry>& entries : cells_) entries.clear();
+  size_ = 0;
+}
+
+template class GridIndex<CGAL::Bbox_3>;
+template class GridIndex<Point>;
+
+}  // namespace tetfront::search

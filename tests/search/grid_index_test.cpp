@@ -1,0 +1,140 @@
+// The grid indexes: the same ids as a scan of the keys, for boxes that
+// touch, boxes wider than a cell, keys and queries outside the domain, and
+// after erases; a grid too fine for kMaxCells gets wider cells.
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <vector>
+
+#include "search/grid_index.h"
+#include "sorted_query.h"
+
+using tetfront::Point;
+using tetfront::search::BoxGrid;
+using tetfront::search::PointGrid;
+
+namespace {
+
+// A deterministic stream of doubles in [0, 1).
+struct Random {
+  unsigned state = 4242u;
+  double operator()() {
+    state = state * 1664525u + 1013904223u;
+    return double(state >> 8) / double(1u << 24);
+  }
+};
+
+bool contains(const CGAL::Bbox_3& box, const Point& p) {
+  return box.xmin() <= p.x() && p.x() <= box.xmax() && box.ymin() <= p.y() &&
+         p.y() <= box.ymax() && box.zmin() <= p.z() && p.z() <= box.zmax();
+}
+
+}  // namespace
+
+TEST_CASE("box grid: touching boxes are hits, one answer per box", "[search]") {
+  BoxGrid grid(CGAL::Bbox_3(0, 0, 0, 4, 4, 4), 1.0);
+  grid.insert(0, CGAL::Bbox_3(0, 0, 0, 1, 1, 1));        // a cell wide: small
+  grid.insert(1, CGAL::Bbox_3(2, 0, 0, 3, 1, 1));
+  grid.insert(2, CGAL::Bbox_3(0.5, 0.5, 0.5, 0.5, 0.5, 0.5));  // a point-sized box
+  grid.insert(3, CGAL::Bbox_3(0.2, 0.2, 0.2, 3.8, 3.8, 3.8));  // large: in 64 cells
+  CHECK(grid.size() == 4u);
+  CHECK(sorted_query(grid, CGAL::Bbox_3(1, 0, 0, 2, 1, 1)) == std::vector<int>{0, 1, 3});
+  CHECK(sorted_query(grid, CGAL::Bbox_3(0.5, 0.5, 0.5, 0.6, 0.6, 0.6)) ==
+        std::vector<int>{0, 2, 3});
+  // One ulp off box 0's face x = 1 and off box 1's face x = 2.
+  CHECK(sorted_query(grid, CGAL::Bbox_3(std::nextafter(1.0, 2.0), 0.3, 0.3,
+                                        std::nextafter(2.0, 0.0), 0.4, 0.4)) ==
+        std::vector<int>{3});
+  // The large box answers once for a query over all its cells.
+  CHECK(sorted_query(grid, CGAL::Bbox_3(-1, -1, -1, 5, 5, 5)) == std::vector<int>{0, 1, 2, 3});
+  grid.erase(3, CGAL::Bbox_3(0.2, 0.2, 0.2, 3.8, 3.8, 3.8));
+  grid.erase(0, CGAL::Bbox_3(0, 0, 0, 1, 1, 1));
+  CHECK(grid.size() == 2u);
+  CHECK(sorted_query(grid, CGAL::Bbox_3(-1, -1, -1, 5, 5, 5)) == std::vector<int>{1, 2});
+}
+
+TEST_CASE("box grid: random boxes, moves and queries answer as a scan does", "[search]") {
+  // Boxes up to 1.5 cells wide (some small, some in several cells) in and
+  // around the domain [0, 10]^3, with cells 1 wide; queries of all sizes.
+  BoxGrid grid(CGAL::Bbox_3(0, 0, 0, 10, 10, 10), 1.0);
+  Random next;
+  const auto random_box = [&](double size) {
+    const double x = 12 * next() - 1, y = 12 * next() - 1, z = 12 * next() - 1;
+    return CGAL::Bbox_3(x, y, z, x + size * next(), y + size * next(), z + size * next());
+  };
+  std::vector<CGAL::Bbox_3> boxes;
+  for (int id = 0; id < 1500; ++id) {
+    boxes.push_back(random_box(1.5));
+    grid.insert(id, boxes.back());
+  }
+  const auto scan = [&](const CGAL::Bbox_3& q) {
+    std::vector<int> ids;
+    for (int id = 0; id < int(boxes.size()); ++id)
+      if (CGAL::do_overlap(boxes[id], q)) ids.push_back(id);
+    return ids;
+  };
+  for (int round = 0; round < 4; ++round) {
+    for (int k = 0; k < 500; ++k) {
+      const int id = int(next() * 1500) % 1500;
+      grid.erase(id, boxes[id]);
+      boxes[id] = random_box(1.5);
+      grid.insert(id, boxes[id]);
+    }
+    for (int q = 0; q < 100; ++q) {
+      const CGAL::Bbox_3 query = random_box(q % 2 == 0 ? 0.5 : 4.0);
+      CHECK(sorted_query(grid, query) == scan(query));
+    }
+  }
+  CHECK(grid.size() == 1500u);
+  // A query that touches box 7 at its high corner only.
+  const CGAL::Bbox_3 corner(boxes[7].xmax(), boxes[7].ymax(), boxes[7].zmax(), 30, 30, 30);
+  const std::vector<int> hits = sorted_query(grid, corner);
+  CHECK(std::find(hits.begin(), hits.end(), 7) != hits.end());
+  CHECK(hits == scan(corner));
+}
+
+TEST_CASE("point grid: closed boxes, points outside the domain, erase", "[search]") {
+  PointGrid grid(CGAL::Bbox_3(0, 0, 0, 19, 19, 19), 1.5);
+  std::vector<Point> points;
+  for (int i = 0; i < 20; ++i)
+    for (int j = 0; j < 20; ++j)
+      for (int k = 0; k < 20; ++k) points.emplace_back(i, j, k);
+  points.emplace_back(-7, 3, 3);    // outside: kept in a border cell
+  points.emplace_back(40, 40, 40);
+  for (int id = 0; id < int(points.size()); ++id) grid.insert(id, points[id]);
+  REQUIRE(grid.size() == 8002u);
+  CHECK(sorted_query(grid, CGAL::Bbox_3(1, 1, 1, 2, 2, 2)) ==
+        std::vector<int>{421, 422, 441, 442, 821, 822, 841, 842});
+  CHECK(sorted_query(grid, CGAL::Bbox_3(1, 1, 1, std::nextafter(2.0, 0.0), 2, 2)) ==
+        std::vector<int>{421, 422, 441, 442});
+  CHECK(sorted_query(grid, CGAL::Bbox_3(-8, 2.5, 2.5, -6, 3.5, 3.5)) == std::vector<int>{8000});
+  CHECK(sorted_query(grid, CGAL::Bbox_3(39, 39, 39, 41, 41, 41)) == std::vector<int>{8001});
+  Random next;
+  for (int q = 0; q < 200; ++q) {
+    const double x = 24 * next() - 2, y = 24 * next() - 2, z = 24 * next() - 2, s = 4 * next();
+    const CGAL::Bbox_3 query(x, y, z, x + s, y + s, z + s);
+    std::vector<int> expected;
+    for (int id = 0; id < int(points.size()); ++id)
+      if (contains(query, points[id])) expected.push_back(id);
+    CHECK(sorted_query(grid, query) == expected);
+  }
+  grid.erase(421, points[421]);
+  CHECK(sorted_query(grid, CGAL::Bbox_3(1, 1, 1, 2, 2, 2)).size() == 7u);
+  CHECK(grid.size() == 8001u);
+}
+
+TEST_CASE("grid: too many cells for the domain, so wider cells", "[search]") {
+  // 1e-3 cells over [0, 1]^3 would be 1e9 cells.
+  PointGrid grid(CGAL::Bbox_3(0, 0, 0, 1, 1, 1), 1e-3);
+  const double side = grid.cell_side();
+  CHECK(side > 1e-3);
+  CHECK(std::pow(std::ceil(1.0 / side), 3) <= double(PointGrid::kMaxCells));
+  grid.insert(0, Point(0.5, 0.5, 0.5));
+  grid.insert(1, Point(0.5, 0.5, 0.5 + 1e-4));
+  CHECK(sorted_query(grid, CGAL::Bbox_3(0.5, 0.5, 0.5, 0.5, 0.5, 0.50005)) ==
+        std::vector<int>{0});
+  // A flat domain: one cell across its zero extent.
+  BoxGrid flat(CGAL::Bbox_3(0, 0, 0, 4, 4, 0), 1.0);
+  flat.insert(0, CGAL::Bbox_3(1, 1, -1, 2, 2, 1));
+  CHECK(sorted_query(flat, CGAL::Bbox_3(1.5, 1.5, 0, 1.5, 1.5, 0)) == std::vector<int>{0});
+}
