@@ -23,6 +23,10 @@ bool meets(const Point& key, const CGAL::Bbox_3& box) {
 
 template <class Key>
 GridIndex<Key>::GridIndex(const CGAL::Bbox_3& domain, double cell) : side_(cell) {
+  double widest = 0;
+  for (int a = 0; a < 3; ++a) widest = std::max(widest, domain.max(a) - domain.min(a));
+  // No usable cell size: one cell (the loop below would not end on 0).
+  if (!(side_ > 0 && std::isfinite(side_))) side_ = widest > 0 && std::isfinite(widest) ? widest : 1;
   for (;;) {
     std::size_t cells = 1;
     for (int a = 0; a < 3; ++a) {
@@ -60,45 +64,36 @@ bool GridIndex<Point>::small(const Point&) const {
   return true;
 }
 
-template <>
-void GridIndex<CGAL::Bbox_3>::key_cells(const CGAL::Bbox_3& key, Cell& low, Cell& high) const {
-  low = cell_of(key.xmin(), key.ymin(), key.zmin());
-  high = small(key) ? low : cell_of(key.xmax(), key.ymax(), key.zmax());
-}
-
-template <>
-void GridIndex<Point>::key_cells(const Point& key, Cell& low, Cell& high) const {
-  low = high = cell_of(key.x(), key.y(), key.z());
+template <class Key>
+std::vector<typename GridIndex<Key>::Entry>& GridIndex<Key>::cell(const Key& key) {
+  if constexpr (std::is_same_v<Key, Point>) return cells_[slot(cell_of(key.x(), key.y(), key.z()))];
+  else return cells_[slot(cell_of(key.xmin(), key.ymin(), key.zmin()))];
 }
 
 template <class Key>
 void GridIndex<Key>::insert(int id, const Key& key) {
-  Cell low, high;
-  key_cells(key, low, high);
-  for (int k = low[2]; k <= high[2]; ++k)
-    for (int j = low[1]; j <= high[1]; ++j)
-      for (int i = low[0]; i <= high[0]; ++i)
-        cells_[slot({i, j, k})].push_back({key, id, low == high});
   ++size_;
+  if constexpr (std::is_same_v<Key, CGAL::Bbox_3>)
+    if (!small(key)) return wide_.insert(id, key);
+  cell(key).push_back({key, id});
 }
 
 template <class Key>
 void GridIndex<Key>::erase(int id, const Key& key) {
-  Cell low, high;
-  key_cells(key, low, high);
-  bool found = false;
-  for (int k = low[2]; k <= high[2]; ++k)
-    for (int j = low[1]; j <= high[1]; ++j)
-      for (int i = low[0]; i <= high[0]; ++i) {
-        std::vector<Entry>& entries = cells_[slot({i, j, k})];
-        const auto it = std::find_if(entries.begin(), entries.end(),
-                                     [id](const Entry& e) { return e.id == id; });
-        if (it == entries.end()) continue;
-        *it = entries.back();
-        entries.pop_back();
-        found = true;
-      }
-  size_ -= found;
+  if constexpr (std::is_same_v<Key, CGAL::Bbox_3>)
+    if (!small(key)) {
+      const std::size_t before = wide_.size();
+      wide_.erase(id, key);
+      size_ -= wide_.size() < before;
+      return;
+    }
+  std::vector<Entry>& entries = cell(key);
+  const auto it =
+      std::find_if(entries.begin(), entries.end(), [id](const Entry& e) { return e.id == id; });
+  if (it == entries.end()) return;
+  *it = entries.back();
+  entries.pop_back();
+  --size_;
 }
 
 template <class Key>
@@ -111,26 +106,15 @@ void GridIndex<Key>::query(const CGAL::Bbox_3& box, std::vector<int>& ids) const
   for (int k = low[2]; k <= high[2]; ++k)
     for (int j = low[1]; j <= high[1]; ++j)
       for (int i = low[0]; i <= high[0]; ++i)
-        for (const Entry& e : cells_[slot({i, j, k})]) {
-          if (!meets(e.key, box)) continue;
-          if constexpr (std::is_same_v<Key, CGAL::Bbox_3>) {
-            // A large box, in several cells, answers only in the cell of
-            // the low corner of its overlap with the query, which it is
-            // in and the query reads.
-            if (!e.single) {
-              const Cell first = cell_of(std::max(e.key.xmin(), box.xmin()),
-                                         std::max(e.key.ymin(), box.ymin()),
-                                         std::max(e.key.zmin(), box.zmin()));
-              if (first != Cell{i, j, k}) continue;
-            }
-          }
-          ids.push_back(e.id);
-        }
+        for (const Entry& e : cells_[slot({i, j, k})])
+          if (meets(e.key, box)) ids.push_back(e.id);
+  if (wide_.size() > 0) wide_.query(box, ids);
 }
 
 template <class Key>
 void GridIndex<Key>::clear() {
   for (std::vector<Entry>& entries : cells_) entries.clear();
+  wide_.clear();
   size_ = 0;
 }
 

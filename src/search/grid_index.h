@@ -5,11 +5,14 @@
 // in order (the R-trees were a fifth of the cube's generation).
 //
 // Exact like the R-trees: a query answers exactly the ids whose closed
-// keys meet the closed query box. Cells come from a monotone map of each
-// coordinate, clamped to the grid, so a key and a box that meet share the
-// cell of the low corner of their overlap; a key outside the domain only
-// makes the border cells fuller. The order of the answers is not specified
-// (callers sort them or do not depend on it).
+// keys meet the closed query box. A point is kept in its cell, a box no
+// wider than a cell in the cell of its low corner, and a query reads the
+// cells from that of box.min - side to that of box.max: cells come from a
+// monotone map of each coordinate, clamped to the grid, so no key that
+// meets the box is missed, and a key outside the domain only makes the
+// border cells fuller. Wider boxes (an input needle, say) go to an R-tree
+// beside the grid. The order of the answers is not specified (callers sort
+// them or do not depend on it).
 #pragma once
 #include <array>
 #include <cstddef>
@@ -18,6 +21,7 @@
 #include <CGAL/Bbox_3.h>
 
 #include "kernel.h"
+#include "search/box_index.h"
 
 namespace tetfront::search {
 
@@ -44,7 +48,6 @@ class GridIndex {
   struct Entry {
     Key key;
     int id;
-    bool single;  // in one cell only
   };
   using Cell = std::array<int, 3>;
   int coordinate(int axis, double x) const;
@@ -56,17 +59,18 @@ class GridIndex {
                std::size_t(count_[0]) +
            std::size_t(c[0]);
   }
-  // Whether a key is stored in the cell of its low corner alone: a point,
-  // or a box no wider than a cell (box.max - side_ <= box.min, rounded, on
-  // each axis, which is what query's reach needs).
+  // Whether a key goes in the grid: a point, or a box no wider than a cell
+  // (box.max - side_ <= box.min, rounded, on each axis, which is what the
+  // query's reach needs).
   bool small(const Key& key) const;
-  // The cells a key is stored in: one for a small key, else a block.
-  void key_cells(const Key& key, Cell& low, Cell& high) const;
+  // The cell of a small key.
+  std::vector<Entry>& cell(const Key& key);
 
   double low_[3] = {0, 0, 0};
   double side_ = 1, inverse_side_ = 1;
   int count_[3] = {1, 1, 1};
   std::vector<std::vector<Entry>> cells_;
+  BoxIndex wide_;  // the boxes that are not small (none for points)
   std::size_t size_ = 0;
 };
 

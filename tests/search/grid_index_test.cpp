@@ -133,6 +133,13 @@ TEST_CASE("grid: too many cells for the domain, so wider cells", "[search]") {
   grid.insert(1, Point(0.5, 0.5, 0.5 + 1e-4));
   CHECK(sorted_query(grid, CGAL::Bbox_3(0.5, 0.5, 0.5, 0.5, 0.5, 0.50005)) ==
         std::vector<int>{0});
+  // A cell size of 0 or NaN: one cell, still exact.
+  for (const double bad : {0.0, -1.0, std::nan("")}) {
+    PointGrid one(CGAL::Bbox_3(0, 0, 0, 2, 2, 2), bad);
+    CHECK(one.cell_side() == 2.0);
+    one.insert(0, Point(1, 1, 1));
+    CHECK(sorted_query(one, CGAL::Bbox_3(1, 1, 1, 1, 1, 1)) == std::vector<int>{0});
+  }
   // A flat domain: one cell across its zero extent.
   BoxGrid flat(CGAL::Bbox_3(0, 0, 0, 4, 4, 0), 1.0);
   flat.insert(0, CGAL::Bbox_3(1, 1, -1, 2, 2, 1));
