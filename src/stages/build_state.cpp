@@ -6,15 +6,12 @@ BuildState::BuildState(const SurfaceMesh& surface, Parameters p, size::SizeField
     : params(std::move(p)), field(std::move(f)) {
   points.reserve(surface.points.size() * 4);
   for (const Point3& q : surface.points) points.emplace_back(q[0], q[1], q[2]);
-  CGAL::Bbox_3& box = domain;
-  for (const Point& q : points) box += q.bbox();
+  for (const Point& q : points) domain += q.bbox();
   if (!points.empty())
-    front.set_origin(Point((box.xmin() + box.xmax()) / 2, (box.ymin() + box.ymax()) / 2,
-                           (box.zmin() + box.zmax()) / 2));
-  // One size: the front's items are about h_E apart, and grids of cells a
-  // few h_E wide answer its queries faster than R-trees, with the same ids.
-  if (field.is_uniform() && !points.empty())
-    front.use_grid(box, kNodeCell * field.cap(), kFaceCell * field.cap());
+    front.set_origin(Point((domain.xmin() + domain.xmax()) / 2,
+                           (domain.ymin() + domain.ymax()) / 2,
+                           (domain.zmin() + domain.zmax()) / 2));
+  if (uses_grids()) front.use_grid(domain, kNodeCell * field.cap(), kFaceCell * field.cap());
   if (!field.is_uniform())
     for (int v = 0; v < int(surface.points.size()); ++v) point_size.push_back(field.at_vertex(v));
   // An outward boundary triangle (a, b, c) has the domain on its negative

@@ -49,6 +49,9 @@ class BuildState {
   void remove_tet(int t);
 
   int alive_tets() const { return stage1_tets + stage2_tets; }
+  // One size: the front's items are about h_E apart, and grids of cells a
+  // few h_E wide answer its queries faster than R-trees, with the same ids.
+  bool uses_grids() const { return field.is_uniform() && !points.empty(); }
 
   std::vector<Point> points;  // input vertices first, bit-exact
   std::vector<Tet> tets;

@@ -12,7 +12,7 @@ namespace {
 
 // Front nodes in the search sphere on the unmeshed side that pass Q1, best
 // Q_E first (ties by index, so the order is deterministic). ws.nodes stays in
-// the tree's order: its users do not depend on it.
+// the index's order: its users do not depend on it.
 void rank_nodes(const BuildState& s, const std::array<int, 3>& base,
                 const front::SearchSphere& sphere, const CGAL::Bbox_3& sphere_box,
                 PlacementWorkspace& ws) {

@@ -200,7 +200,7 @@ class CriteriaCheck {
   }
 
   // Q3 on the search sphere's nodes (blocker: the failing node of least
-  // index, where a scan in index order stops; the list comes in the R-tree's
+  // index, where a scan in index order stops; the list comes in its index's
   // order, as sorting it per base face took 8% of a thin CAD part's time).
   bool sphere_nodes_edge_point_ok() const {
     const double bound = k_.min_edge_point * length_;

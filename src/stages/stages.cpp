@@ -137,7 +137,7 @@ void run_stage(BuildState& s, const std::vector<LoopCriteria>& levels, Progress&
   for (auto it = s.verdicts.begin(); it != s.verdicts.end();)
     it = s.front.alive(it->first) ? std::next(it) : s.verdicts.erase(it);
   front::RetryFilter retry;
-  if (s.field.is_uniform() && !s.points.empty() && !levels.empty())
+  if (s.uses_grids() && !levels.empty())
     retry.use_grid(s.domain, kSphereCell * levels.front().search_radius_factor * s.field.cap());
   retry.adopt_verdicts(std::move(s.verdicts));
   run_levels(s, levels, retry, progress);
