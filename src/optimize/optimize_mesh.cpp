@@ -16,6 +16,7 @@
 #include "optimize/split_edges.h"
 #include "optimize/tet_complex.h"
 #include "parallel/batch_helper.h"
+#include "parallel/lag_backoff.h"
 
 namespace tetfront::optimize {
 namespace {
@@ -24,6 +25,9 @@ constexpr int kTetEdges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}}
 // Tets planned at once in a flip sweep with two threads (a plan takes some
 // microseconds; most find nothing and change nothing).
 constexpr std::size_t kFlipBatch = 64;
+// Batches planned on this thread alone after three in a row whose helper
+// lagged (the first pause; parallel::LagBackoff doubles it while they lag).
+constexpr int kFlipPauseBatches = 16;
 
 // Tet t's edges, shortest first.
 std::vector<std::array<int, 2>> edges_by_length(const TetComplex& m, int t) {
@@ -199,12 +203,20 @@ bool changed_since(const TetComplex& m, int t, long stamp) {
   return false;
 }
 
+// The flip sweeps' second thread (none with one thread), and the batches
+// to plan without it after it lagged.
+struct PlanningThreads {
+  std::unique_ptr<parallel::BatchHelper> helper;
+  parallel::LagBackoff backoff{kFlipPauseBatches, 3};
+  int alone_batches = 0;
+};
+
 // One sweep of flips over the tets below kFlipObjective, worst first. With
 // a helper, kFlipBatch tets at a time are planned on two threads, then
 // carried out in order, each plan made again first if an earlier tet's move
 // touched its tet's vertices: the same moves as planning each tet in turn.
 int flip_sweep(TetComplex& m, FailedAt& failed_at, FailedMoves& failed_moves,
-               OptimizeCounts& counts, parallel::BatchHelper* helper) {
+               OptimizeCounts& counts, PlanningThreads& threads) {
   failed_moves.clear();
   std::vector<std::pair<double, int>> worst;
   const double mean_eta = mean_and_poor(m).mean_eta;
@@ -217,18 +229,22 @@ int flip_sweep(TetComplex& m, FailedAt& failed_at, FailedMoves& failed_moves,
   for (std::size_t start = 0; start < worst.size(); start += kFlipBatch) {
     const std::size_t n = std::min(kFlipBatch, worst.size() - start);
     const long planned_at = m.changes();
-    if (helper != nullptr) {
+    const bool planned_ahead = threads.helper && threads.alone_batches == 0;
+    if (planned_ahead) {
       plans.assign(n, TetPlan{});
-      helper->run(int(n), [&](int i, int) {
+      const parallel::Lag lag = threads.helper->run(int(n), [&](int i, int) {
         const int t = worst[start + i].second;
         if (m.alive(t)) plans[i] = plan_improvement(m, t, mean_eta, failed_moves);
       });
+      threads.alone_batches = threads.backoff.after_batch(lag);
+    } else if (threads.alone_batches > 0) {
+      --threads.alone_batches;
     }
     for (std::size_t i = 0; i < n; ++i) {
       const int t = worst[start + i].second;
       if (!m.alive(t)) continue;
       const long now = m.changes();
-      const TetPlan plan = helper != nullptr && !changed_since(m, t, planned_at)
+      const TetPlan plan = planned_ahead && !changed_since(m, t, planned_at)
                                ? std::move(plans[i])
                                : plan_improvement(m, t, mean_eta, failed_moves);
       if (carry_out(m, t, plan, failed_moves, counts)) {
@@ -249,8 +265,8 @@ TetMesh optimize_mesh(const TetMesh& mesh, int fixed_vertices, int max_passes, d
                       int threads) {
   TetComplex m(mesh, fixed_vertices);
   Smoother smoother(m, threads);
-  std::unique_ptr<parallel::BatchHelper> helper;
-  if (threads > 1) helper = std::make_unique<parallel::BatchHelper>();
+  PlanningThreads planning;
+  if (threads > 1) planning.helper = std::make_unique<parallel::BatchHelper>();
   FailedAt failed_at;
   FailedMoves failed_moves;  // scratch of each flip sweep
   MeanAndPoor before = mean_and_poor(m);
@@ -258,7 +274,7 @@ TetMesh optimize_mesh(const TetMesh& mesh, int fixed_vertices, int max_passes, d
     ++counts.passes;
     const int moved = smoother.sweep(m);
     counts.vertices_moved += moved;
-    if (moved + flip_sweep(m, failed_at, failed_moves, counts, helper.get()) == 0) break;
+    if (moved + flip_sweep(m, failed_at, failed_moves, counts, planning) == 0) break;
     const MeanAndPoor after = mean_and_poor(m);
     if (after.poor >= before.poor && after.mean_eta - before.mean_eta < min_gain) break;
     before = after;

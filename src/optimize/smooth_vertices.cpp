@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <future>
@@ -252,12 +253,22 @@ int Smoother::sweep(TetComplex& mesh) {
   visited_at_.resize(mesh.vertex_count(), 0);
   const Halves halves = split_at_median_x(mesh);
   HalfSweep lower, upper;
+  const bool both_threads = threads_ > 1 && alone_sweeps_ == 0 && !halves.lower.empty();
+  if (!both_threads && alone_sweeps_ > 0 && !halves.lower.empty()) --alone_sweeps_;
   std::future<void> lower_done;  // its destructor waits, should the upper half throw
   if (!halves.lower.empty())
-    lower_done = std::async(threads_ > 1 ? std::launch::async : std::launch::deferred,
+    lower_done = std::async(both_threads ? std::launch::async : std::launch::deferred,
                             [&] { sweep_half(mesh, halves.lower, visited_at_, lower); });
+  const auto start = std::chrono::steady_clock::now();
   if (!halves.upper.empty()) sweep_half(mesh, halves.upper, visited_at_, upper);
+  const auto worked = std::chrono::steady_clock::now();
   if (lower_done.valid()) lower_done.get();
+  // Timing decides only which thread sweeps the lower half, not the result.
+  if (both_threads)
+    alone_sweeps_ = backoff_.after_batch(std::chrono::steady_clock::now() - worked >
+                                                 worked - start
+                                             ? parallel::Lag::lagged
+                                             : parallel::Lag::none);
   // The stamps held back: the changes before the visits, the visits, the
   // changes after them.
   for (const std::uint8_t bit :

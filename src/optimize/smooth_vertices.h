@@ -8,6 +8,7 @@
 
 #include "optimize/move_score.h"
 #include "optimize/tet_complex.h"
+#include "parallel/lag_backoff.h"
 
 namespace tetfront::optimize {
 
@@ -23,7 +24,8 @@ namespace tetfront::optimize {
 // halves share no tet and read no vertex the other moves, and each keeps its
 // change stamps until both are done: the result does not depend on timing,
 // nor on the machine's cores. With threads = 1 the halves run one after
-// the other, with the same result.
+// the other, with the same result; so do they for a while after the lower
+// half's thread kept this one waiting longer than its own half took.
 class Smoother {
  public:
   explicit Smoother(const TetComplex& mesh, int threads = 2);
@@ -32,6 +34,10 @@ class Smoother {
  private:
   std::vector<long> visited_at_;  // per vertex, mesh.changes() after its last visit
   int threads_;
+  // Sweeps whose halves run one after the other since the lower half's
+  // thread lagged (it had no core: parallel::LagBackoff).
+  parallel::LagBackoff backoff_{1};
+  int alone_sweeps_ = 0;
 };
 
 // Below this many free vertices a sweep runs on one thread: the split and

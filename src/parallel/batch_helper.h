@@ -12,6 +12,8 @@
 #include <thread>
 #include <utility>
 
+#include "parallel/lag_backoff.h"
+
 namespace tetfront::parallel {
 
 // A second thread that runs the jobs of a batch beside the caller. Batches
@@ -33,19 +35,22 @@ class BatchHelper {
   BatchHelper& operator=(const BatchHelper&) = delete;
   // Runs job(i, thread) for every i < n, each once, on this thread (thread
   // 0) and the helper (1); returns when all are done, with whether this
-  // thread waited for the helper longer than it worked. A job that throws
-  // stops the batch (the jobs not begun are not run), and run rethrows it
-  // here once the helper is done.
-  bool run(int n, const std::function<void(int, int)>& job) {
+  // thread waited for the helper longer than it worked (Lag::lagged), or
+  // unknown when the helper had to be woken: then it lags by its wake-up,
+  // whether it has a core or not. A job that throws stops the batch (the
+  // jobs not begun are not run), and run rethrows it here once the helper
+  // is done.
+  Lag run(int n, const std::function<void(int, int)>& job) {
     const auto start = std::chrono::steady_clock::now();
     job_ = &job;
     n_ = n;
     next_.store(0);
     busy_.store(true);
     round_.fetch_add(1);  // publishes job_ and n_
+    bool woken = false;
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      if (sleeping_) wake_.notify_one();
+      if (sleeping_) wake_.notify_one(), woken = true;
     }
     work(0);
     const auto worked = std::chrono::steady_clock::now();
@@ -55,7 +60,8 @@ class BatchHelper {
     // once the helper is done with the batch.
     for (std::exception_ptr& error : errors_)
       if (error) std::rethrow_exception(std::exchange(error, nullptr));
-    return std::chrono::steady_clock::now() - worked > worked - start;
+    if (woken) return Lag::unknown;
+    return std::chrono::steady_clock::now() - worked > worked - start ? Lag::lagged : Lag::none;
   }
 
  private:

@@ -54,10 +54,11 @@ void Lookahead::search_batch(const BuildState& s, const LoopCriteria& k,
   };
   // A helper that keeps this thread waiting has no core of its own (another
   // process has it): the next faces are searched as they pop, then batches
-  // are tried again. Timing decides only where a search is made, not its
-  // answer.
-  const bool lagged = helper_->run(int(searches_.size()), job);
-  if (lagged && pause_) sequential_faces_ = kPauseFaces;
+  // are tried again, after longer pauses while they lag (LagBackoff).
+  // Timing decides only where a search is made, not its answer.
+  const parallel::Lag lag = helper_->run(int(searches_.size()), job);
+  if (pause_)
+    if (const int pause = lag_backoff_.after_batch(lag); pause > 0) sequential_faces_ = pause;
   built_.clear();
   ++counts_.batches;
   counts_.searched_ahead += long(searches_.size());

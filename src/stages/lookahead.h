@@ -13,6 +13,7 @@
 
 #include "front/face_heap.h"
 #include "front/retry_filter.h"
+#include "parallel/lag_backoff.h"
 #include "stages/build_state.h"
 #include "stages/parameters.h"
 #include "stages/place_tet.h"
@@ -59,8 +60,9 @@ class Lookahead {
   // Faces per batch. (On the cube at h = 1/20: 16 and 64 were no faster;
   // a larger batch makes more searches stale before their face pops.)
   static constexpr std::size_t kBatch = 32;
-  // Faces searched as they pop after a batch whose helper thread lagged, or
-  // after kWindow searches ahead of which more than half were stale.
+  // Faces searched as they pop after a batch whose helper thread lagged
+  // (the first such pause; see parallel::LagBackoff), or after kWindow
+  // searches ahead of which more than half were stale.
   static constexpr int kPauseFaces = 1024;
   static constexpr int kWindow = 64;
 
@@ -87,6 +89,7 @@ class Lookahead {
   Counts counts_;
   bool pause_;
   int sequential_faces_ = 0;  // to search as they pop before the next batch
+  parallel::LagBackoff lag_backoff_{kPauseFaces};
   int window_taken_ = 0, window_stale_ = 0;  // searches ahead taken, and stale, lately
 };
 
