@@ -15,8 +15,9 @@ enum class Lag { none, lagged, unknown };
 // a second mesh, any other busy process), and every batch tried then costs
 // a wait on the scheduler: each pause after lags doubles the next, up to
 // 2^kMaxDoublings times the first, and a batch that does not lag resets it.
-// (The cube at h = 1/30 beside one busy process: 21.7 s with a fixed
-// pause, 17.9-18.1 s with this, 15.8 s on one thread; alone, the same.)
+// (The cube at h = 1/30 beside one busy process: 21.7 s before this, when
+// the lookahead's pause was fixed and the optimisation had none, 17.9-18.1 s
+// with it, 15.8 s on one thread; alone on the machine, the same as before.)
 class LagBackoff {
  public:
   static constexpr int kMaxDoublings = 6;
