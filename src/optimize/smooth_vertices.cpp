@@ -265,10 +265,8 @@ int Smoother::sweep(TetComplex& mesh) {
   if (lower_done.valid()) lower_done.get();
   // Timing decides only which thread sweeps the lower half, not the result.
   if (both_threads)
-    alone_sweeps_ = backoff_.after_batch(std::chrono::steady_clock::now() - worked >
-                                                 worked - start
-                                             ? parallel::Lag::lagged
-                                             : parallel::Lag::none);
+    alone_sweeps_ = backoff_.after_batch(
+        parallel::lag_of(worked - start, std::chrono::steady_clock::now() - worked));
   // The stamps held back: the changes before the visits, the visits, the
   // changes after them.
   for (const std::uint8_t bit :

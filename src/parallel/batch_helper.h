@@ -61,7 +61,7 @@ class BatchHelper {
     for (std::exception_ptr& error : errors_)
       if (error) std::rethrow_exception(std::exchange(error, nullptr));
     if (woken) return Lag::unknown;
-    return std::chrono::steady_clock::now() - worked > worked - start ? Lag::lagged : Lag::none;
+    return lag_of(worked - start, std::chrono::steady_clock::now() - worked);
   }
 
  private:

@@ -9,6 +9,13 @@ namespace tetfront::parallel {
 // it waiting longer than it worked, or cannot be judged (it was asleep).
 enum class Lag { none, lagged, unknown };
 
+// The verdict on a batch whose helper was awake: lagged when the caller
+// waited for it longer than the caller worked.
+template <class Duration>
+Lag lag_of(Duration worked, Duration waited) {
+  return waited > worked ? Lag::lagged : Lag::none;
+}
+
 // How much work to do on one thread after batches on two lagged (the
 // helper kept the caller waiting longer than the caller worked). A helper
 // that lags batch after batch has no core of its own for long (ctest -j2,
