@@ -36,7 +36,10 @@ std::string format_summary(const char* name, const QualitySummary& s) {
 std::string format_optimization(const OptimizationReport& o, double seconds) {
   if (!o.ran && o.cut_by_time_limit) return "optimisation: skipped, the time limit had passed\n";
   if (!o.ran) return "optimisation: off\n";
-  const std::string cut = o.cut_by_time_limit ? "optimisation: stopped at the time limit\n" : "";
+  std::string cut = o.cut_by_time_limit ? "optimisation: stopped at the time limit\n" : "";
+  if (o.sweep_undone)
+    cut += "optimisation: sweep " + std::to_string(o.passes) +
+           " undone, as it left the mean η below the generated mesh's\n";
   char buffer[256];
   std::snprintf(buffer, sizeof buffer,
                 "optimisation: %d sweeps in %.3f s: %d vertex moves, %d edge removals, %d 2-3 "
@@ -80,7 +83,8 @@ io::JsonObject optimization_json(const OptimizationReport& o) {
       .add("faces_flipped", o.faces_flipped)
       .add("edges_collapsed", o.edges_collapsed)
       .add("edges_split", o.edges_split)
-      .add("cut_by_time_limit", o.cut_by_time_limit);
+      .add("cut_by_time_limit", o.cut_by_time_limit)
+      .add("sweep_undone", o.sweep_undone);
   if (o.ran) json.add("before", summary_json(o.before)).add("after", summary_json(o.after));
   return json;
 }

@@ -269,13 +269,24 @@ TetMesh optimize_mesh(const TetMesh& mesh, int fixed_vertices, int max_passes, d
   if (threads > 1) planning.helper = std::make_unique<parallel::BatchHelper>();
   FailedAt failed_at;
   FailedMoves failed_moves;  // scratch of each flip sweep
+  const double generated_mean = mean_and_poor(m).mean_eta;
   MeanAndPoor before = mean_and_poor(m);
+  std::optional<TetMesh> kept;  // the mesh before this sweep (none: `mesh` itself)
+  OptimizeCounts kept_counts = counts;
   for (int pass = 0; pass < max_passes && !should_stop(); ++pass) {
+    if (pass > 0) kept = m.to_tet_mesh(mesh.boundary), kept_counts = counts;
     ++counts.passes;
     const int moved = smoother.sweep(m);
     counts.vertices_moved += moved;
     if (moved + flip_sweep(m, failed_at, failed_moves, counts, planning) == 0) break;
     const MeanAndPoor after = mean_and_poor(m);
+    if (after.mean_eta < generated_mean) {
+      const int passes = counts.passes;
+      counts = kept_counts;
+      counts.passes = passes;
+      counts.sweep_undone = true;
+      return kept ? std::move(*kept) : mesh;
+    }
     if (after.poor >= before.poor && after.mean_eta - before.mean_eta < min_gain) break;
     before = after;
   }

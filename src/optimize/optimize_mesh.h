@@ -18,6 +18,7 @@ struct OptimizeCounts {
   int faces_flipped = 0;   // 2-3 flips
   int edges_collapsed = 0; // short edges collapsed (a Steiner vertex removed)
   int edges_split = 0;     // edges split by a new Steiner vertex
+  bool sweep_undone = false;  // the last sweep run left the mean η below the generated mesh's
 };
 
 // Tets below this objective get the topological moves.
@@ -28,6 +29,13 @@ constexpr double kFlipObjective = 0.75;
 // and tets in a fixed order. It stops after `max_passes` sweeps, or after
 // one that changes nothing, or after one that raises the mean η by less
 // than `min_gain` and leaves no fewer tets below kComfortableObjective.
+// The result is never worse than `mesh` in mean η, minimum η or minimum
+// dihedral angle: no move goes below the mesh's floor (TetComplex::floor),
+// and a sweep that leaves the mean η below `mesh`'s is undone (the mesh as
+// it was before that sweep is returned, with `counts` as they were then but
+// `passes`, and `sweep_undone` set). Where every tet is poor, raising the
+// worst tet may take the good ones with it: a thin pin of needle triangles
+// went from mean η 0.129 to 0.004.
 // `should_stop` is asked before each sweep; the mesh returned is valid
 // whenever it stops. `threads` (1 or 2) runs the smoothing's halves at
 // once or in turn, and plans the flip sweeps' moves on two threads or one:

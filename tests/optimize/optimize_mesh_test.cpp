@@ -4,6 +4,7 @@
 #include "optimize/optimize_mesh.h"
 
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <cstring>
 
 #include "test_paths.h"
@@ -19,7 +20,46 @@ bool same_bits(const std::vector<Point3>& a, const std::vector<Point3>& b) {
          std::memcmp(a.data(), b.data(), a.size() * sizeof(Point3)) == 0;
 }
 
+// A closed cylinder as CAD tessellates it: `segments` points per rim, the
+// side in one band of needle triangles, each cap a fan from its centre.
+SurfaceMesh fan_cylinder(int segments, double radius, double height) {
+  SurfaceMesh s;
+  for (double z : {0.0, height})
+    for (int i = 0; i < segments; ++i) {
+      const double a = 2 * M_PI * i / segments;
+      s.points.push_back({radius * std::cos(a), radius * std::sin(a), z});
+    }
+  const int bottom = int(s.points.size()), top = bottom + 1;
+  s.points.push_back({0, 0, 0});
+  s.points.push_back({0, 0, height});
+  for (int i = 0; i < segments; ++i) {
+    const int j = (i + 1) % segments;
+    s.triangles.push_back({i, j, segments + j});
+    s.triangles.push_back({i, segments + j, segments + i});
+    s.triangles.push_back({bottom, j, i});
+    s.triangles.push_back({top, segments + i, segments + j});
+  }
+  return s;
+}
+
 }  // namespace
+
+TEST_CASE("optimize_mesh: never worse than the generated mesh", "[optimize]") {
+  // Every tet of a thin pin is poor, so every move serves its worst tet.
+  // Collapses and flips that raised it took the pin's few good tets with
+  // them: mean η fell from 0.129 to 0.004 before sweeps that do so were undone.
+  const auto [segments, radius, height] = GENERATE(table<int, double, double>(
+      {{24, 0.05, 3.0}, {48, 0.5, 2.0}, {96, 0.5, 0.3}, {64, 1.0, 0.5}}));
+  CAPTURE(segments, radius, height);
+  const MeshResult r = mesh_surface(fan_cylinder(segments, radius, height), Options{});
+  REQUIRE(r.converged);
+  CHECK(r.certified);
+  const QualitySummary& before = r.optimization.before;
+  const QualitySummary& after = r.optimization.after;
+  CHECK(after.eta_mean >= before.eta_mean);
+  CHECK(after.eta_min >= before.eta_min);
+  CHECK(after.dihedral_min >= before.dihedral_min);
+}
 
 TEST_CASE("optimize_mesh: two threads make the one-thread mesh, bit for bit", "[optimize]") {
   const SurfaceMesh surface = read_surface(tetfront_test::data_path("cube_h12.off"));
