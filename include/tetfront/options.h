@@ -28,8 +28,10 @@ struct Options {
   SizeMode size_mode = SizeMode::automatic;
   double gradation = 1.3;  // h grows by at most (gradation - 1) per unit length
 
-  // Reorient an inward (or mis-nested) closed surface instead of rejecting it
-  // (PMP::orient_to_bound_a_volume). Nothing else is ever repaired.
+  // Reorient a closed surface that is inconsistently oriented (triangles
+  // reversed until each edge is traversed once each way), inward or
+  // mis-nested (PMP::orient_to_bound_a_volume), instead of rejecting it.
+  // Nothing else is ever repaired.
   bool orient = false;
 
   // Certify the result exactly after meshing (orientation, face pairing,

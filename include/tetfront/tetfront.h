@@ -17,7 +17,8 @@ namespace tetfront {
 SurfaceMesh read_surface(const std::string& path, bool orient = false);
 
 // Validates an in-memory surface as read_surface does; `name` prefixes the
-// messages. Returns the surface, reoriented if `orient` and it was inward.
+// messages. Returns the surface, reoriented if `orient` and it was
+// inconsistently oriented or inward.
 SurfaceMesh validate_surface(const SurfaceMesh& surface, const std::string& name,
                              bool orient = false);
 

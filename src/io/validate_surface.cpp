@@ -220,7 +220,55 @@ void check_consistent_orientation(const Context& c, const std::vector<EdgeUse>& 
   const int from = u.forward ? u.lo : u.hi, to = u.forward ? u.hi : u.lo;
   c.at_face(u.face, "inconsistent orientation at face " + str(u.face) + " (edge " + str(from) +
                         " -> " + str(to) + " is also traversed this way by face " +
-                        str(uses[worst].face) + ")" + in_all(count, "such edges"));
+                        str(uses[worst].face) + ")" + in_all(count, "such edges") +
+                        "; use --orient to make it consistent");
+}
+
+// With `orient`, run after check_vertices_manifold (each edge has two faces):
+// reverses triangles so that each edge is traversed once each way. Each
+// connected component grows from its least-index face, which keeps its order
+// (orient_outward then decides which way each shell faces). A component
+// where no such choice exists (a non-orientable one) is rejected.
+std::vector<Triangle> consistently_oriented(const Context& c, std::vector<Triangle> triangles,
+                                            const std::vector<EdgeUse>& uses) {
+  struct Across {
+    int face;
+    bool same_way;  // both faces traverse the shared edge the same way
+  };
+  const std::size_t n = triangles.size();
+  std::vector<Across> across(3 * n);
+  std::vector<int> filled(n, 0);
+  for_each_edge(uses, [&](std::size_t b, std::size_t) {
+    const EdgeUse &u = uses[b], &w = uses[b + 1];
+    const bool same_way = u.forward == w.forward;
+    across[3 * u.face + filled[u.face]++] = {w.face, same_way};
+    across[3 * w.face + filled[w.face]++] = {u.face, same_way};
+  });
+  std::vector<signed char> reversed(n, -1);
+  std::vector<int> queue;
+  for (std::size_t start = 0; start < n; ++start) {
+    if (reversed[start] >= 0) continue;
+    reversed[start] = 0;
+    queue.assign(1, int(start));
+    for (std::size_t i = 0; i < queue.size(); ++i) {
+      const int f = queue[i];
+      for (int k = 0; k < 3; ++k) {
+        const Across& a = across[3 * f + k];
+        const auto wanted = static_cast<signed char>(reversed[f] ^ (a.same_way ? 1 : 0));
+        if (reversed[a.face] < 0) {
+          reversed[a.face] = wanted;
+          queue.push_back(a.face);
+        } else if (reversed[a.face] != wanted) {
+          c.at_face(std::size_t(a.face), "non-orientable surface: face " + str(a.face) +
+                                             " cannot be oriented consistently with face " +
+                                             str(f));
+        }
+      }
+    }
+  }
+  for (std::size_t f = 0; f < n; ++f)
+    if (reversed[f]) std::swap(triangles[f][1], triangles[f][2]);
+  return triangles;
 }
 
 // ------------------------------------------------------------ vertices --
@@ -379,10 +427,14 @@ SurfaceMesh validate_soup(const Soup& soup, const std::string& name, bool orient
   check_triangles(c);
   std::vector<Triangle> triangles = indexed_triangles(c);
   check_not_degenerate(c, triangles);
-  const std::vector<EdgeUse> uses = edge_uses(triangles);
+  std::vector<EdgeUse> uses = edge_uses(triangles);
   check_edges_manifold(c, uses);
   check_closed(c, triangles, uses);
   check_vertices_manifold(c, triangles, uses);
+  if (orient) {
+    triangles = consistently_oriented(c, std::move(triangles), uses);
+    uses = edge_uses(triangles);
+  }
   check_consistent_orientation(c, uses);
   check_no_duplicate_faces(c, triangles);
   check_all_vertices_used(c, triangles);

@@ -41,9 +41,12 @@ namespace tetfront::io {
 // valid when they bound a volume (a cavity's shell faces into the cavity).
 //
 // Returns the surface: the points bit-exact and the triangles in file order.
-// With `orient`, a surface that does not bound a volume outward is
-// reoriented per shell (PMP::orient_to_bound_a_volume) instead of rejected;
-// a reversed triangle (a, b, c) is returned as (a, c, b).
+// With `orient`, an inconsistently oriented surface is made consistent
+// (each connected component from its least-index face; a non-orientable one
+// is rejected: "non-orientable surface: face 7 cannot be oriented
+// consistently with face 3"), and one that does not bound a volume outward
+// is reoriented per shell (PMP::orient_to_bound_a_volume) instead of
+// rejected; a reversed triangle (a, b, c) is returned as (a, c, b).
 SurfaceMesh validate_soup(const Soup& soup, const std::string& name, bool orient);
 
 }  // namespace tetfront::io

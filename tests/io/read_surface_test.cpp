@@ -544,6 +544,31 @@ TEST_CASE("several shells, orientation and --orient", "[io][validate]") {
     const SurfaceMesh s = read_bytes(off_text(outer, inward), "off", true);
     CHECK(s.triangles == kCubeTriangles);
   }
+  SECTION("inconsistent triangles are made consistent, then outward, with orient") {
+    // As a CAD exporter writes each patch its own way: here the outer cube's
+    // triangles 0, 5 and 6 and all but the first of the cavity's are reversed.
+    Faces mixed = faces;
+    for (std::size_t f : {0, 5, 6, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23})
+      std::swap(mixed[f][1], mixed[f][2]);
+    check_rejected(off_text(points, mixed), "inconsistent orientation at face");
+    CHECK_THROWS_WITH(read_bytes(off_text(points, mixed), "off"), Contains("use --orient"));
+    const SurfaceMesh s = read_bytes(off_text(points, mixed), "off", true);
+    for (std::size_t f = 0; f < faces.size(); ++f)
+      CHECK(s.triangles[f] == Triangle{int(faces[f][0]), int(faces[f][1]), int(faces[f][2])});
+    CHECK(s.points == points);
+  }
+}
+
+TEST_CASE("a non-orientable surface is rejected, with orient too", "[io][validate]") {
+  // The projective plane's 6-vertex triangulation: closed, edge- and
+  // vertex-manifold, and no choice of orientations is consistent.
+  const std::vector<Point3> points = {{0, 0, 1}, {1, 0, 0}, {0.3, 0.95, 0},
+                                      {-0.8, 0.6, 0}, {-0.8, -0.6, 0}, {0.3, -0.95, 0}};
+  const Faces faces = {{0, 1, 2}, {0, 2, 3}, {0, 3, 4}, {0, 4, 5}, {0, 5, 1},
+                       {1, 2, 4}, {2, 3, 5}, {3, 4, 1}, {4, 5, 2}, {5, 1, 3}};
+  check_rejected(off_text(points, faces), "inconsistent orientation");
+  CHECK_THROWS_WITH(read_bytes(off_text(points, faces), "off", true),
+                    Contains("non-orientable surface"));
 }
 
 TEST_CASE("geometric decisions are exact", "[io][validate]") {
