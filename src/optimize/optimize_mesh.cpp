@@ -269,8 +269,8 @@ TetMesh optimize_mesh(const TetMesh& mesh, int fixed_vertices, int max_passes, d
   if (threads > 1) planning.helper = std::make_unique<parallel::BatchHelper>();
   FailedAt failed_at;
   FailedMoves failed_moves;  // scratch of each flip sweep
-  const double generated_mean = mean_and_poor(m).mean_eta;
   MeanAndPoor before = mean_and_poor(m);
+  const double generated_mean = before.mean_eta;  // no sweep may end below it
   std::optional<TetMesh> kept;  // the mesh before this sweep (none: `mesh` itself)
   OptimizeCounts kept_counts = counts;
   for (int pass = 0; pass < max_passes && !should_stop(); ++pass) {
