@@ -25,6 +25,7 @@ namespace {
 const std::string kFormat = TETFRONT_FUZZ_FORMAT;
 const std::string kName = "fuzz." + kFormat;
 const std::string kInward = kName + ": error: inward orientation:";
+const std::string kInconsistent = ": error: inconsistent orientation at face";
 
 [[noreturn]] void finding(const std::string& what) {
   std::fprintf(stderr, "fuzz_surface finding: %s\n", what.c_str());
@@ -63,6 +64,15 @@ bool same(const tetfront::SurfaceMesh& a, const tetfront::SurfaceMesh& b) {
   return a.points == b.points && a.triangles == b.triangles;
 }
 
+// What --orient returns is valid as it is.
+void passes_without_orient(const tetfront::SurfaceMesh& surface) {
+  try {
+    tetfront::validate_surface(surface, kName, false);
+  } catch (const tetfront::InputError& e) {
+    finding(std::string("the surface --orient returned is invalid: ") + e.what());
+  }
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -74,13 +84,21 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     check_message(e);
     return 0;
   }
-  // --orient changes only what happens to an inward surface: anything else
-  // gets the same verdict, and what it reorients then passes without it.
+  // --orient changes only what happens to an inconsistently oriented or an
+  // inward surface: anything else gets the same verdict, and what it
+  // reorients then passes without it.
   const Outcome plain = validate(soup, false);
   const Outcome oriented = validate(soup, true);
   if (plain.surface) {
     if (!oriented.surface || !same(*plain.surface, *oriented.surface))
       finding("accepted as is but not identically with --orient: " + oriented.error);
+    return 0;
+  }
+  if (plain.error.find(kInconsistent) != std::string::npos) {
+    // Made consistent, it may still fail a later check, but not this one.
+    if (oriented.error.find(kInconsistent) != std::string::npos)
+      finding("--orient left the orientation inconsistent: " + oriented.error);
+    if (oriented.surface) passes_without_orient(*oriented.surface);
     return 0;
   }
   if (plain.error.compare(0, kInward.size(), kInward) != 0) {
@@ -91,10 +109,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // Every other check passed, so the shells are closed, consistently
   // oriented and disjoint: orienting them cannot fail.
   if (!oriented.surface) finding("--orient failed on an inward surface: " + oriented.error);
-  try {
-    tetfront::validate_surface(*oriented.surface, kName, false);
-  } catch (const tetfront::InputError& e) {
-    finding(std::string("the surface --orient returned is invalid: ") + e.what());
-  }
+  passes_without_orient(*oriented.surface);
   return 0;
 }
