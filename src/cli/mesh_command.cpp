@@ -7,8 +7,10 @@
 #include "cli/arguments.h"
 #include "cli/commands.h"
 #include "cli/report.h"
+#include "io/read_surface.h"
 #include "io/read_tet_formats.h"
 #include "io/tet_mesh_io.h"
+#include "io/validate_surface.h"
 #include "plot/histogram_svg.h"
 #include "plot/slice_svg.h"
 #include "quality/quality_report.h"
@@ -44,16 +46,31 @@ void write_pictures(const TetMesh& mesh, const PictureArguments& pictures,
     write_text_file(slice.svg, plot::slice_svg(mesh, slice.plane, pictures.slice_measure, title));
 }
 
+// The report's line on what --orient did: how many triangles it reversed.
+std::string orient_line(const io::Soup& soup, const SurfaceMesh& surface) {
+  std::size_t reversed = 0;
+  for (std::size_t f = 0; f < surface.triangles.size(); ++f) {
+    const std::vector<long long>& read = soup.faces[f].vertices;
+    reversed += surface.triangles[f][1] != read[1];
+  }
+  return "orient: " + std::to_string(reversed) + " of " +
+         std::to_string(surface.triangles.size()) + " triangles reversed\n";
+}
+
 }  // namespace
 
 int run_mesh(const std::vector<std::string>& raw) {
   const MeshArguments args = parse_mesh_arguments(raw);
   if (!io::is_tet_mesh_extension(args.output))
     throw UsageError("output " + args.output + ": use .mesh, .msh or .vtu");
-  const SurfaceMesh surface = read_surface(args.surface, args.options.orient);
+  // read_surface, with the soup kept to tell what --orient reversed.
+  const io::Soup soup = io::read_soup(args.surface);
+  const SurfaceMesh surface = io::validate_soup(soup, args.surface, args.options.orient);
   const MeshResult result = mesh_surface(surface, args.options);
   const quality::QualityReport quality = quality::measure_quality(result.mesh);
-  std::fputs(format_mesh_report(args.surface, surface, result, quality).c_str(), stdout);
+  std::string report = format_mesh_report(args.surface, surface, result, quality);
+  if (args.options.orient) report.insert(report.find('\n') + 1, orient_line(soup, surface));
+  std::fputs(report.c_str(), stdout);
   try {
     if (!args.report_json.empty())
       write_text_file(args.report_json, mesh_report_json(result, quality) + "\n");
