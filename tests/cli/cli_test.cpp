@@ -289,6 +289,36 @@ TEST_CASE("cli: --threads changes no byte of the mesh", "[cli]") {
   CHECK_FALSE(fs::exists(out.file("bad.mesh")));
 }
 
+TEST_CASE("cli: --orient makes mixed triangles consistent and says how many it reversed",
+          "[cli]") {
+  TempDir scratch, out;
+  const tetfront::SurfaceMesh cube = tetfront::read_surface(kCube);
+  std::ostringstream off;
+  off.precision(17);
+  off << "OFF\n" << cube.points.size() << " " << cube.triangles.size() << " 0\n";
+  for (const auto& p : cube.points) off << p[0] << " " << p[1] << " " << p[2] << "\n";
+  for (std::size_t f = 0; f < cube.triangles.size(); ++f) {
+    const auto& t = cube.triangles[f];
+    if (f % 3 == 1) off << "3 " << t[0] << " " << t[2] << " " << t[1] << "\n";  // reversed
+    else off << "3 " << t[0] << " " << t[1] << " " << t[2] << "\n";
+  }
+  const std::string mixed = out.file("mixed.off");
+  std::ofstream(mixed) << off.str();
+  const Run plain = run_cli({"mesh", mixed, "-o", out.file("a.mesh"), "--quiet"}, scratch);
+  CHECK(plain.exit_code == 3);
+  CHECK_THAT(plain.err, Contains("inconsistent orientation") && Contains("use --orient"));
+  CHECK_FALSE(fs::exists(out.file("a.mesh")));
+  const Run oriented =
+      run_cli({"mesh", mixed, "-o", out.file("b.mesh"), "--orient", "--quiet"}, scratch);
+  INFO(oriented.out << oriented.err);
+  REQUIRE(oriented.exit_code == 0);
+  const std::size_t reversed = (cube.triangles.size() + 1) / 3;
+  CHECK_THAT(oriented.out, Contains("orient: " + std::to_string(reversed) + " of " +
+                                    std::to_string(cube.triangles.size()) +
+                                    " triangles reversed") &&
+                               Contains("certified"));
+}
+
 TEST_CASE("cli: output into a missing directory exits 6 and writes nothing", "[cli]") {
   TempDir scratch, out;
   const fs::path missing = out.path / "no_such_dir";
