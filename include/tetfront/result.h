@@ -50,10 +50,10 @@ struct OptimizationReport {
   int edges_collapsed = 0; // short edges collapsed, each removing a Steiner vertex
   int edges_split = 0;     // edges split by a new Steiner vertex (last resort on a bad tet)
   bool cut_by_time_limit = false;  // stopped (or skipped) at Options::time_limit
-  // The last sweep left the mean η below the generated mesh's, so it was
-  // undone: the mesh is as it was before that sweep (the counts above too,
-  // but `passes`, which counts it).
-  bool sweep_undone = false;
+  // The last sweeps run, undone because the last one left the mean η below
+  // the generated mesh's: the mesh is the last state that kept it (the
+  // counts above too, but `passes`, which counts all sweeps run).
+  int sweeps_undone = 0;
   QualitySummary before, after;
 };
 

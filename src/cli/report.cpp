@@ -37,9 +37,12 @@ std::string format_optimization(const OptimizationReport& o, double seconds) {
   if (!o.ran && o.cut_by_time_limit) return "optimisation: skipped, the time limit had passed\n";
   if (!o.ran) return "optimisation: off\n";
   std::string cut = o.cut_by_time_limit ? "optimisation: stopped at the time limit\n" : "";
-  if (o.sweep_undone)
-    cut += "optimisation: sweep " + std::to_string(o.passes) +
-           " undone, as it left the mean η below the generated mesh's\n";
+  if (o.sweeps_undone == 1)
+    cut += "optimisation: the last sweep undone, as it left the mean η below the generated "
+           "mesh's\n";
+  if (o.sweeps_undone > 1)
+    cut += "optimisation: the last " + std::to_string(o.sweeps_undone) +
+           " sweeps undone, as they left the mean η below the generated mesh's\n";
   char buffer[256];
   std::snprintf(buffer, sizeof buffer,
                 "optimisation: %d sweeps in %.3f s: %d vertex moves, %d edge removals, %d 2-3 "
@@ -84,7 +87,7 @@ io::JsonObject optimization_json(const OptimizationReport& o) {
       .add("edges_collapsed", o.edges_collapsed)
       .add("edges_split", o.edges_split)
       .add("cut_by_time_limit", o.cut_by_time_limit)
-      .add("sweep_undone", o.sweep_undone);
+      .add("sweeps_undone", o.sweeps_undone);
   if (o.ran) json.add("before", summary_json(o.before)).add("after", summary_json(o.after));
   return json;
 }

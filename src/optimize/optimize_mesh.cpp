@@ -270,27 +270,29 @@ TetMesh optimize_mesh(const TetMesh& mesh, int fixed_vertices, int max_passes, d
   FailedAt failed_at;
   FailedMoves failed_moves;  // scratch of each flip sweep
   MeanAndPoor before = mean_and_poor(m);
-  const double generated_mean = before.mean_eta;  // no sweep may end below it
-  std::optional<TetMesh> kept;  // the mesh before this sweep (none: `mesh` itself)
+  const double generated_mean = before.mean_eta;  // the result may not end below it
+  // The last state that kept the generated mean, once a sweep left it below
+  // (none: `mesh` itself), and the counts then.
+  std::optional<TetMesh> kept;
   OptimizeCounts kept_counts = counts;
+  bool keeps_mean = true;  // the mesh as it is now
   for (int pass = 0; pass < max_passes && !should_stop(); ++pass) {
-    if (pass > 0) kept = m.to_tet_mesh(mesh.boundary), kept_counts = counts;
+    if (pass > 0 && keeps_mean) kept = m.to_tet_mesh(mesh.boundary), kept_counts = counts;
     ++counts.passes;
     const int moved = smoother.sweep(m);
     counts.vertices_moved += moved;
     if (moved + flip_sweep(m, failed_at, failed_moves, counts, planning) == 0) break;
     const MeanAndPoor after = mean_and_poor(m);
-    if (after.mean_eta < generated_mean) {
-      const int passes = counts.passes;
-      counts = kept_counts;
-      counts.passes = passes;
-      counts.sweep_undone = true;
-      return kept ? std::move(*kept) : mesh;
-    }
+    keeps_mean = after.mean_eta >= generated_mean;
     if (after.poor >= before.poor && after.mean_eta - before.mean_eta < min_gain) break;
     before = after;
   }
-  return m.to_tet_mesh(mesh.boundary);
+  if (keeps_mean) return m.to_tet_mesh(mesh.boundary);
+  const int passes = counts.passes;
+  counts = kept_counts;
+  counts.sweeps_undone = passes - kept_counts.passes;
+  counts.passes = passes;
+  return kept ? std::move(*kept) : mesh;
 }
 
 }  // namespace tetfront::optimize

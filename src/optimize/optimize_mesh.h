@@ -18,7 +18,7 @@ struct OptimizeCounts {
   int faces_flipped = 0;   // 2-3 flips
   int edges_collapsed = 0; // short edges collapsed (a Steiner vertex removed)
   int edges_split = 0;     // edges split by a new Steiner vertex
-  bool sweep_undone = false;  // the last sweep run left the mean η below the generated mesh's
+  int sweeps_undone = 0;   // the last sweeps run, undone as they left the mean η too low
 };
 
 // Tets below this objective get the topological moves.
@@ -31,9 +31,11 @@ constexpr double kFlipObjective = 0.75;
 // than `min_gain` and leaves no fewer tets below kComfortableObjective.
 // The result is never worse than `mesh` in mean η, minimum η or minimum
 // dihedral angle: no move goes below the mesh's floor (TetComplex::floor),
-// and a sweep that leaves the mean η below `mesh`'s is undone (the mesh as
-// it was before that sweep is returned, with `counts` as they were then but
-// `passes`, and `sweep_undone` set). Where every tet is poor, raising the
+// and when the last sweep leaves the mean η below `mesh`'s, the sweeps since
+// the last state that kept it are undone (that state is returned, with
+// `counts` as they were then but `passes`, and `sweeps_undone` set). A sweep
+// in between may go below: a thin plate's first sweep does, on the way from
+// a minimum dihedral of 0° to 20.7°. Where every tet is poor, raising the
 // worst tet may take the good ones with it: a thin pin of needle triangles
 // went from mean η 0.129 to 0.004.
 // `should_stop` is asked before each sweep; the mesh returned is valid

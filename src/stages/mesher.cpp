@@ -187,7 +187,7 @@ void run_optimization(const Options& o, const SurfaceMesh& surface, stages::Prog
   report.faces_flipped = counts.faces_flipped;
   report.edges_collapsed = counts.edges_collapsed;
   report.edges_split = counts.edges_split;
-  report.sweep_undone = counts.sweep_undone;
+  report.sweeps_undone = counts.sweeps_undone;
   report.after = summarize(result.mesh);
   result.seconds.optimize = seconds_since(t);
 }

@@ -47,7 +47,7 @@ SurfaceMesh fan_cylinder(int segments, double radius, double height) {
 TEST_CASE("optimize_mesh: never worse than the generated mesh", "[optimize]") {
   // Every tet of a thin pin is poor, so every move serves its worst tet.
   // Collapses and flips that raised it took the pin's few good tets with
-  // them: mean η fell from 0.129 to 0.004 before sweeps that do so were undone.
+  // them: mean η fell from 0.129 to 0.004 before such sweeps were undone.
   const auto [segments, radius, height] = GENERATE(table<int, double, double>(
       {{24, 0.05, 3.0}, {48, 0.5, 2.0}, {96, 0.5, 0.3}, {64, 1.0, 0.5}}));
   CAPTURE(segments, radius, height);
