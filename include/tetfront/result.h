@@ -50,9 +50,10 @@ struct OptimizationReport {
   int edges_collapsed = 0; // short edges collapsed, each removing a Steiner vertex
   int edges_split = 0;     // edges split by a new Steiner vertex (last resort on a bad tet)
   bool cut_by_time_limit = false;  // stopped (or skipped) at Options::time_limit
-  // The last sweeps run, undone because the last one left the mean η below
-  // the generated mesh's: the mesh is the last state that kept it (the
-  // counts above too, but `passes`, which counts all sweeps run).
+  // Sweeps undone because the last of them left the mean η below the
+  // generated mesh's. The pass then went on from the last state that kept
+  // it, with moves for the worst tet that keep it too. The counts above are
+  // of the sweeps kept, but `passes`, which counts all sweeps run.
   int sweeps_undone = 0;
   QualitySummary before, after;
 };

@@ -37,12 +37,11 @@ std::string format_optimization(const OptimizationReport& o, double seconds) {
   if (!o.ran && o.cut_by_time_limit) return "optimisation: skipped, the time limit had passed\n";
   if (!o.ran) return "optimisation: off\n";
   std::string cut = o.cut_by_time_limit ? "optimisation: stopped at the time limit\n" : "";
-  if (o.sweeps_undone == 1)
-    cut += "optimisation: the last sweep undone, as it left the mean η below the generated "
-           "mesh's\n";
-  if (o.sweeps_undone > 1)
-    cut += "optimisation: the last " + std::to_string(o.sweeps_undone) +
-           " sweeps undone, as they left the mean η below the generated mesh's\n";
+  if (o.sweeps_undone > 0)
+    cut += "optimisation: " + std::to_string(o.sweeps_undone) +
+           (o.sweeps_undone == 1 ? " sweep" : " sweeps") +
+           " undone, as the mean η ended below the generated mesh's; then moves for the worst "
+           "tet kept the mean\n";
   char buffer[256];
   std::snprintf(buffer, sizeof buffer,
                 "optimisation: %d sweeps in %.3f s: %d vertex moves, %d edge removals, %d 2-3 "

@@ -134,7 +134,7 @@ std::optional<Replacement> plan_edge_collapse(const TetComplex& m, int u, int v,
   for (const Point& x : positions) {
     const TetsScore score =
         score_with_vertex_at(m, merged, v, x, acceptable_floor(old_worst));
-    if (!move_pays(old_worst, old_eta_sum, score, added, mean_eta)) continue;
+    if (!move_pays(m, old_worst, old_eta_sum, score, added, mean_eta)) continue;
     // The topology test last: it costs more than the shapes, which reject most.
     if (!link_condition(m, u, v, ring)) return std::nullopt;
     return Replacement{star, fresh, v, x};

@@ -43,7 +43,8 @@ std::optional<Replacement> plan_face_flip_2_3(const TetComplex& m, int t, int co
   const double old_worst = std::min(m.objective(t), m.objective(other));
   const TetsScore score =
       score_with_vertex_at(m, r.fresh, -1, Point(), acceptable_floor(old_worst));
-  if (!move_pays(old_worst, m.eta(t) + m.eta(other), score, 1.0, mean_eta)) return std::nullopt;
+  if (!move_pays(m, old_worst, m.eta(t) + m.eta(other), score, 1.0, mean_eta))
+    return std::nullopt;
   return r;
 }
 

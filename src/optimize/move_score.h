@@ -52,12 +52,21 @@ inline bool mean_gains(double old_worst, double old_eta_sum, double new_worst,
          new_eta_sum - old_eta_sum > added_tets * mean_eta + 1e-6;
 }
 
+// Under the mesh's mean floor (TetComplex::mean_floor), a move for the
+// worst tet must keep the mean above it too: the η sum of its tets gains the
+// floor per added tet (and may not fall when it adds none).
+inline bool keeps_mean_floor(const TetComplex& mesh, double old_eta_sum, double new_eta_sum,
+                             double added_tets) {
+  return !mesh.mean_floor() || new_eta_sum - old_eta_sum >= added_tets * *mesh.mean_floor();
+}
+
 // A move from (old_worst, old_eta_sum) to `fresh` that adds `added_tets`
 // tets (negative: removes) pays when either rule holds.
-inline bool move_pays(double old_worst, double old_eta_sum, const TetsScore& fresh,
-                      double added_tets, double mean_eta) {
+inline bool move_pays(const TetComplex& mesh, double old_worst, double old_eta_sum,
+                      const TetsScore& fresh, double added_tets, double mean_eta) {
   return fresh.valid &&
-         (worst_gains(old_worst, fresh.worst) ||
+         ((worst_gains(old_worst, fresh.worst) &&
+           keeps_mean_floor(mesh, old_eta_sum, fresh.eta_sum, added_tets)) ||
           mean_gains(old_worst, old_eta_sum, fresh.worst, fresh.eta_sum, added_tets, mean_eta));
 }
 

@@ -258,26 +258,30 @@ int flip_sweep(TetComplex& m, FailedAt& failed_at, FailedMoves& failed_moves,
   return flips;
 }
 
-}  // namespace
+// The last state of a run of sweeps that kept the generated mesh's mean η,
+// once a later sweep has left it below (none: the generated mesh itself),
+// and the counts then.
+struct KeptState {
+  std::optional<TetMesh> mesh;
+  OptimizeCounts counts;
+};
 
-TetMesh optimize_mesh(const TetMesh& mesh, int fixed_vertices, int max_passes, double min_gain,
-                      const std::function<bool()>& should_stop, OptimizeCounts& counts,
-                      int threads) {
-  TetComplex m(mesh, fixed_vertices);
+// Sweeps over m until a stop rule or `max_passes` sweeps in all (counted in
+// counts.passes); true when m keeps `generated_mean` at the end.
+bool run_sweeps(TetComplex& m, const std::vector<Triangle>& boundary, int max_passes,
+                double min_gain, const std::function<bool()>& should_stop, int threads,
+                PlanningThreads& planning, double generated_mean, OptimizeCounts& counts,
+                KeptState& kept) {
   Smoother smoother(m, threads);
-  PlanningThreads planning;
-  if (threads > 1) planning.helper = std::make_unique<parallel::BatchHelper>();
   FailedAt failed_at;
   FailedMoves failed_moves;  // scratch of each flip sweep
   MeanAndPoor before = mean_and_poor(m);
-  const double generated_mean = before.mean_eta;  // the result may not end below it
-  // The last state that kept the generated mean, once a sweep left it below
-  // (none: `mesh` itself), and the counts then.
-  std::optional<TetMesh> kept;
-  OptimizeCounts kept_counts = counts;
   bool keeps_mean = true;  // the mesh as it is now
-  for (int pass = 0; pass < max_passes && !should_stop(); ++pass) {
-    if (pass > 0 && keeps_mean) kept = m.to_tet_mesh(mesh.boundary), kept_counts = counts;
+  for (bool first = true; counts.passes < max_passes && !should_stop(); first = false) {
+    if (!first && keeps_mean) {
+      kept.mesh.reset();  // one copy at a time: hammer's is 20 MB
+      kept = {m.to_tet_mesh(boundary), counts};
+    }
     ++counts.passes;
     const int moved = smoother.sweep(m);
     counts.vertices_moved += moved;
@@ -287,12 +291,47 @@ TetMesh optimize_mesh(const TetMesh& mesh, int fixed_vertices, int max_passes, d
     if (after.poor >= before.poor && after.mean_eta - before.mean_eta < min_gain) break;
     before = after;
   }
-  if (keeps_mean) return m.to_tet_mesh(mesh.boundary);
+  return keeps_mean;
+}
+
+// Back to the kept state, the sweeps since then counted as undone.
+void undo_to_kept(KeptState& kept, OptimizeCounts& counts) {
   const int passes = counts.passes;
-  counts = kept_counts;
-  counts.sweeps_undone = passes - kept_counts.passes;
+  const int undone = passes - kept.counts.passes;
+  counts = kept.counts;
+  counts.sweeps_undone += undone;
   counts.passes = passes;
-  return kept ? std::move(*kept) : mesh;
+}
+
+}  // namespace
+
+TetMesh optimize_mesh(const TetMesh& mesh, int fixed_vertices, int max_passes, double min_gain,
+                      const std::function<bool()>& should_stop, OptimizeCounts& counts,
+                      int threads) {
+  PlanningThreads planning;
+  if (threads > 1) planning.helper = std::make_unique<parallel::BatchHelper>();
+  TetComplex m(mesh, fixed_vertices);
+  const double generated_mean = mean_and_poor(m).mean_eta;  // the result may not end below it
+  KeptState kept{std::nullopt, counts};
+  if (run_sweeps(m, mesh.boundary, max_passes, min_gain, should_stop, threads, planning,
+                 generated_mean, counts, kept)) {
+    kept.mesh.reset();  // before the result's copy
+    return m.to_tet_mesh(mesh.boundary);
+  }
+  // Again from the last state that kept the mean, now with moves for the
+  // worst tet that keep it too (TetComplex::mean_floor), in the sweeps left.
+  // The kept state has had `effective` sweeps: it gets the rest of max_passes.
+  const int effective = kept.counts.passes;
+  undo_to_kept(kept, counts);
+  kept.counts = counts;
+  m = TetComplex(kept.mesh ? *kept.mesh : mesh, fixed_vertices);
+  m.set_mean_floor(generated_mean);
+  if (run_sweeps(m, mesh.boundary, counts.passes + max_passes - effective, min_gain, should_stop,
+                 threads, planning, generated_mean, counts, kept))
+    return m.to_tet_mesh(mesh.boundary);
+  // Only floating-point drift can get here: each move kept the mean.
+  undo_to_kept(kept, counts);
+  return kept.mesh ? std::move(*kept.mesh) : mesh;
 }
 
 }  // namespace tetfront::optimize

@@ -18,7 +18,7 @@ struct OptimizeCounts {
   int faces_flipped = 0;   // 2-3 flips
   int edges_collapsed = 0; // short edges collapsed (a Steiner vertex removed)
   int edges_split = 0;     // edges split by a new Steiner vertex
-  int sweeps_undone = 0;   // the last sweeps run, undone as they left the mean η too low
+  int sweeps_undone = 0;   // undone as they left the mean η too low (see optimize_mesh)
 };
 
 // Tets below this objective get the topological moves.
@@ -32,12 +32,14 @@ constexpr double kFlipObjective = 0.75;
 // The result is never worse than `mesh` in mean η, minimum η or minimum
 // dihedral angle: no move goes below the mesh's floor (TetComplex::floor),
 // and when the last sweep leaves the mean η below `mesh`'s, the sweeps since
-// the last state that kept it are undone (that state is returned, with
-// `counts` as they were then but `passes`, and `sweeps_undone` set). A sweep
-// in between may go below: a thin plate's first sweep does, on the way from
-// a minimum dihedral of 0° to 20.7°. Where every tet is poor, raising the
-// worst tet may take the good ones with it: a thin pin of needle triangles
-// went from mean η 0.129 to 0.004.
+// the last state that kept it are undone (`sweeps_undone`, and the counts
+// are as they were then, but `passes`). From that state the sweeps left to
+// max_passes run again with TetComplex::mean_floor set: moves for the worst
+// tet must then keep the mean too. A sweep in between may go below: a thin
+// plate's first sweep does, on the way from a minimum dihedral of 0° to
+// 20.7°. Where every tet is poor, raising the worst tet may take the good
+// ones with it: a thin pin of needle triangles went from mean η 0.129 to
+// 0.004, and now goes to 0.218 (minimum dihedral 0.06° → 0.10°).
 // `should_stop` is asked before each sweep; the mesh returned is valid
 // whenever it stops. `threads` (1 or 2) runs the smoothing's halves at
 // once or in turn, and plans the flip sweeps' moves on two threads or one:

@@ -44,10 +44,11 @@ Point ideal_apex(const TetComplex& m, const std::array<int, 3>& f, const Point& 
 // Below kComfortableObjective the worst tet comes first; above it, the η
 // sum, as long as the worst stays comfortable. Raising the worst tet of a
 // comfortable star is no gain: it would undo the η moves, and cycle.
-bool better(const TetsScore& candidate, const TetsScore& current) {
+bool better(const TetComplex& m, const TetsScore& candidate, const TetsScore& current) {
   if (!candidate.valid) return false;
   const double floor = acceptable_floor(current.worst);
-  if (current.worst < kComfortableObjective && candidate.worst > current.worst + kMinObjectiveGain)
+  if (current.worst < kComfortableObjective && candidate.worst > current.worst + kMinObjectiveGain &&
+      keeps_mean_floor(m, current.eta_sum, candidate.eta_sum, 0))
     return true;
   return candidate.worst >= floor && candidate.eta_sum > current.eta_sum + kMinEtaGain;
 }
@@ -120,13 +121,13 @@ bool noticed(const TetsScore& moved, const TetsScore& current) {
 }
 
 // Tries x + step * towards for each step, keeping the best in best.
-void search_line(const StarScore& star, const Point& x, const Vector& towards,
-                 const std::initializer_list<double>& steps, TetsScore& best,
-                 Point& best_position) {
+void search_line(const TetComplex& m, const StarScore& star, const Point& x,
+                 const Vector& towards, const std::initializer_list<double>& steps,
+                 TetsScore& best, Point& best_position) {
   for (double step : steps) {
     const Point y = x + step * towards;
     const TetsScore s = star.at(y, acceptable_floor(best.worst));
-    if (better(s, best)) best = s, best_position = y;
+    if (better(m, s, best)) best = s, best_position = y;
   }
 }
 
@@ -146,7 +147,7 @@ bool move_towards_targets(TetComplex& m, int v, const StarScore& star,
   // The worst tet's apex pays off only for a poor star (on the cube at
   // h = 1/20 it gave one move in twenty, for a third of the target tries).
   for (const Point& target : targets(m, v, current.worst < kComfortableObjective))
-    search_line(star, x, target - x, {1.0, 0.5, 0.25}, best, best_position);
+    search_line(m, star, x, target - x, {1.0, 0.5, 0.25}, best, best_position);
   if (best_position == x) return false;
   commit_move(m, v, best_position, noticed(best, current), touched);
   return true;
@@ -163,7 +164,7 @@ bool gradient_step(TetComplex& m, int v, const StarScore& star, std::vector<int>
   if (!(norm > 0)) return false;
   Point best_position = x;
   // (A step of 0.3 edge lengths won under one search in a thousand.)
-  search_line(star, x, gradient * (edge / norm), {0.1, 0.03, 0.01}, best, best_position);
+  search_line(m, star, x, gradient * (edge / norm), {0.1, 0.03, 0.01}, best, best_position);
   if (best_position == x) return false;
   commit_move(m, v, best_position, noticed(best, current), touched);
   return true;

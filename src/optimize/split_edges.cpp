@@ -47,10 +47,11 @@ bool split_edge(TetComplex& mesh, int a, int b) {
   const std::vector<int> ring = mesh.tets_around_edge(a, b);
   const std::vector<int> link = closed_edge_link(mesh, a, b, ring);
   if (link.empty()) return false;
-  double old_worst = 2.0;
+  double old_worst = 2.0, old_eta_sum = 0;
   std::vector<Tet> old_tets;
   for (int t : ring) {
     old_worst = std::min(old_worst, mesh.objective(t));
+    old_eta_sum += mesh.eta(t);
     old_tets.push_back(mesh.tet(t));
   }
   const int m = mesh.vertex_count();  // the index add_vertex will give
@@ -68,10 +69,12 @@ bool split_edge(TetComplex& mesh, int a, int b) {
   int smoothings = 0;
   while (smoothings < 3 && smooth_vertex(mesh, m)) ++smoothings;
   const std::vector<int> star = mesh.tets_around(m);  // a copy: replace() edits the list
-  double new_worst = 2.0;
-  for (int t : star) new_worst = std::min(new_worst, mesh.objective(t));
+  double new_worst = 2.0, new_eta_sum = 0;
+  for (int t : star) new_worst = std::min(new_worst, mesh.objective(t)), new_eta_sum += mesh.eta(t);
   // A split adds a vertex and n tets: it must be worth it.
-  if (new_worst > old_worst + kMinSplitGain) return true;
+  if (new_worst > old_worst + kMinSplitGain &&
+      keeps_mean_floor(mesh, old_eta_sum, new_eta_sum, double(star.size() - ring.size())))
+    return true;
   mesh.replace(star, old_tets, kOptimizedStage);  // undo; m is left unused
   return false;
 }

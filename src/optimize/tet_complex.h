@@ -4,6 +4,7 @@
 // validity exactly before they commit a change.
 #pragma once
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "kernel.h"
@@ -40,6 +41,11 @@ class TetComplex {
   // mesh's minimum η is never worse than the generated one's, nor its minimum
   // dihedral (every angle of a new tet lies in [θ_min, π - θ_min]).
   const ShapeFloor& floor() const { return floor_; }
+  // While set, a move made for the worst tet may not take the mean η below
+  // it: optimize_mesh sets the generated mesh's mean once a sweep has ended
+  // below it (move_score.h, keeps_mean_floor).
+  void set_mean_floor(double mean) { mean_floor_ = mean; }
+  const std::optional<double>& mean_floor() const { return mean_floor_; }
 
   // The alive tets containing both a and b.
   std::vector<int> tets_around_edge(int a, int b) const;
@@ -95,6 +101,7 @@ class TetComplex {
   long changes_ = 1;
   int fixed_vertices_;
   ShapeFloor floor_;
+  std::optional<double> mean_floor_;
 };
 
 // The link of edge (a, b) whose tets are `ring`, ordered so that each

@@ -47,7 +47,8 @@ SurfaceMesh fan_cylinder(int segments, double radius, double height) {
 TEST_CASE("optimize_mesh: never worse than the generated mesh", "[optimize]") {
   // Every tet of a thin pin is poor, so every move serves its worst tet.
   // Collapses and flips that raised it took the pin's few good tets with
-  // them: mean η fell from 0.129 to 0.004 before such sweeps were undone.
+  // them: mean η fell from 0.129 to 0.004 before such sweeps were undone
+  // (and run again with moves that keep the mean: 0.218).
   const auto [segments, radius, height] = GENERATE(table<int, double, double>(
       {{24, 0.05, 3.0}, {48, 0.5, 2.0}, {96, 0.5, 0.3}, {64, 1.0, 0.5}}));
   CAPTURE(segments, radius, height);
@@ -59,6 +60,22 @@ TEST_CASE("optimize_mesh: never worse than the generated mesh", "[optimize]") {
   CHECK(after.eta_mean >= before.eta_mean);
   CHECK(after.eta_min >= before.eta_min);
   CHECK(after.dihedral_min >= before.dihedral_min);
+}
+
+TEST_CASE("optimize_mesh: sweeps undone for the mean are run again keeping it", "[optimize]") {
+  // On this plate, thinner than h, the sweeps end below the generated mean
+  // η. Run again from the generated mesh with moves that keep the mean,
+  // they still remove its slivers (4.1 degrees before; 18.5 after).
+  const SurfaceMesh surface = read_surface(tetfront_test::data_path("gmsh_thin_plate.off"));
+  const MeshResult r = mesh_surface(surface, Options{});
+  REQUIRE(r.converged);
+  CHECK(r.certified);
+  const OptimizationReport& o = r.optimization;
+  CHECK(o.sweeps_undone > 0);
+  CHECK(o.after.eta_mean >= o.before.eta_mean);
+  CHECK(o.after.eta_min >= o.before.eta_min);
+  CHECK(o.after.dihedral_min > o.before.dihedral_min + 10);
+  CHECK(o.after.tets_with_dihedral_below_10 == 0);
 }
 
 TEST_CASE("optimize_mesh: two threads make the one-thread mesh, bit for bit", "[optimize]") {

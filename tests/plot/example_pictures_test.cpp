@@ -1,5 +1,6 @@
 // Both picture kinds for every bundled example of data/, through the CLI:
 // each SVG renders with rsvg-convert to a PNG of the size it declares.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cstdint>
 #include <filesystem>
@@ -8,6 +9,7 @@
 
 #include "plot/picture_size.h"
 #include "test_support.h"
+#include "tetfront/tetfront.h"
 
 using namespace tetfront_test;
 
@@ -20,8 +22,11 @@ TEST_CASE("example pictures: every bundled surface gets both pictures, and they 
     ++examples;
     const std::string stem = surface.stem().string();
     INFO(stem);
-    // z = 0.5 crosses the cubes; z = 0.05 the sphere and the torus (centred at 0).
-    const std::string plane = stem.rfind("cube", 0) == 0 ? "z=0.5" : "z=0.05";
+    // Just above the middle of the surface's height (off its vertices).
+    double low = 1e300, high = -1e300;
+    for (const auto& p : tetfront::read_surface(surface.string()).points)
+      low = std::min(low, p[2]), high = std::max(high, p[2]);
+    const std::string plane = "z=" + std::to_string(0.5 * (low + high) + 0.02 * (high - low));
     const Run r = run_cli({"mesh", surface.string(), "-o", out.file(stem + ".mesh"), "--quiet",
                            "--no-certify", "--plot", out.file(stem + "_quality.svg"), "--slice",
                            plane, out.file(stem + "_slice.svg")},
