@@ -329,7 +329,8 @@ TetMesh optimize_mesh(const TetMesh& mesh, int fixed_vertices, int max_passes, d
   if (run_sweeps(m, mesh.boundary, counts.passes + max_passes - effective, min_gain, should_stop,
                  threads, planning, generated_mean, counts, kept))
     return m.to_tet_mesh(mesh.boundary);
-  // Only floating-point drift can get here: each move kept the mean.
+  // Each move kept the mean but for rounding and, in the mean-gain rule,
+  // the drift of the mean since its sweep began: rarely, this is reached.
   undo_to_kept(kept, counts);
   return kept.mesh ? std::move(*kept.mesh) : mesh;
 }
