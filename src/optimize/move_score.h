@@ -60,13 +60,19 @@ inline bool keeps_mean_floor(const TetComplex& mesh, double old_eta_sum, double 
   return !mesh.mean_floor() || new_eta_sum - old_eta_sum >= added_tets * *mesh.mean_floor();
 }
 
+// The first rule: the worst tet gains, within the mesh's mean floor.
+inline bool worst_pays(const TetComplex& mesh, double old_worst, double old_eta_sum,
+                       double new_worst, double new_eta_sum, double added_tets) {
+  return worst_gains(old_worst, new_worst) &&
+         keeps_mean_floor(mesh, old_eta_sum, new_eta_sum, added_tets);
+}
+
 // A move from (old_worst, old_eta_sum) to `fresh` that adds `added_tets`
 // tets (negative: removes) pays when either rule holds.
 inline bool move_pays(const TetComplex& mesh, double old_worst, double old_eta_sum,
                       const TetsScore& fresh, double added_tets, double mean_eta) {
   return fresh.valid &&
-         ((worst_gains(old_worst, fresh.worst) &&
-           keeps_mean_floor(mesh, old_eta_sum, fresh.eta_sum, added_tets)) ||
+         (worst_pays(mesh, old_worst, old_eta_sum, fresh.worst, fresh.eta_sum, added_tets) ||
           mean_gains(old_worst, old_eta_sum, fresh.worst, fresh.eta_sum, added_tets, mean_eta));
 }
 

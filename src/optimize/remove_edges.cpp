@@ -113,8 +113,7 @@ std::optional<Replacement> plan_edge_removal(const TetComplex& m, int a, int b,
   Triangulation tri = best_triangulation(table, -1.0);
   // The flip changes the tet count by n - 4.
   const double added = double(2 * (int(ring.size()) - 2)) - double(ring.size());
-  if (!worst_gains(old_worst, tri.worst) ||
-      !keeps_mean_floor(m, old_eta_sum, tri.eta_sum, added)) {
+  if (!worst_pays(m, old_worst, old_eta_sum, tri.worst, tri.eta_sum, added)) {
     // No gain for the worst tet: take a gain in the mesh's mean η that
     // keeps it: the η sum must gain more than mean_eta per added tet.
     tri = best_triangulation(table, acceptable_floor(old_worst));

@@ -70,10 +70,14 @@ bool split_edge(TetComplex& mesh, int a, int b) {
   while (smoothings < 3 && smooth_vertex(mesh, m)) ++smoothings;
   const std::vector<int> star = mesh.tets_around(m);  // a copy: replace() edits the list
   double new_worst = 2.0, new_eta_sum = 0;
-  for (int t : star) new_worst = std::min(new_worst, mesh.objective(t)), new_eta_sum += mesh.eta(t);
+  for (int t : star) {
+    new_worst = std::min(new_worst, mesh.objective(t));
+    new_eta_sum += mesh.eta(t);
+  }
   // A split adds a vertex and n tets: it must be worth it.
+  const double added = double(star.size()) - double(ring.size());
   if (new_worst > old_worst + kMinSplitGain &&
-      keeps_mean_floor(mesh, old_eta_sum, new_eta_sum, double(star.size() - ring.size())))
+      keeps_mean_floor(mesh, old_eta_sum, new_eta_sum, added))
     return true;
   mesh.replace(star, old_tets, kOptimizedStage);  // undo; m is left unused
   return false;
