@@ -1,4 +1,5 @@
 // tetfront: the command-line interface.
+#include <algorithm>
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -24,6 +25,13 @@ void fix_mmap_threshold() {
 #endif
 }
 
+// `tetfront mesh --help` (or -h after any command) asks for the usage,
+// as with TetGen's and Gmsh's -h, rather than naming an unknown option.
+bool asks_for_help(const std::vector<std::string>& args) {
+  return std::any_of(args.begin(), args.end(),
+                     [](const std::string& a) { return a == "--help" || a == "-h"; });
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -32,13 +40,14 @@ int main(int argc, char** argv) {
   const std::vector<std::string> args(argv + (argc > 1 ? 2 : 1), argv + argc);
   const std::string command = argc > 1 ? argv[1] : "";
   try {
-    if (command == "mesh") return cli::run_mesh(args);
-    if (command == "quality") return cli::run_quality(args);
-    if (command == "check") return cli::run_check(args);
-    if (command == "--help" || command == "-h") {
+    const bool known = command == "mesh" || command == "quality" || command == "check";
+    if (command == "--help" || command == "-h" || (known && asks_for_help(args))) {
       std::fputs(cli::kUsage, stdout);
       return 0;
     }
+    if (command == "mesh") return cli::run_mesh(args);
+    if (command == "quality") return cli::run_quality(args);
+    if (command == "check") return cli::run_check(args);
     if (command == "--version") {
       std::puts("tetfront 0.1.0");
       return 0;

@@ -111,6 +111,14 @@ TEST_CASE("cli: --help and --version exit 0", "[cli]") {
   const Run help = run_cli({"--help"}, scratch);
   CHECK(help.exit_code == 0);
   CHECK_THAT(help.out, Contains("usage:") && Contains("exit codes"));
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"mesh", "--help"}, {"check", "-h"}, {"quality", "x.mesh", "-h"}}) {
+    const Run r = run_cli(args, scratch);
+    INFO(args.front() << " " << args.back());
+    CHECK(r.exit_code == 0);
+    CHECK_THAT(r.out, Contains("usage:") && Contains("tetfront mesh SURFACE"));
+    CHECK(r.err.empty());
+  }
   const Run version = run_cli({"--version"}, scratch);
   CHECK(version.exit_code == 0);
   CHECK_THAT(version.out, StartsWith("tetfront "));
