@@ -24,10 +24,10 @@ const char* const kUsage =
     "          --slice-measure M             colour of the sections: sigma_min\n"
     "                                        (default), rho or eta\n"
     "SURFACE: .off .obj .stl .ply; MESH: .mesh (Medit) .msh (Gmsh 4.1) .vtu (VTK)\n"
+    "      .vtk (VTK legacy) .node/.ele (TetGen: writes .node, .ele and .face)\n"
     "exit codes: 0 ok, 2 usage, 3 invalid input, 4 not converged,\n"
     "            5 certificate failed, 6 output not written;\n"
-    "check: 0 valid, 1 defects found, 2 usage, 3 unreadable or malformed file;\n"
-    "       MESH also .vtk (legacy) and TetGen .node/.ele\n";
+    "check: 0 valid, 1 defects found, 2 usage, 3 unreadable or malformed file\n";
 
 namespace {
 

@@ -409,14 +409,6 @@ std::string read_bytes(const std::string& path) {
   return bytes;
 }
 
-// The path with its extension replaced, keeping the letter case style.
-std::string sibling(const std::string& path, const char* lower, const char* upper) {
-  const std::filesystem::path p(path);
-  const std::string ext = p.extension().string();
-  const bool is_upper = !ext.empty() && std::isupper(static_cast<unsigned char>(ext.back()));
-  return std::filesystem::path(p).replace_extension(is_upper ? upper : lower).string();
-}
-
 }  // namespace
 
 bool is_checkable_mesh(const std::string& path) {
@@ -428,8 +420,9 @@ TetMesh read_checkable_mesh(const std::string& path) {
   const std::string ext = lower_extension(path);
   if (ext == ".vtk") return parse_vtk_legacy(read_bytes(path), path);
   if (ext == ".node" || ext == ".ele") {
-    const std::string node = sibling(path, ".node", ".NODE"), ele = sibling(path, ".ele", ".ELE");
-    const std::string face = sibling(path, ".face", ".FACE");
+    const std::string node = sibling_path(path, ".node", ".NODE");
+    const std::string ele = sibling_path(path, ".ele", ".ELE");
+    const std::string face = sibling_path(path, ".face", ".FACE");
     if (!std::filesystem::exists(face)) return parse_tetgen(read_bytes(node), node, read_bytes(ele), ele);
     return parse_tetgen(read_bytes(node), node, read_bytes(ele), ele, read_bytes(face), face);
   }

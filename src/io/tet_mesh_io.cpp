@@ -82,14 +82,23 @@ class AtomicWriter {
   }
 
   void commit() {
+    finish();
+    publish();
+  }
+  // commit() in two steps, for a set of files that appear together: finish
+  // them all (the temporary files complete), then publish them all.
+  void finish() {
     drain();
     FILE* file = file_;
     file_ = nullptr;
     if (std::fclose(file) != 0) fail("cannot write " + temp_path_);
+  }
+  void publish() {
     if (std::rename(temp_path_.c_str(), path_.c_str()) != 0)
       fail("cannot rename " + temp_path_ + " to " + path_);
     committed_ = true;
   }
+  const std::string& path() const { return path_; }
 
  private:
   static constexpr std::size_t kFlushSize = std::size_t(1) << 20;
@@ -315,6 +324,53 @@ void write_vtu_body(const TetMesh& mesh, AtomicWriter& out) {
   write_vtu_cells(mesh, out);
   write_vtu_cell_data(mesh, out);
   out.text("    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n");
+}
+
+// VTK legacy 4.2: the tets (VTK_TETRA) and then the boundary triangles
+// (VTK_TRIANGLE), 0-based; no cell data (.vtu has the quality arrays).
+void write_vtk_body(const TetMesh& mesh, AtomicWriter& out) {
+  out.text("# vtk DataFile Version 4.2\ntetfront\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS ")
+      .integer(mesh.points.size()).text(" double\n");
+  for (const Point3& p : mesh.points) out.real(p[0]).ch(' ').real(p[1]).ch(' ').real(p[2]).ch('\n');
+  const std::size_t cells = mesh.tets.size() + mesh.boundary.size();
+  out.text("CELLS ").integer(cells).ch(' ')
+      .integer(5 * mesh.tets.size() + 4 * mesh.boundary.size()).ch('\n');
+  for (const Tet& t : mesh.tets)
+    out.ch('4').ch(' ').integer(t[0]).ch(' ').integer(t[1]).ch(' ').integer(t[2]).ch(' ')
+        .integer(t[3]).ch('\n');
+  for (const Triangle& t : mesh.boundary)
+    out.ch('3').ch(' ').integer(t[0]).ch(' ').integer(t[1]).ch(' ').integer(t[2]).ch('\n');
+  out.text("CELL_TYPES ").integer(cells).ch('\n');
+  for (std::size_t i = 0; i < mesh.tets.size(); ++i) out.text("10\n");
+  for (std::size_t i = 0; i < mesh.boundary.size(); ++i) out.text("5\n");
+}
+
+// TetGen's files, numbered from 1 (its default without -z): .node "i x y z",
+// .ele "i a b c d" (positively oriented, as TetGen's own), .face "i a b c 1"
+// (boundary marker 1; the input triangles as given, outward, where TetGen
+// writes its own faces inward).
+void write_tetgen_node(const TetMesh& mesh, AtomicWriter& out) {
+  out.integer(mesh.points.size()).text(" 3 0 0\n");
+  for (std::size_t i = 0; i < mesh.points.size(); ++i) {
+    const Point3& p = mesh.points[i];
+    out.integer(i + 1LL).ch(' ').real(p[0]).ch(' ').real(p[1]).ch(' ').real(p[2]).ch('\n');
+  }
+}
+void write_tetgen_ele(const TetMesh& mesh, AtomicWriter& out) {
+  out.integer(mesh.tets.size()).text(" 4 0\n");
+  for (std::size_t i = 0; i < mesh.tets.size(); ++i) {
+    out.integer(i + 1LL).ch(' ');
+    put_cell_one_based(out, mesh.tets[i]);
+    out.ch('\n');
+  }
+}
+void write_tetgen_face(const TetMesh& mesh, AtomicWriter& out) {
+  out.integer(mesh.boundary.size()).text(" 1\n");
+  for (std::size_t i = 0; i < mesh.boundary.size(); ++i) {
+    out.integer(i + 1LL).ch(' ');
+    put_cell_one_based(out, mesh.boundary[i]);
+    out.text(" 1\n");
+  }
 }
 
 template <class Body>
@@ -1517,12 +1573,54 @@ void write_vtu(const TetMesh& mesh, const std::string& path) {
   write_atomically(mesh, path, write_vtu_body);
 }
 
+void write_vtk_legacy(const TetMesh& mesh, const std::string& path) {
+  write_atomically(mesh, path, write_vtk_body);
+}
+
+void write_tetgen(const TetMesh& mesh, const std::string& path) {
+  check_writable(mesh, path);
+  AtomicWriter node(sibling_path(path, ".node", ".NODE"));
+  AtomicWriter ele(sibling_path(path, ".ele", ".ELE"));
+  AtomicWriter face(sibling_path(path, ".face", ".FACE"));
+  write_tetgen_node(mesh, node);
+  write_tetgen_ele(mesh, ele);
+  write_tetgen_face(mesh, face);
+  AtomicWriter* files[] = {&node, &ele, &face};
+  for (AtomicWriter* f : files) f->finish();
+  // A rename that fails takes back those made before it: all three or none.
+  std::vector<std::string> published;
+  try {
+    for (AtomicWriter* f : files) {
+      f->publish();
+      published.push_back(f->path());
+    }
+  } catch (...) {
+    for (const std::string& done : published) std::remove(done.c_str());
+    throw;
+  }
+}
+
+std::string sibling_path(const std::string& path, const char* lower, const char* upper) {
+  const std::string ext = std::filesystem::path(path).extension().string();
+  const bool is_upper = !ext.empty() && std::isupper(static_cast<unsigned char>(ext.back()));
+  return std::filesystem::path(path).replace_extension(is_upper ? upper : lower).string();
+}
+
+bool is_written_mesh_extension(const std::string& path) {
+  const std::string ext = lower_extension(path);
+  return is_tet_mesh_extension(path) || ext == ".vtk" || ext == ".node" || ext == ".ele";
+}
+
 void write_tet_mesh(const TetMesh& mesh, const std::string& path) {
   const std::string ext = lower_extension(path);
   if (ext == ".mesh") return write_medit(mesh, path);
   if (ext == ".msh") return write_gmsh(mesh, path);
   if (ext == ".vtu") return write_vtu(mesh, path);
-  throw std::runtime_error(path + ": cannot write: unknown extension (.mesh, .msh, .vtu are written)");
+  if (ext == ".vtk") return write_vtk_legacy(mesh, path);
+  if (ext == ".node" || ext == ".ele") return write_tetgen(mesh, path);
+  throw std::runtime_error(path +
+                           ": cannot write: unknown extension (.mesh, .msh, .vtu, .vtk, "
+                           ".node/.ele are written)");
 }
 
 TetMesh parse_medit(std::string_view text, const std::string& name) {

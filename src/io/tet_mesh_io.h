@@ -10,8 +10,13 @@
 
 namespace tetfront::io {
 
-// True for .mesh, .msh and .vtu, in any letter case.
+// True for .mesh, .msh and .vtu, in any letter case (read and written).
 bool is_tet_mesh_extension(const std::string& path);
+// True for what write_tet_mesh writes: those, .vtk, and .node or .ele.
+bool is_written_mesh_extension(const std::string& path);
+// `path` with extension `lower`, or `upper` when path's extension ends in a
+// capital letter (MESH.ELE -> MESH.NODE): TetGen's sibling files.
+std::string sibling_path(const std::string& path, const char* lower, const char* upper);
 
 // Writers. A write is atomic: the text goes to "<path>.tmp<pid>", which is
 // renamed onto `path` once complete; on any failure (invalid mesh, unknown
@@ -23,10 +28,16 @@ bool is_tet_mesh_extension(const std::string& path);
 //   (type 2 triangles, then type 4 tets).
 // - .vtu: the tets only, with CellData sigma_min, rho, eta, min_dihedral
 //   (degrees) and stage (TetMesh::tet_stage, 0 when empty).
+// - .vtk: VTK legacy 4.2 ASCII, the tets then the boundary triangles, no
+//   cell data.
+// - .node or .ele: TetGen's PATH.node, PATH.ele and PATH.face (boundary
+//   marker 1), numbered from 1; the three appear together or not at all.
 void write_tet_mesh(const TetMesh& mesh, const std::string& path);  // by extension
 void write_medit(const TetMesh& mesh, const std::string& path);
 void write_gmsh(const TetMesh& mesh, const std::string& path);
 void write_vtu(const TetMesh& mesh, const std::string& path);
+void write_vtk_legacy(const TetMesh& mesh, const std::string& path);
+void write_tetgen(const TetMesh& mesh, const std::string& path);  // PATH.node/.ele/.face
 
 // Readers. Malformed input throws InputError "FILE:LINE: error: ..." (one
 // line). Tets are taken as they are (not reoriented). When the file has no

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "io/read_tet_formats.h"
 #include "io/tet_mesh_io.h"
 #include "test_paths.h"
 #include "test_support.h"
@@ -81,7 +82,7 @@ TEST_CASE("cli: usage errors exit 2", "[cli]") {
       {{"mesh", kCube, "-o"}, "-o needs a value"},
       {{"mesh", "-o", mesh}, "no SURFACE given"},
       {{"mesh", kCube, "-o", mesh, "-s", "-1"}, "-s needs a positive number"},
-      {{"mesh", kCube, "-o", out.file("x.txt")}, "use .mesh, .msh or .vtu"},
+      {{"mesh", kCube, "-o", out.file("x.txt")}, "use .mesh, .msh, .vtu, .vtk, .node or .ele"},
       {{"mesh", kCube, "-o", mesh, "--optimize-passes", "two"}, "--optimize-passes needs a whole"},
       {{"mesh", kCube, "-o", mesh, "--optimize-passes", "-1"}, "--optimize-passes needs a whole"},
       {{"mesh", kCube, "-o", mesh, "--optimize-passes"}, "--optimize-passes needs a value"},
@@ -219,25 +220,29 @@ TEST_CASE("cli: --no-optimize and --optimize-passes", "[cli]") {
   CHECK(read_text(out.file("a.mesh")) != read_text(out.file("b.mesh")));
 }
 
-TEST_CASE("cli: .msh and .vtu outputs", "[cli]") {
+TEST_CASE("cli: .msh, .vtu, .vtk and TetGen outputs", "[cli]") {
   TempDir scratch, out;
   const tetfront::SurfaceMesh surface = tetfront::read_surface(kCube);
-  for (const char* name : {"x.msh", "x.vtu"}) {
+  for (const char* name : {"x.msh", "x.vtu", "x.vtk", "y.ele"}) {
     INFO(name);
     const std::string path = out.file(name);
     const Run r = run_cli({"mesh", kCube, "-o", path, "--quiet"}, scratch);
     INFO(r.out << r.err);
     REQUIRE(r.exit_code == 0);
     REQUIRE(fs::is_regular_file(path));
-    const tetfront::TetMesh m = tetfront::io::read_tet_mesh(path);
+    const tetfront::TetMesh m = tetfront::io::read_checkable_mesh(path);
     CHECK(!m.tets.empty());
     CHECK(same_bits(m.points, surface.points, surface.points.size()));
     CHECK(m.boundary.size() == surface.triangles.size());
     const Run q = run_cli({"quality", path, "--json"}, scratch);
     CHECK(q.exit_code == 0);
     CHECK_THAT(q.out, Contains("\"eta\":"));
+    const Run c = run_cli({"check", path, "--surface", kCube}, scratch);
+    CHECK(c.exit_code == 0);
+    CHECK_THAT(c.out, Contains("verdict: valid"));
   }
-  CHECK(out.entries() == std::vector<std::string>{"x.msh", "x.vtu"});
+  CHECK(out.entries() == std::vector<std::string>{"x.msh", "x.vtk", "x.vtu", "y.ele", "y.face",
+                                                  "y.node"});
 }
 
 TEST_CASE("cli: two runs write byte-identical meshes", "[cli]") {

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "io/read_tet_formats.h"
 #include "quality/tet_metrics.h"
 #include "test_support.h"
 
@@ -110,6 +111,37 @@ TEST_CASE("every format round-trips coordinates bit-exact and indices unchanged"
     }
   }
   CHECK(dir.entries() == std::vector<std::string>{"mesh.mesh", "mesh.msh", "mesh.vtu"});
+}
+
+TEST_CASE("the .vtk and TetGen writers round-trip through the readers of check", "[io]") {
+  TempDir dir;
+  const TetMesh m = tricky_mesh();
+  for (const char* name : {"m.vtk", "t.ele", "u.NODE"}) {
+    CAPTURE(name);
+    const std::string path = dir.file(name);
+    io::write_tet_mesh(m, path);
+    const TetMesh back = io::read_checkable_mesh(path);
+    CHECK(same_bits(back.points, m.points));
+    CHECK(std::signbit(back.points[1][0]));
+    CHECK(back.tets == m.tets);
+    CHECK(back.boundary == m.boundary);  // the .vtk's triangles, the .face
+  }
+  // TetGen's three files, named after the one asked for, in its letter case.
+  CHECK(dir.entries() ==
+        std::vector<std::string>{"m.vtk", "t.ele", "t.face", "t.node", "u.ELE", "u.FACE", "u.NODE"});
+  CHECK(slurp(dir.file("t.node")).rfind("6 3 0 0\n1 0.10000000000000001 ", 0) == 0);
+  CHECK(slurp(dir.file("t.face")).rfind("3 1\n1 1 3 2 1\n", 0) == 0);
+}
+
+TEST_CASE("TetGen's files appear all three or none", "[io]") {
+  TempDir dir;
+  CHECK_THROWS_AS(io::write_tet_mesh(tricky_mesh(), dir.file("missing/t.ele")), std::runtime_error);
+  CHECK(dir.entries().empty());
+  // t.ele cannot be replaced (a directory that is not empty): t.node, renamed
+  // first, is taken back, and no temporary file stays.
+  fs::create_directories(dir.file("t.ele/inside"));
+  CHECK_THROWS_AS(io::write_tet_mesh(tricky_mesh(), dir.file("t.node")), std::runtime_error);
+  CHECK(dir.entries() == std::vector<std::string>{"t.ele"});
 }
 
 TEST_CASE("writing twice gives the same bytes; rewriting replaces the file", "[io]") {
