@@ -356,21 +356,22 @@ void write_tetgen_node(const TetMesh& mesh, AtomicWriter& out) {
     out.integer(i + 1LL).ch(' ').real(p[0]).ch(' ').real(p[1]).ch(' ').real(p[2]).ch('\n');
   }
 }
-void write_tetgen_ele(const TetMesh& mesh, AtomicWriter& out) {
-  out.integer(mesh.tets.size()).text(" 4 0\n");
-  for (std::size_t i = 0; i < mesh.tets.size(); ++i) {
+// "count header_rest", then "i v1 .. vk line_rest" per cell.
+template <class Cell>
+void write_tetgen_cells(const std::vector<Cell>& cells, const char* header_rest,
+                        const char* line_rest, AtomicWriter& out) {
+  out.integer(cells.size()).text(header_rest);
+  for (std::size_t i = 0; i < cells.size(); ++i) {
     out.integer(i + 1LL).ch(' ');
-    put_cell_one_based(out, mesh.tets[i]);
-    out.ch('\n');
+    put_cell_one_based(out, cells[i]);
+    out.text(line_rest);
   }
 }
+void write_tetgen_ele(const TetMesh& mesh, AtomicWriter& out) {
+  write_tetgen_cells(mesh.tets, " 4 0\n", "\n", out);
+}
 void write_tetgen_face(const TetMesh& mesh, AtomicWriter& out) {
-  out.integer(mesh.boundary.size()).text(" 1\n");
-  for (std::size_t i = 0; i < mesh.boundary.size(); ++i) {
-    out.integer(i + 1LL).ch(' ');
-    put_cell_one_based(out, mesh.boundary[i]);
-    out.text(" 1\n");
-  }
+  write_tetgen_cells(mesh.boundary, " 1\n", " 1\n", out);
 }
 
 template <class Body>
