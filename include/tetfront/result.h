@@ -68,6 +68,13 @@ struct SizeFieldReport {
   double ratio_frac_within = 0;      // fraction of edges with ℓ/h in [0.7, 1.4]
 };
 
+// An edge-connected part of the front that a run which did not converge
+// left: where the mesher got stuck (see --partial for the tets around it).
+struct FrontRegion {
+  int faces = 0;
+  Point3 min{}, max{};  // the box of its faces' vertices
+};
+
 struct MeshResult {
   Status status = Status::ok;
   bool converged = false;
@@ -80,6 +87,9 @@ struct MeshResult {
   double size_used = 0;              // h_E (uniform) or the cap (graded) of the last try
   SizeFieldReport size_field;
   int front_faces_left = 0;          // 0 when converged
+  int front_components_left = 0;     // the front left's edge-connected components
+  // The largest of them (at most 5), most faces first; ties by lowest face id.
+  std::vector<FrontRegion> front_regions;
   bool time_limit_reached = false;   // Options::time_limit passed (see there)
   bool certified = false;            // true only if the certificate ran and passed
   std::vector<std::string> certificate_failures;

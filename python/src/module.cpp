@@ -81,8 +81,9 @@ py::tuple mesh_surface_to_python(const SurfaceMesh& unchecked, const std::string
       std::snprintf(why, sizeof why, "time limit of %g s reached with ", options.time_limit);
     raise_with_report(module.attr("ConvergenceError"),
                       why + std::to_string(result.front_faces_left) + " front faces left after " +
-                          std::to_string(result.restarts) +
-                          " restarts; no mesh returned (partial=True returns what was built)",
+                          std::to_string(result.restarts) + " restarts, in " +
+                          cli::describe_front_left(result) +
+                          "; no mesh returned (partial=True returns what was built)",
                       report);
   }
   if (result.status == Status::certificate_failed) {

@@ -88,19 +88,21 @@ int run_mesh(const std::vector<std::string>& raw) {
     std::fprintf(stderr, "tetfront: error: %s\n", e.what());
     return kOutputFailed;
   }
-  const std::string partial =
-      args.partial.empty() ? "" : "; PARTIAL mesh written to " + args.partial;
+  const std::string partial = args.partial.empty()
+                                  ? "; --partial FILE keeps what was built"
+                                  : "; PARTIAL mesh written to " + args.partial;
+  const std::string where = describe_front_left(result);
   if (result.status == Status::not_converged && result.time_limit_reached)
     std::fprintf(stderr,
                  "tetfront: error: time limit of %g s reached with %d front faces left "
-                 "(restart %d); no mesh written%s\n",
+                 "(restart %d) in %s; no mesh written%s\n",
                  args.options.time_limit, result.front_faces_left, result.restarts,
-                 partial.c_str());
+                 where.c_str(), partial.c_str());
   else if (result.status == Status::not_converged)
     std::fprintf(stderr,
                  "tetfront: error: convergence deficiency: %d front faces left after %d "
-                 "restarts; no mesh written%s\n",
-                 result.front_faces_left, result.restarts, partial.c_str());
+                 "restarts, in %s; no mesh written%s\n",
+                 result.front_faces_left, result.restarts, where.c_str(), partial.c_str());
   if (result.status == Status::certificate_failed)
     std::fprintf(stderr, "tetfront: error: certificate failed (a bug); no mesh written\n");
   return int(result.status);

@@ -2,6 +2,9 @@
 
 #include <cstdio>
 #include <string>
+#include <vector>
+
+#include "io/json_writer.h"
 
 namespace tetfront::cli {
 namespace {
@@ -10,6 +13,22 @@ std::string format(const char* fmt, double a, double b = 0, double c = 0) {
   char buffer[256];
   std::snprintf(buffer, sizeof buffer, fmt, a, b, c);
   return buffer;
+}
+
+io::JsonArray point_json(const Point3& p) {
+  io::JsonArray a;
+  for (double x : p) a.push(x);
+  return a;
+}
+
+io::JsonArray front_regions_json(const std::vector<FrontRegion>& regions) {
+  io::JsonArray out;
+  for (const FrontRegion& region : regions)
+    out.push(io::JsonObject()
+                 .add("faces", region.faces)
+                 .add("min", point_json(region.min))
+                 .add("max", point_json(region.max)));
+  return out;
 }
 
 const char* status_name(Status s) {
@@ -93,6 +112,17 @@ io::JsonObject optimization_json(const OptimizationReport& o) {
 
 }  // namespace
 
+std::string describe_front_left(const MeshResult& r) {
+  if (r.front_regions.empty()) return "";
+  const FrontRegion& largest = r.front_regions.front();
+  char box[224];
+  std::snprintf(box, sizeof box, "%d faces, in x [%.6g, %.6g] y [%.6g, %.6g] z [%.6g, %.6g]",
+                largest.faces, largest.min[0], largest.max[0], largest.min[1], largest.max[1],
+                largest.min[2], largest.max[2]);
+  if (r.front_components_left == 1) return std::string("1 component, ") + box;
+  return std::to_string(r.front_components_left) + " components; the largest, " + box;
+}
+
 std::string format_mesh_report(const std::string& input, const SurfaceMesh& surface,
                                const MeshResult& r, const quality::QualityReport& q) {
   const double generated = double(r.stage1_tets + r.stage2_tets);
@@ -120,7 +150,8 @@ std::string format_mesh_report(const std::string& input, const SurfaceMesh& surf
   out += quality::format_table(q);
   if (!r.converged)
     out += "NOT CONVERGED: " + std::to_string(r.front_faces_left) + " front faces left" +
-           (r.time_limit_reached ? " at the time limit\n" : "\n");
+           (r.time_limit_reached ? " at the time limit" : "") + ", in " +
+           describe_front_left(r) + "\n";
   else if (r.certificate_failures.empty() && r.certified)
     out += format("certified (%.3f s)\n", r.seconds.certify);
   else if (!r.certified && r.certificate_failures.empty())
@@ -156,6 +187,8 @@ std::string mesh_report_json(const MeshResult& r, const quality::QualityReport& 
       .add("retreats", r.retreats)
       .add("steiner_fills", r.steiner_fills)
       .add("front_faces_left", r.front_faces_left)
+      .add("front_components_left", r.front_components_left)
+      .add("front_regions", front_regions_json(r.front_regions))
       .add("certificate_failures", failures)
       .add("seconds", seconds);
   return json.merge(quality::to_json_object(q))

@@ -12,8 +12,14 @@ namespace tetfront::cli {
 std::string format_mesh_report(const std::string& input, const SurfaceMesh& surface,
                                const MeshResult& result, const quality::QualityReport& quality);
 
+// Where a run that did not converge got stuck, for its one-line messages:
+// "C components; the largest, N faces, in x [a, b] y [c, d] z [e, f]", or
+// "1 component, N faces, in ..." (empty when the front is empty).
+std::string describe_front_left(const MeshResult& result);
+
 // Keys: converged, certified, status, vertices, tets, stage1_tets,
 // stage2_tets, restarts, size, star_fills, retreats, steiner_fills, front_faces_left,
+// front_components_left, front_regions [{faces, min, max}],
 // seconds {stage1, stage2, certify, total}, and the quality report's keys
 // (edge_length, volume, sigma_min, rho, eta, dihedral, ...).
 std::string mesh_report_json(const MeshResult& result, const quality::QualityReport& quality);

@@ -192,6 +192,33 @@ void run_optimization(const Options& o, const SurfaceMesh& surface, stages::Prog
   result.seconds.optimize = seconds_since(t);
 }
 
+// The front's components as FrontRegions, the largest first (at most
+// kReportedFrontRegions of them), into `result`.
+constexpr std::size_t kReportedFrontRegions = 5;
+
+void describe_front_left(const stages::BuildState& s, MeshResult& result) {
+  const std::vector<std::vector<int>> components = stages::front_components(s.front);
+  result.front_components_left = int(components.size());
+  std::vector<FrontRegion> regions;
+  std::vector<int> first_face;  // each component's lowest face id (they are sorted)
+  for (const std::vector<int>& faces : components) {
+    CGAL::Bbox_3 box;
+    for (int f : faces)
+      for (int v : s.front.face(f).v) box += s.points[v].bbox();
+    regions.push_back({int(faces.size()), {box.xmin(), box.ymin(), box.zmin()},
+                       {box.xmax(), box.ymax(), box.zmax()}});
+    first_face.push_back(faces.front());
+  }
+  std::vector<int> order(regions.size());
+  for (int i = 0; i < int(order.size()); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    return regions[a].faces != regions[b].faces ? regions[a].faces > regions[b].faces
+                                                : first_face[a] < first_face[b];
+  });
+  for (std::size_t i = 0; i < order.size() && i < kReportedFrontRegions; ++i)
+    result.front_regions.push_back(regions[order[i]]);
+}
+
 // Stage 1, Stage 2 and the fallbacks, restarted by size perturbation while
 // the front is not empty; the size field of the last try.
 size::SizeField generate(const SurfaceMesh& surface, const Options& options,
@@ -219,6 +246,7 @@ size::SizeField generate(const SurfaceMesh& surface, const Options& options,
   }
   result.converged = state->front.size() == 0;
   result.front_faces_left = int(state->front.size());
+  if (!result.converged) describe_front_left(*state, result);
   result.stage1_tets = state->stage1_tets;  // alive tets only
   result.stage2_tets = state->stage2_tets;
   result.mesh = to_tet_mesh(*state, surface);

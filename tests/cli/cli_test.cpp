@@ -258,7 +258,8 @@ TEST_CASE("cli: two runs write byte-identical meshes", "[cli]") {
 
 TEST_CASE("cli: a time limit passed in generation exits 4 and writes no mesh", "[cli]") {
   TempDir scratch, out;
-  // The limit is first checked after 256 tets: cube_h5 (about 1,200) is then unfinished.
+  // The limit is checked before each pass: 1e-9 s has passed at the first, so no tet is
+  // made and the front is cube_h5's 432 triangles.
   const Run r = run_cli({"mesh", kCube, "-o", out.file("x.mesh"), "--quiet", "--time-limit",
                          "1e-9", "--report", out.file("x.json")},
                         scratch);
@@ -266,11 +267,18 @@ TEST_CASE("cli: a time limit passed in generation exits 4 and writes no mesh", "
   CHECK(r.exit_code == 4);
   CHECK_THAT(r.err, StartsWith("tetfront: error: time limit of 1e-09 s reached with ") &&
                         Contains("no mesh written"));
-  CHECK_THAT(r.out, Contains("front faces left at the time limit"));
+  CHECK_THAT(r.out, Contains("front faces left at the time limit, in "));
+  // Where it got stuck, and what keeps the tets around it, on the one line.
+  CHECK_THAT(r.err, Contains("reached with 432 front faces left (restart 0) in 1 component, 432 "
+                             "faces, in x [0, 1] y [0, 1] z [0, 1]; no mesh written") &&
+                        Contains("--partial FILE keeps what was built"));
+  CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
   CHECK_FALSE(fs::exists(out.file("x.mesh")));
   const std::string json = read_text(out.file("x.json"));
   CHECK(value_of(json, "time_limit_reached") == "true");
   CHECK(value_of(json, "converged") == "false");
+  CHECK(std::stoi(value_of(json, "front_components_left")) >= 1);
+  CHECK_THAT(json, Contains("\"front_regions\": ["));
   // A limit it never reaches changes nothing.
   const Run roomy = run_cli({"mesh", kCube, "-o", out.file("y.mesh"), "--quiet",
                              "--time-limit", "1e6"},

@@ -69,6 +69,8 @@ inline MeshResult check_mesh_of(const std::string& name, const SurfaceMesh& surf
   REQUIRE(r.certified);
   CHECK(r.certificate_failures.empty());
   CHECK(r.front_faces_left == 0);
+  CHECK(r.front_components_left == 0);
+  CHECK(r.front_regions.empty());
   const TetMesh& m = r.mesh;
   REQUIRE(!m.tets.empty());
   // The optimisation ran on the generated mesh and made it no worse.

@@ -141,6 +141,32 @@ TEST_CASE("mesher: a time limit stops generation, or the optimisation and keeps 
   CHECK(cut_optimisation);
 }
 
+TEST_CASE("mesher: a run that does not converge says where its front was left",
+          "[stages][mesher]") {
+  // Stopped before the first pass: the front is the outer and the cavity's shell, two
+  // components.
+  const SurfaceMesh surface = tetfront::read_surface(tetfront_test::data_path("cube_cavity.off"));
+  tetfront::Options options;
+  options.time_limit = 1e-9;
+  const MeshResult r = tetfront::mesh_surface(surface, options);
+  REQUIRE_FALSE(r.converged);
+  CHECK(r.front_components_left == 2);
+  REQUIRE(r.front_regions.size() == 2);
+  CHECK(r.front_regions[0].faces >= r.front_regions[1].faces);
+  CHECK(r.front_regions[0].faces + r.front_regions[1].faces == r.front_faces_left);
+  tetfront::Point3 low = surface.points.front(), high = low;
+  for (const tetfront::Point3& p : surface.points)
+    for (int k = 0; k < 3; ++k) low[k] = std::min(low[k], p[k]), high[k] = std::max(high[k], p[k]);
+  // The outer shell has the most faces and spans the input's box; the cavity lies inside it.
+  CHECK(r.front_regions[0].min == low);
+  CHECK(r.front_regions[0].max == high);
+  for (int k = 0; k < 3; ++k) {
+    CHECK(r.front_regions[1].min[k] > low[k]);
+    CHECK(r.front_regions[1].max[k] < high[k]);
+    CHECK(r.front_regions[1].min[k] < r.front_regions[1].max[k]);
+  }
+}
+
 TEST_CASE("mesher: a time limit of a nanosecond stops Stage 1", "[stages][mesher]") {
   const SurfaceMesh surface = tetfront::read_surface(tetfront_test::data_path("cube_h12.off"));
   tetfront::Options options;
