@@ -505,6 +505,14 @@ Soup read_binary_stl(std::string_view bytes, std::uint32_t count) {
   return soup;
 }
 
+// A UTF-8 byte order mark, as Windows editors write before text, is not
+// part of any text format: it is skipped (line 1 stays line 1). Unskipped,
+// an OBJ's first vertex line would be an unknown record, silently dropped.
+std::string_view without_bom(std::string_view bytes) {
+  constexpr std::string_view kUtf8Bom = "\xEF\xBB\xBF";
+  return bytes.substr(0, kUtf8Bom.size()) == kUtf8Bom ? bytes.substr(kUtf8Bom.size()) : bytes;
+}
+
 bool starts_with_solid(std::string_view bytes) {
   const std::size_t i = bytes.find_first_not_of(" \t\r\n");
   if (i == std::string_view::npos || bytes.size() - i < 5 || !iequals(bytes.substr(i, 5), "solid"))
@@ -513,13 +521,15 @@ bool starts_with_solid(std::string_view bytes) {
 }
 
 // Binary when the size is exactly what the triangle count says, even if
-// the 80-byte header starts with "solid" (many exporters write that).
+// the 80-byte header starts with "solid" (many exporters write that); else
+// ASCII, after any byte order mark.
 Soup read_stl(std::string_view bytes, const std::string& name) {
+  const std::string_view text = without_bom(bytes);
   if (bytes.size() >= 84) {
     const std::uint32_t count = u32_le(bytes.data() + 80);
     const std::uint64_t expected = 84 + 50 * static_cast<std::uint64_t>(count);
     if (expected == bytes.size()) return read_binary_stl(bytes, count);
-    if (!starts_with_solid(bytes)) {
+    if (!starts_with_solid(text)) {
       const std::string what = "binary STL header declares " + str(count) + " triangles (" +
                                std::to_string(expected) + " bytes) but the file has " +
                                str(bytes.size()) + " bytes";
@@ -527,10 +537,10 @@ Soup read_stl(std::string_view bytes, const std::string& name) {
                                                 : "header count mismatch: ") + what);
     }
   }
-  if (!starts_with_solid(bytes))
+  if (!starts_with_solid(text))
     fail({name, 0}, "not an STL file: no 'solid' keyword, and " + str(bytes.size()) +
                         " bytes is too short for a binary STL");
-  return read_ascii_stl(bytes, name);
+  return read_ascii_stl(text, name);
 }
 
 // ------------------------------------------------------------------ PLY --
@@ -861,10 +871,10 @@ Soup parse_soup(std::string_view bytes, const std::string& format, const std::st
   if (!is_supported(format))
     fail({name, 0}, "unsupported file format '." + format + "' (use .off, .obj, .stl or .ply)");
   if (bytes.empty()) fail({name, 0}, "empty file");
-  if (format == "off") return read_off(bytes, name);
-  if (format == "obj") return read_obj(bytes, name);
+  if (format == "off") return read_off(without_bom(bytes), name);
+  if (format == "obj") return read_obj(without_bom(bytes), name);
   if (format == "stl") return read_stl(bytes, name);
-  return read_ply(bytes, name);
+  return read_ply(without_bom(bytes), name);
 }
 
 Soup read_soup(const std::string& path) {

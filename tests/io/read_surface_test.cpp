@@ -257,6 +257,20 @@ TEST_CASE("every format reads the cube bit-exact", "[io][read]") {
 
 TEST_CASE("format quirks parse", "[io][read]") {
   const auto points = cube_points(0, 1);
+  SECTION("a UTF-8 byte order mark before any text format is skipped") {
+    const std::string bom = "\xEF\xBB\xBF";
+    const auto faces = cube_faces();
+    // Read as OBJ with the mark taken for text, the first vertex was dropped.
+    CHECK(read_bytes(bom + off_text(points, faces), "off").points == points);
+    CHECK(read_bytes(bom + obj_text(points, faces), "obj").points == points);
+    CHECK(read_bytes(bom + ascii_ply(points, faces), "ply").points == points);
+    const SurfaceMesh stl = read_bytes(bom + ascii_stl(points, faces), "stl");
+    check_same_cube(stl, points);
+    // A binary STL is told by its size, whatever its header starts with.
+    check_same_cube(read_bytes(binary_stl(points, faces, bom + "solid"), "stl"), as_floats(points));
+    // Elsewhere the mark is an error, at its line.
+    check_rejected("OFF\n" + bom + "8 12 0\n", ":2: error", "off");
+  }
   SECTION("OFF comments, blank lines, CRLF, tabs, exponents, signs") {
     std::string text = "OFF   # header comment\r\n# comment line\r\n\r\n8\t12\t0  # counts\r\n";
     for (const Point3& p : points)
