@@ -196,7 +196,7 @@ void run_optimization(const Options& o, const SurfaceMesh& surface, stages::Prog
 // kReportedFrontRegions of them), into `result`.
 constexpr std::size_t kReportedFrontRegions = 5;
 
-void describe_front_left(const stages::BuildState& s, MeshResult& result) {
+void record_front_left(const stages::BuildState& s, MeshResult& result) {
   const std::vector<std::vector<int>> components = stages::front_components(s.front);
   result.front_components_left = int(components.size());
   std::vector<FrontRegion> regions;
@@ -246,7 +246,7 @@ size::SizeField generate(const SurfaceMesh& surface, const Options& options,
   }
   result.converged = state->front.size() == 0;
   result.front_faces_left = int(state->front.size());
-  if (!result.converged) describe_front_left(*state, result);
+  if (!result.converged) record_front_left(*state, result);
   result.stage1_tets = state->stage1_tets;  // alive tets only
   result.stage2_tets = state->stage2_tets;
   result.mesh = to_tet_mesh(*state, surface);
