@@ -411,10 +411,8 @@ std::string read_bytes(const std::string& path) {
 
 }  // namespace
 
-bool is_checkable_mesh(const std::string& path) {
-  const std::string ext = lower_extension(path);
-  return is_tet_mesh_extension(path) || ext == ".vtk" || ext == ".node" || ext == ".ele";
-}
+// Every format the writers write is read back, and no other.
+bool is_checkable_mesh(const std::string& path) { return is_written_mesh_extension(path); }
 
 TetMesh read_checkable_mesh(const std::string& path) {
   const std::string ext = lower_extension(path);

@@ -327,8 +327,10 @@ TetMesh optimize_mesh(const TetMesh& mesh, int fixed_vertices, int max_passes, d
   m = TetComplex(kept.mesh ? *kept.mesh : mesh, fixed_vertices);
   m.set_mean_floor(generated_mean);
   if (run_sweeps(m, mesh.boundary, counts.passes + max_passes - effective, min_gain, should_stop,
-                 threads, planning, generated_mean, counts, kept))
+                 threads, planning, generated_mean, counts, kept)) {
+    kept.mesh.reset();  // before the result's copy, as above
     return m.to_tet_mesh(mesh.boundary);
+  }
   // Each move kept the mean but for rounding and, in the mean-gain rule,
   // the drift of the mean since its sweep began: rarely, this is reached.
   undo_to_kept(kept, counts);
