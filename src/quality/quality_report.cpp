@@ -4,11 +4,13 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <initializer_list>
 #include <limits>
 #include <stdexcept>
 #include <unordered_map>
 #include <vector>
 
+#include "numerics/power_of_two_scale.h"
 #include "quality/tet_metrics.h"
 
 namespace tetfront::quality {
@@ -286,13 +288,23 @@ std::vector<std::pair<int, int>> unique_edge_list(const TetMesh& mesh) {
   return list;
 }
 
-BoundaryFaceReport measure_boundary_faces(const TetMesh& mesh) {
-  check_indices(mesh);
-  return boundary_faces_of(mesh);
+namespace {
+
+// The mesh scaled by 2^k (numerics/power_of_two_scale.h): the shape measures
+// are the same, lengths times 2^k, volumes times 2^3k.
+TetMesh scaled_copy(const TetMesh& mesh, int k) {
+  TetMesh out = mesh;
+  numerics::scale_points(out.points, k);
+  return out;
 }
 
-QualityReport measure_quality(const TetMesh& mesh) {
-  check_indices(mesh);
+// A length or volume measure taken at scale 2^k, at scale 1 (`power`: 1 for
+// lengths, 3 for volumes); the normalised values do not change.
+void scale_back(Stats& s, int k, int power) {
+  for (double* x : {&s.min, &s.mean, &s.max, &s.std}) *x = std::ldexp(*x, -k * power);
+}
+
+QualityReport measure_quality_as_given(const TetMesh& mesh) {
   QualityReport report;
   report.vertices = mesh.points.size();
   report.tets = mesh.tets.size();
@@ -309,13 +321,34 @@ QualityReport measure_quality(const TetMesh& mesh) {
   report.dihedral = shapes.dihedral;
   report.dihedrals_below_10_deg = shapes.dihedrals_below_10_deg;
   report.tets_with_dihedral_below_10_deg = shapes.tets_with_dihedral_below_10_deg;
-  report.boundary_faces = boundary_faces_of(mesh);  // indices checked above
+  report.boundary_faces = boundary_faces_of(mesh);  // indices checked by the caller
+  return report;
+}
+
+}  // namespace
+
+// Each measure is taken at a scale near 1, so that a mesh far from unit
+// size does not overflow or underflow them.
+BoundaryFaceReport measure_boundary_faces(const TetMesh& mesh) {
+  check_indices(mesh);
+  const int k = numerics::normalising_exponent(mesh.points);
+  return k == 0 ? boundary_faces_of(mesh) : boundary_faces_of(scaled_copy(mesh, k));
+}
+
+QualityReport measure_quality(const TetMesh& mesh) {
+  check_indices(mesh);
+  const int k = numerics::normalising_exponent(mesh.points);
+  if (k == 0) return measure_quality_as_given(mesh);
+  QualityReport report = measure_quality_as_given(scaled_copy(mesh, k));
+  scale_back(report.edge_length, k, 1);
+  scale_back(report.volume, k, 3);
   return report;
 }
 
 ShapeReport measure_shapes(const TetMesh& mesh) {
   check_indices(mesh);
-  return measure_tet_shapes(mesh);
+  const int k = numerics::normalising_exponent(mesh.points);
+  return k == 0 ? measure_tet_shapes(mesh) : measure_tet_shapes(scaled_copy(mesh, k));
 }
 
 double printable_fraction(double fraction, double resolution) {

@@ -11,6 +11,7 @@
 #include "quality/quality_report.h"
 #include "size/size_field.h"
 #include "stages/build_state.h"
+#include "stages/exact_scale.h"
 #include "stages/mesher.h"
 #include "stages/retreat.h"
 #include "stages/stages.h"
@@ -261,13 +262,9 @@ std::function<bool()> time_limit_check(const Options& options,
   return [&seconds, deadline] { return seconds() > deadline; };
 }
 
-}  // namespace
-
-namespace stages {
-
-MeshResult mesh_surface_with_clock(const SurfaceMesh& surface, const Options& options,
-                                   const std::function<double()>& seconds) {
-  const Clock::time_point start = Clock::now();
+// Generation and optimisation (the certificate is left to the caller).
+MeshResult build_mesh(const SurfaceMesh& surface, const Options& options,
+                      const std::function<double()>& seconds) {
   MeshResult result;
   stages::Progress progress(options.progress, options.should_stop,
                             time_limit_check(options, seconds));
@@ -284,14 +281,40 @@ MeshResult mesh_surface_with_clock(const SurfaceMesh& surface, const Options& op
   result.size_field = measure_size_field(result.mesh, field, int(surface.points.size()));
   result.size_field.graded = !field.is_uniform();
   if (result.size_field.graded) result.size_field.gradation = options.gradation;
-  if (result.converged && options.certify && !progress.cancelled()) {
-    const Clock::time_point t = Clock::now();
-    const certify::Certificate c = certify::certify_mesh(result.mesh, surface.triangles);
-    result.seconds.certify = seconds_since(t);
-    result.certified = c.ok;
-    result.certificate_failures = c.failures;
-    if (!c.ok) result.status = Status::certificate_failed;
+  return result;
+}
+
+// The exact certificate, on the mesh as it is returned.
+void certify_result(const SurfaceMesh& surface, MeshResult& result) {
+  const Clock::time_point t = Clock::now();
+  const certify::Certificate c = certify::certify_mesh(result.mesh, surface.triangles);
+  result.seconds.certify = seconds_since(t);
+  result.certified = c.ok;
+  result.certificate_failures = c.failures;
+  if (!c.ok) result.status = Status::certificate_failed;
+}
+
+}  // namespace
+
+namespace stages {
+
+MeshResult mesh_surface_with_clock(const SurfaceMesh& surface, const Options& options,
+                                   const std::function<double()>& seconds) {
+  const Clock::time_point start = Clock::now();
+  const int k = scale_exponent(surface);
+  MeshResult result;
+  if (k == 0) {
+    result = build_mesh(surface, options, seconds);
+  } else {
+    Options scaled = options;
+    scaled.size = std::ldexp(options.size, k);
+    result = build_mesh(scaled_surface(surface, k), scaled, seconds);
+    scale_back(result, surface, k);
   }
+  // On the returned coordinates: a Steiner point scaled back to a
+  // subnormal one would have rounded.
+  if (result.converged && options.certify && result.status != Status::cancelled)
+    certify_result(surface, result);
   result.seconds.total = seconds_since(start);
   return result;
 }

@@ -127,6 +127,30 @@ TEST_CASE("cube in six tets: counts satisfy Euler, volumes are equal", "[quality
   CHECK(r.dihedral.max == Approx(90.0));
 }
 
+TEST_CASE("a mesh of side 2^-600 or 2^200 measures as the unit one, lengths scaled",
+          "[quality]") {
+  // Unscaled, its squared lengths and volumes under- or overflow.
+  const TetMesh unit = cube_six_tets();
+  const q::QualityReport base = q::measure_quality(unit);
+  for (int k : {-600, 200}) {
+    INFO("side 2^" << k);
+    TetMesh m = unit;
+    for (Point3& p : m.points)
+      for (double& x : p) x = std::ldexp(x, k);
+    const q::QualityReport r = q::measure_quality(m);
+    CHECK(r.eta.mean == base.eta.mean);
+    CHECK(r.eta.min == base.eta.min);
+    CHECK(r.sigma_min.mean == base.sigma_min.mean);
+    CHECK(r.rho.mean == base.rho.mean);
+    CHECK(r.dihedral.min == base.dihedral.min);
+    CHECK(r.edge_length.max == std::ldexp(base.edge_length.max, k));
+    CHECK(r.edge_length.mean == std::ldexp(base.edge_length.mean, k));
+    CHECK(r.volume.mean == std::ldexp(base.volume.mean, 3 * k));
+    CHECK(r.volume.norm_min == base.volume.norm_min);
+    CHECK(q::measure_shapes(m).eta.mean == base.eta.mean);
+  }
+}
+
 TEST_CASE("shared and duplicated elements are counted once", "[quality]") {
   TetMesh m = two_tets();
   m.tets.push_back(m.tets[0]);
