@@ -520,16 +520,25 @@ bool starts_with_solid(std::string_view bytes) {
   return bytes.size() - i == 5 || std::isspace(static_cast<unsigned char>(bytes[i + 5]));
 }
 
+// A byte that no text format has: a control character but white space.
+bool has_binary_byte(std::string_view bytes) {
+  return std::any_of(bytes.begin(), bytes.end(), [](char ch) {
+    const unsigned char c = static_cast<unsigned char>(ch);
+    return (c < 0x20 && !std::isspace(c)) || c == 0x7f;
+  });
+}
+
 // Binary when the size is exactly what the triangle count says, even if
 // the 80-byte header starts with "solid" (many exporters write that); else
-// ASCII, after any byte order mark.
+// ASCII, after any byte order mark, unless it has bytes no text has: then it
+// is a binary STL of the wrong size, whatever its header's first word.
 Soup read_stl(std::string_view bytes, const std::string& name) {
   const std::string_view text = without_bom(bytes);
   if (bytes.size() >= 84) {
     const std::uint32_t count = u32_le(bytes.data() + 80);
     const std::uint64_t expected = 84 + 50 * static_cast<std::uint64_t>(count);
     if (expected == bytes.size()) return read_binary_stl(bytes, count);
-    if (!starts_with_solid(text)) {
+    if (!starts_with_solid(text) || has_binary_byte(text)) {
       const std::string what = "binary STL header declares " + str(count) + " triangles (" +
                                std::to_string(expected) + " bytes) but the file has " +
                                str(bytes.size()) + " bytes";
