@@ -174,8 +174,9 @@ PYBIND11_MODULE(_tetfront, m) {
         return mesh_surface_to_python(surface, path, k, m);
       },
       py::arg("path"), py::arg("size") = py::none(),
-      "Reads a surface (.off .obj .stl .ply) and meshes it as mesh() does; an unreadable or\n"
-      "invalid file raises InputError with the CLI's message.");
+      "Reads a surface (.off .obj .stl .ply, or the triangles of a .mesh .msh .vtu .vtk)\n"
+      "and meshes it as mesh() does; an unreadable or invalid file raises InputError with\n"
+      "the CLI's message.");
 
   m.def(
       "quality",

@@ -23,8 +23,9 @@ const char* const kUsage =
     "                                        repeatable\n"
     "          --slice-measure M             colour of the sections: sigma_min\n"
     "                                        (default), rho or eta\n"
-    "SURFACE: .off .obj .stl .ply; MESH: .mesh (Medit) .msh (Gmsh 4.1) .vtu (VTK)\n"
-    "      .vtk (VTK legacy) .node/.ele (TetGen: writes .node, .ele and .face)\n"
+    "SURFACE: .off .obj .stl .ply, or (mesh only) the triangles of a .mesh .msh .vtu .vtk\n"
+    "MESH: .mesh (Medit) .msh (Gmsh 4.1) .vtu (VTK) .vtk (VTK legacy)\n"
+    "      .node/.ele (TetGen: writes .node, .ele and .face)\n"
     "exit codes: 0 ok, 2 usage, 3 invalid input, 4 not converged,\n"
     "            5 certificate failed, 6 output not written;\n"
     "check: 0 valid, 1 defects found, 2 usage, 3 unreadable or malformed file\n";

@@ -14,6 +14,8 @@
 #include <memory>
 #include <unordered_map>
 
+#include "io/read_tet_formats.h"
+#include "io/tet_mesh_io.h"
 #include "tetfront/result.h"
 
 namespace tetfront::io {
@@ -857,8 +859,34 @@ std::string lowercase_extension(const std::string& path) {
   return ext;
 }
 
+// The mesh formats, read for their triangles: Gmsh's `-2` output, Medit's.
+bool is_mesh_format(const std::string& format) {
+  return format == "mesh" || format == "msh" || format == "vtu" || format == "vtk";
+}
+
 bool is_supported(const std::string& format) {
-  return format == "off" || format == "obj" || format == "stl" || format == "ply";
+  return format == "off" || format == "obj" || format == "stl" || format == "ply" ||
+         is_mesh_format(format);
+}
+
+const char* const kSupportedFormats = ".off, .obj, .stl, .ply, or the triangles of a .mesh, .msh, .vtu or .vtk";
+
+// A surface given as a mesh file: its triangles and its vertices. A volume
+// mesh is refused, not reduced to some of its triangles.
+Soup soup_of_mesh(std::string_view bytes, const std::string& format, const std::string& name) {
+  const TetMesh mesh = format == "mesh"  ? parse_medit(bytes, name)
+                       : format == "msh" ? parse_gmsh(bytes, name)
+                       : format == "vtu" ? parse_vtu(bytes, name)
+                                         : parse_vtk_legacy(bytes, name);
+  if (!mesh.tets.empty())
+    fail({name, 0}, "a volume mesh (" + str(mesh.tets.size()) +
+                        " tets): give a surface, triangles only (tetfront check reads "
+                        "volume meshes)");
+  Soup soup;
+  soup.points = mesh.points;
+  soup.point_lines.assign(mesh.points.size(), 0);
+  for (const Triangle& t : mesh.boundary) soup.faces.push_back({{t[0], t[1], t[2]}, 0});
+  return soup;
 }
 
 std::string read_file_bytes(const std::string& path) {
@@ -878,8 +906,9 @@ std::string read_file_bytes(const std::string& path) {
 
 Soup parse_soup(std::string_view bytes, const std::string& format, const std::string& name) {
   if (!is_supported(format))
-    fail({name, 0}, "unsupported file format '." + format + "' (use .off, .obj, .stl or .ply)");
+    fail({name, 0}, "unsupported file format '." + format + "' (use " + kSupportedFormats + ")");
   if (bytes.empty()) fail({name, 0}, "empty file");
+  if (is_mesh_format(format)) return soup_of_mesh(bytes, format, name);
   if (format == "off") return read_off(without_bom(bytes), name);
   if (format == "obj") return read_obj(without_bom(bytes), name);
   if (format == "stl") return read_stl(bytes, name);
@@ -889,7 +918,7 @@ Soup parse_soup(std::string_view bytes, const std::string& format, const std::st
 Soup read_soup(const std::string& path) {
   const std::string format = lowercase_extension(path);
   if (!is_supported(format))
-    fail({path, 0}, "unsupported file format '." + format + "' (use .off, .obj, .stl or .ply)");
+    fail({path, 0}, "unsupported file format '." + format + "' (use " + kSupportedFormats + ")");
   return parse_soup(read_file_bytes(path), format, path);
 }
 

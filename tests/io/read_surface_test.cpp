@@ -11,10 +11,12 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "io/read_surface.h"
+#include "io/tet_mesh_io.h"
 #include "io/validate_surface.h"
 #include "tetfront/tetfront.h"
 
@@ -252,6 +254,53 @@ TEST_CASE("every format reads the cube bit-exact", "[io][read]") {
   SECTION("the extension is case-insensitive") {
     CHECK(tetfront::read_surface(dir.write("CUBE.OFF", off_text(points, faces))).points == points);
     CHECK(tetfront::read_surface(dir.write("cube.Obj", obj_text(points, faces))).points == points);
+  }
+}
+
+TEST_CASE("the triangles of a mesh file are a surface", "[io][read]") {
+  TempDir dir;
+  tetfront::TetMesh mesh;
+  mesh.points = cube_points(kLo, kHi);
+  mesh.boundary = kCubeTriangles;
+  for (const char* name : {"cube.mesh", "cube.msh", "cube.vtk", "CUBE.MSH"}) {
+    INFO(name);
+    const std::string path = dir.write(name, "");
+    tetfront::io::write_tet_mesh(mesh, path);
+    const SurfaceMesh s = tetfront::read_surface(path);
+    CHECK(s.points == mesh.points);  // bit-exact: the writers print 17 digits
+    CHECK(s.triangles == kCubeTriangles);
+  }
+  SECTION("VTU triangle cells (our VTU writer writes tets only)") {
+    std::ostringstream o;
+    o.precision(17);
+    o << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" "
+         "byte_order=\"LittleEndian\">\n<UnstructuredGrid>\n<Piece NumberOfPoints=\"8\" "
+         "NumberOfCells=\"12\">\n<Points>\n<DataArray type=\"Float64\" "
+         "NumberOfComponents=\"3\" format=\"ascii\">\n";
+    for (const Point3& p : mesh.points) o << p[0] << " " << p[1] << " " << p[2] << "\n";
+    o << "</DataArray>\n</Points>\n<Cells>\n<DataArray type=\"Int64\" Name=\"connectivity\" "
+         "format=\"ascii\">\n";
+    for (const Triangle& t : kCubeTriangles) o << t[0] << " " << t[1] << " " << t[2] << "\n";
+    o << "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
+    for (int i = 1; i <= 12; ++i) o << 3 * i << "\n";
+    o << "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
+    for (int i = 0; i < 12; ++i) o << "5\n";
+    o << "</DataArray>\n</Cells>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
+    const SurfaceMesh s = tetfront::read_surface(dir.write("cube.vtu", o.str()));
+    CHECK(s.points == mesh.points);
+    CHECK(s.triangles == kCubeTriangles);
+  }
+  SECTION("a volume mesh is refused, not reduced to its triangles") {
+    mesh.tets = {{0, 1, 3, 4}};
+    const std::string path = dir.write("volume.mesh", "");
+    tetfront::io::write_tet_mesh(mesh, path);
+    CHECK_THROWS_WITH(tetfront::read_surface(path), Contains("a volume mesh (1 tets)"));
+  }
+  SECTION("its reader's errors are located") {
+    const std::string path =
+        dir.write("bad.mesh", "MeshVersionFormatted 2\nDimension 3\nVertices\n1\n0 0 0 0\n"
+                              "Triangles\n1\n1 2 3 0\nEnd\n");
+    CHECK_THROWS_WITH(tetfront::read_surface(path), StartsWith(path + ":"));
   }
 }
 
