@@ -15,6 +15,7 @@
 #include <unordered_map>
 
 #include "io/read_tet_formats.h"
+#include "io/text_encoding.h"
 #include "io/tet_mesh_io.h"
 #include "tetfront/result.h"
 
@@ -507,14 +508,6 @@ Soup read_binary_stl(std::string_view bytes, std::uint32_t count) {
   return soup;
 }
 
-// A UTF-8 byte order mark, as Windows editors write before text, is not
-// part of any text format: it is skipped (line 1 stays line 1). Unskipped,
-// an OBJ's first vertex line would be an unknown record, silently dropped.
-std::string_view without_bom(std::string_view bytes) {
-  constexpr std::string_view kUtf8Bom = "\xEF\xBB\xBF";
-  return bytes.substr(0, kUtf8Bom.size()) == kUtf8Bom ? bytes.substr(kUtf8Bom.size()) : bytes;
-}
-
 bool starts_with_solid(std::string_view bytes) {
   const std::size_t i = bytes.find_first_not_of(" \t\r\n");
   if (i == std::string_view::npos || bytes.size() - i < 5 || !iequals(bytes.substr(i, 5), "solid"))
@@ -535,7 +528,7 @@ bool has_binary_byte(std::string_view bytes) {
 // ASCII, after any byte order mark, unless it has bytes no text has: then it
 // is a binary STL of the wrong size, whatever its header's first word.
 Soup read_stl(std::string_view bytes, const std::string& name) {
-  const std::string_view text = without_bom(bytes);
+  const std::string_view text = without_utf8_bom(bytes);
   if (bytes.size() >= 84) {
     const std::uint32_t count = u32_le(bytes.data() + 80);
     const std::uint64_t expected = 84 + 50 * static_cast<std::uint64_t>(count);
@@ -909,10 +902,10 @@ Soup parse_soup(std::string_view bytes, const std::string& format, const std::st
     fail({name, 0}, "unsupported file format '." + format + "' (use " + kSupportedFormats + ")");
   if (bytes.empty()) fail({name, 0}, "empty file");
   if (is_mesh_format(format)) return soup_of_mesh(bytes, format, name);
-  if (format == "off") return read_off(without_bom(bytes), name);
-  if (format == "obj") return read_obj(without_bom(bytes), name);
+  if (format == "off") return read_off(without_utf8_bom(bytes), name);
+  if (format == "obj") return read_obj(without_utf8_bom(bytes), name);
   if (format == "stl") return read_stl(bytes, name);
-  return read_ply(without_bom(bytes), name);
+  return read_ply(without_utf8_bom(bytes), name);
 }
 
 Soup read_soup(const std::string& path) {

@@ -12,6 +12,7 @@
 #include <filesystem>
 
 #include "io/tet_mesh_io.h"
+#include "io/text_encoding.h"
 
 namespace tetfront::io {
 namespace {
@@ -285,7 +286,7 @@ std::vector<long long> read_vtk_types(ByteCursor& in, const VtkHeader& h, std::s
 // TetGen .face: "count markers", then "number a b c [marker]" per face.
 std::vector<Triangle> read_tetgen_faces(std::string_view text, const std::string& name, long long base,
                                         std::size_t points) {
-  ByteCursor faces(text, name, true);
+  ByteCursor faces(without_utf8_bom(text), name, true);
   const auto count = static_cast<std::size_t>(faces.integer("a face count", 0, INT_MAX));
   const long long markers = faces.integer("a boundary marker flag", 0, 1, true);
   const long long last = base + static_cast<long long>(points) - 1;
@@ -304,7 +305,7 @@ std::vector<Triangle> read_tetgen_faces(std::string_view text, const std::string
 }  // namespace
 
 TetMesh parse_vtk_legacy(std::string_view bytes, const std::string& name) {
-  ByteCursor in(bytes, name, false);
+  ByteCursor in(without_utf8_bom(bytes), name, false);
   const VtkHeader header = read_vtk_header(in);
   TetMesh mesh;
   bool have_points = false;
@@ -348,7 +349,7 @@ TetMesh parse_vtk_legacy(std::string_view bytes, const std::string& name) {
 TetMesh parse_tetgen(std::string_view node, const std::string& node_name, std::string_view ele,
                      const std::string& ele_name, std::string_view face, const std::string& face_name) {
   TetMesh mesh;
-  ByteCursor nodes(node, node_name, true);
+  ByteCursor nodes(without_utf8_bom(node), node_name, true);
   const auto count = static_cast<std::size_t>(nodes.integer("a node count", 0, INT_MAX));
   if (nodes.integer("a dimension", 0, INT_MAX, true) != 3) nodes.fail("only dimension 3 is supported");
   const long long attributes = nodes.integer("an attribute count", 0, 1000, true);
@@ -364,7 +365,7 @@ TetMesh parse_tetgen(std::string_view node, const std::string& node_name, std::s
     for (long long k = 0; k < attributes + markers; ++k) nodes.real("an attribute or marker", true);
     mesh.points.push_back({x, y, z});
   }
-  ByteCursor tets(ele, ele_name, true);
+  ByteCursor tets(without_utf8_bom(ele), ele_name, true);
   const auto tet_count = static_cast<std::size_t>(tets.integer("a tet count", 0, INT_MAX));
   const long long corners = tets.integer("nodes per tet", 4, 10, true);
   if (corners != 4 && corners != 10) tets.fail("nodes per tet must be 4 or 10");

@@ -21,6 +21,7 @@
 #include <utility>
 #include <vector>
 
+#include "io/text_encoding.h"
 #include "quality/tet_metrics.h"
 
 namespace tetfront::io {
@@ -1625,7 +1626,7 @@ void write_tet_mesh(const TetMesh& mesh, const std::string& path) {
 }
 
 TetMesh parse_medit(std::string_view text, const std::string& name) {
-  Cursor in(text, name, '#');
+  Cursor in(without_utf8_bom(text), name, '#');
   TetMesh mesh;
   IndexBound bound;
   bool have_vertices = false;
@@ -1657,7 +1658,8 @@ TetMesh parse_medit(std::string_view text, const std::string& name) {
   return mesh;
 }
 
-TetMesh parse_gmsh(std::string_view text, const std::string& name) {
+TetMesh parse_gmsh(std::string_view file, const std::string& name) {
+  const std::string_view text = without_utf8_bom(file);  // binary offsets count from here
   Cursor in(text, name);
   const GmshFormat format = read_gmsh_format(in);
   if (format.binary) return parse_gmsh_binary(text, in.pos(), format, name);

@@ -133,6 +133,24 @@ TEST_CASE("the .vtk and TetGen writers round-trip through the readers of check",
   CHECK(slurp(dir.file("t.face")).rfind("3 1\n1 1 3 2 1\n", 0) == 0);
 }
 
+TEST_CASE("a UTF-8 byte order mark before any text format is skipped", "[io]") {
+  TempDir dir;
+  const TetMesh m = tricky_mesh();
+  for (const char* name : {"m.mesh", "m.msh", "m.vtu", "m.vtk", "t.ele"}) {
+    CAPTURE(name);
+    const std::string path = dir.file(name);
+    io::write_tet_mesh(m, path);
+    for (const std::string& file : {path, dir.file("t.node"), dir.file("t.face")}) {
+      if (std::string(name) != "t.ele" && file != path) continue;
+      spit(file, "\xEF\xBB\xBF" + slurp(file));
+    }
+    const TetMesh back = io::read_checkable_mesh(path);
+    CHECK(same_bits(back.points, m.points));
+    CHECK(back.tets == m.tets);
+    if (std::string(name) != "m.vtu") CHECK(back.boundary == m.boundary);  // .vtu: tets only
+  }
+}
+
 TEST_CASE("TetGen's files appear all three or none", "[io]") {
   TempDir dir;
   CHECK_THROWS_AS(io::write_tet_mesh(tricky_mesh(), dir.file("missing/t.ele")), std::runtime_error);
