@@ -25,7 +25,8 @@ void make_due_fetch(const front::Front& front, const Neighbourhood& near) {
   note_read(near, near.fetched_box);
   auto& f = near.fetched_faces;
   f.erase(std::remove(f.begin(), f.end(), near.base), f.end());
-  std::sort(f.begin(), f.end());
+  // A longer list is never filtered (the tree answers each query): unsorted.
+  if (f.size() <= kMaxFilteredFaces) std::sort(f.begin(), f.end());
   near.fetched = true;
 }
 
