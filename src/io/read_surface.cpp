@@ -862,7 +862,8 @@ bool is_supported(const std::string& format) {
          is_mesh_format(format);
 }
 
-const char* const kSupportedFormats = ".off, .obj, .stl, .ply, or the triangles of a .mesh, .msh, .vtu or .vtk";
+const char* const kSupportedFormats =
+    ".off, .obj, .stl, .ply, or the triangles of a .mesh, .msh, .vtu or .vtk";
 
 // A surface given as a mesh file: its triangles and its vertices. A volume
 // mesh is refused, not reduced to some of its triangles.

@@ -427,7 +427,10 @@ TEST_CASE("broken files are rejected naming the defect", "[io][read]") {
     // A header that starts with "solid" does not make a cut binary STL text.
     std::string solid_binary = short_binary;
     solid_binary.replace(0, 6, "solid ");
-    check_rejected(solid_binary, "unexpected end of file (truncated): binary STL header declares 2 triangles (184 bytes) but the file has 100 bytes", "stl");
+    check_rejected(solid_binary,
+                   "unexpected end of file (truncated): binary STL header declares 2 triangles "
+                   "(184 bytes) but the file has 100 bytes",
+                   "stl");
     check_rejected("hello\n", "not an STL file", "stl");
     check_rejected("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nend_header\n", "no scalar property 'y'", "ply");
     check_rejected("ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\n"
