@@ -3,6 +3,7 @@
 # of the default gcc build):  tests/fuzz/build.sh [OUT_DIR]   (default build-fuzz)
 #   fuzz_medit fuzz_gmsh fuzz_vtu fuzz_vtk fuzz_tetgen  tet-mesh readers + check (fuzz_reader.cpp)
 #   fuzz_off fuzz_obj fuzz_stl fuzz_ply  surface reader + validation (fuzz_surface.cpp)
+#   fuzz_surface_mesh _msh _vtu _vtk      the triangles of a mesh file as a surface (the same)
 # Run one at a time, niced, one job; see tests/fuzz/README.md, e.g.
 #   nice -n 19 OUT_DIR/fuzz_off -max_total_time=660 -timeout=10 -rss_limit_mb=2048 \
 #     -max_len=65536 CORPUS_DIR tests/fuzz/seeds/off
@@ -31,5 +32,10 @@ done
 for format in off obj stl ply; do
   "$cxx" "${flags[@]}" -DTETFRONT_FUZZ_FORMAT="\"$format\"" "$root/tests/fuzz/fuzz_surface.cpp" \
     "${objects[@]}" -lgmp -lmpfr -o "$out/fuzz_$format"
+done
+# The mesh formats read as surfaces (their triangles), the same reader and validation.
+for format in mesh msh vtu vtk; do
+  "$cxx" "${flags[@]}" -DTETFRONT_FUZZ_FORMAT="\"$format\"" "$root/tests/fuzz/fuzz_surface.cpp" \
+    "${objects[@]}" -lgmp -lmpfr -o "$out/fuzz_surface_$format"
 done
 echo "built: $(ls "$out"/fuzz_* | tr '\n' ' ')"

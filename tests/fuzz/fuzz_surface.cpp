@@ -1,10 +1,12 @@
 // libFuzzer target for one surface reader and the surface validation, the
 // path of `tetfront mesh SURFACE` (read_surface = validate_soup(read_soup)),
 // the format chosen at compile time by TETFRONT_FUZZ_FORMAT (off, obj, stl,
-// ply). The bytes go to parse_soup, the in-memory reader behind read_soup.
+// ply, or the mesh formats read for their triangles: mesh, msh, vtu, vtk).
+// The bytes go to parse_soup, the in-memory reader behind read_soup.
 //
 // Expected for garbage: an InputError whose what() is one line
-// "fuzz.FMT[:LINE]: error: ...". A finding is anything else: a crash, a
+// "fuzz.FMT[:LINE]: error: ..." (":byte N" in binary .msh data). A finding
+// is anything else: a crash, a
 // sanitizer report, another exception (libFuzzer reports the abort), a
 // message breaking that form or saying "internal error", or --orient and
 // the default disagreeing (below).
@@ -35,13 +37,18 @@ const std::string kInconsistent = ": error: inconsistent orientation at face";
 void check_message(const tetfront::InputError& e) {
   const std::string m = e.what();
   const std::size_t colon = m.find(": error: ");
+  // After "NAME:", a line number, or "byte " and an offset.
+  std::size_t digits = kName.size() + 1;
+  if (m.compare(digits, 5, "byte ") == 0) digits += 5;
   const bool where_ok =
       colon != std::string::npos && m.compare(0, kName.size(), kName) == 0 &&
       (colon == kName.size() ||
-       (m[kName.size()] == ':' && colon > kName.size() + 1 &&
-        m.find_first_not_of("0123456789", kName.size() + 1) == colon));
+       (m[kName.size()] == ':' && colon > digits &&
+        m.find_first_not_of("0123456789", digits) == colon));
+  // The reader may quote the file's bytes in a message: "internal error"
+  // counts only where the message itself begins.
   if (!where_ok || colon + 9 == m.size() || m.find('\n') != std::string::npos ||
-      m.find("internal error") != std::string::npos)
+      m.compare(colon + 9, 14, "internal error") == 0)
     finding("bad InputError message: " + m);
 }
 

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Makes the seeds of the surface fuzz targets, tests/fuzz/seeds/{off,obj,
-stl,ply}: a unit cube and a tetrahedron in each format's variants (valid),
+stl,ply} and, for the mesh files read as surfaces, seeds/surface_{mesh,msh,vtu,vtk}: a unit cube and a tetrahedron in each format's variants (valid),
 and a few invalid surfaces (inward, open, non-manifold, self-intersecting,
 degenerate, truncated), so that the fuzzer starts on both sides of every
 check. Standard library only.
@@ -99,9 +99,61 @@ def ply(points, faces, fmt="ascii", extra=False):
     return text + data
 
 
-def write(fmt, name, data):
-    (SEEDS / fmt).mkdir(parents=True, exist_ok=True)
-    (SEEDS / fmt / (name + "." + fmt)).write_bytes(data)
+def medit(points, faces):
+    lines = ["MeshVersionFormatted 2", "Dimension 3", "Vertices", str(len(points))]
+    lines += ["%r %r %r 0" % p for p in points]
+    lines += ["Triangles", str(len(faces))] + ["%d %d %d 1" % tuple(v + 1 for v in f) for f in faces]
+    return ("\n".join(lines + ["End"]) + "\n").encode()
+
+
+def msh41(points, faces):
+    n, m = len(points), len(faces)
+    lines = ["$MeshFormat", "4.1 0 8", "$EndMeshFormat", "$Nodes", "1 %d 1 %d" % (n, n),
+             "2 1 0 %d" % n] + [str(i + 1) for i in range(n)] + ["%r %r %r" % p for p in points]
+    lines += ["$EndNodes", "$Elements", "1 %d 1 %d" % (m, m), "2 1 2 %d" % m]
+    lines += ["%d %d %d %d" % ((i + 1,) + tuple(v + 1 for v in f)) for i, f in enumerate(faces)]
+    return ("\n".join(lines + ["$EndElements"]) + "\n").encode()
+
+
+def msh22(points, faces):
+    lines = ["$MeshFormat", "2.2 0 8", "$EndMeshFormat", "$Nodes", str(len(points))]
+    lines += ["%d %r %r %r" % ((i + 1,) + p) for i, p in enumerate(points)]
+    lines += ["$EndNodes", "$Elements", str(len(faces))]
+    lines += ["%d 2 2 1 1 %d %d %d" % ((i + 1,) + tuple(v + 1 for v in f)) for i, f in enumerate(faces)]
+    return ("\n".join(lines + ["$EndElements"]) + "\n").encode()
+
+
+def vtk_legacy(points, faces):
+    lines = ["# vtk DataFile Version 2.0", "seed", "ASCII", "DATASET UNSTRUCTURED_GRID",
+             "POINTS %d double" % len(points)] + ["%r %r %r" % p for p in points]
+    lines += ["CELLS %d %d" % (len(faces), 4 * len(faces))] + ["3 %d %d %d" % f for f in faces]
+    lines += ["CELL_TYPES %d" % len(faces)] + ["5"] * len(faces)
+    return ("\n".join(lines) + "\n").encode()
+
+
+def vtu(points, faces):
+    def array(kind, name, values, components=""):
+        return ('<DataArray type="%s" Name="%s" %sformat="ascii">\n%s\n</DataArray>'
+                % (kind, name, components, " ".join(values)))
+    cells = [array("Int64", "connectivity", [str(v) for f in faces for v in f]),
+             array("Int64", "offsets", [str(3 * (i + 1)) for i in range(len(faces))]),
+             array("UInt8", "types", ["5"] * len(faces))]
+    text = ['<?xml version="1.0"?>',
+            '<VTKFile type="UnstructuredGrid" version="0.1" byte_order="LittleEndian">',
+            "<UnstructuredGrid>", '<Piece NumberOfPoints="%d" NumberOfCells="%d">'
+            % (len(points), len(faces)), "<Points>",
+            array("Float64", "Points", ["%r" % c for p in points for c in p], 'NumberOfComponents="3" '),
+            "</Points>", "<Cells>"] + cells + ["</Cells>", "</Piece>", "</UnstructuredGrid>",
+                                               "</VTKFile>"]
+    return ("\n".join(text) + "\n").encode()
+
+
+MESH_WRITERS = {"mesh": medit, "msh": msh41, "vtu": vtu, "vtk": vtk_legacy}
+
+
+def write(fmt, name, data, folder=None):
+    (SEEDS / (folder or fmt)).mkdir(parents=True, exist_ok=True)
+    (SEEDS / (folder or fmt) / (name + "." + fmt)).write_bytes(data)
 
 
 def main():
@@ -132,6 +184,12 @@ def main():
         points, faces = bad[name]
         ascii = name in ("open_cube", "intersecting_cubes")
         write("stl", name, stl_ascii(points, faces) if ascii else stl_binary(points, faces))
+    for fmt, writer in MESH_WRITERS.items():
+        folder = "surface_" + fmt
+        write(fmt, "cube", writer(CUBE_POINTS, CUBE_FACES), folder)
+        for name in ("inward_cube", "open_cube", "intersecting_cubes"):
+            write(fmt, name, writer(*bad[name]), folder)
+    write("msh", "tet_22", msh22(TET_POINTS, TET_FACES), "surface_msh")
 
 
 if __name__ == "__main__":
