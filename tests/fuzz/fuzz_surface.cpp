@@ -6,10 +6,9 @@
 //
 // Expected for garbage: an InputError whose what() is one line
 // "fuzz.FMT[:LINE]: error: ..." (":byte N" in binary .msh data). A finding
-// is anything else: a crash, a
-// sanitizer report, another exception (libFuzzer reports the abort), a
-// message breaking that form or saying "internal error", or --orient and
-// the default disagreeing (below).
+// is anything else: a crash, a sanitizer report, another exception
+// (libFuzzer reports the abort), a message breaking that form or whose text
+// begins "internal error", or --orient and the default disagreeing (below).
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -39,7 +38,7 @@ void check_message(const tetfront::InputError& e) {
   const std::size_t colon = m.find(": error: ");
   // After "NAME:", a line number, or "byte " and an offset.
   std::size_t digits = kName.size() + 1;
-  if (m.compare(digits, 5, "byte ") == 0) digits += 5;
+  if (m.size() >= digits && m.compare(digits, 5, "byte ") == 0) digits += 5;
   const bool where_ok =
       colon != std::string::npos && m.compare(0, kName.size(), kName) == 0 &&
       (colon == kName.size() ||
