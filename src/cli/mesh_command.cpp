@@ -61,10 +61,11 @@ std::string orient_line(const io::Soup& soup, const SurfaceMesh& surface) {
 
 int run_mesh(const std::vector<std::string>& raw) {
   const MeshArguments args = parse_mesh_arguments(raw);
+  const char* const written = ": use .mesh, .msh, .vtu, .vtk, .node or .ele";
   if (!io::is_written_mesh_extension(args.output))
-    throw UsageError("output " + args.output + ": use .mesh, .msh, .vtu, .vtk, .node or .ele");
+    throw UsageError("output " + args.output + written);
   if (!args.partial.empty() && !io::is_written_mesh_extension(args.partial))
-    throw UsageError("--partial " + args.partial + ": use .mesh, .msh, .vtu, .vtk, .node or .ele");
+    throw UsageError("--partial " + args.partial + written);
   // read_surface, with the soup kept to tell what --orient reversed.
   const io::Soup soup = io::read_soup(args.surface);
   const SurfaceMesh surface = io::validate_soup(soup, args.surface, args.options.orient);

@@ -7,10 +7,6 @@
 
 namespace tetfront::stages {
 
-int scale_exponent(const SurfaceMesh& surface) {
-  return numerics::normalising_exponent(surface.points);
-}
-
 SurfaceMesh scaled_surface(const SurfaceMesh& surface, int k) {
   SurfaceMesh out = surface;
   numerics::scale_points(out.points, k);

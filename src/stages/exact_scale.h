@@ -8,9 +8,6 @@
 
 namespace tetfront::stages {
 
-// numerics::normalising_exponent of the surface's vertices.
-int scale_exponent(const SurfaceMesh& surface);
-
 // `surface` with every coordinate times 2^k.
 SurfaceMesh scaled_surface(const SurfaceMesh& surface, int k);
 

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "certify/certificate.h"
+#include "numerics/power_of_two_scale.h"
 #include "optimize/optimize_mesh.h"
 #include "quality/quality_report.h"
 #include "size/size_field.h"
@@ -301,7 +302,7 @@ namespace stages {
 MeshResult mesh_surface_with_clock(const SurfaceMesh& surface, const Options& options,
                                    const std::function<double()>& seconds) {
   const Clock::time_point start = Clock::now();
-  const int k = scale_exponent(surface);
+  const int k = numerics::normalising_exponent(surface.points);
   MeshResult result;
   if (k == 0) {
     result = build_mesh(surface, options, seconds);
