@@ -12,9 +12,14 @@ using Triangle = std::array<int, 3>;  // 0-based vertex indices
 using Tet = std::array<int, 4>;       // 0-based vertex indices
 
 // A closed triangle surface. Triangles are oriented outward (right-hand rule).
+// - triangle_markers: a marker per triangle (a boundary condition's surface
+//   id: a Medit reference, a Gmsh physical or entity tag, an OBJ group, an
+//   STL solid), carried to TetMesh::boundary_markers; empty when the input
+//   has none, which the writers take as marker 1 everywhere.
 struct SurfaceMesh {
   std::vector<Point3> points;
   std::vector<Triangle> triangles;
+  std::vector<int> triangle_markers;
 };
 
 // A tetrahedral mesh.
@@ -22,12 +27,15 @@ struct SurfaceMesh {
 //   bit-exact, followed by the interior (Steiner) vertices.
 // - tets: positively oriented, i.e. orientation(p0, p1, p2, p3) > 0.
 // - boundary: the boundary triangles, oriented outward.
+// - boundary_markers: a marker per boundary triangle, or empty (marker 1
+//   everywhere); a mesh of a SurfaceMesh has its triangle_markers.
 // - tet_stage: the step that made each tet (may be empty): 1 or 2 for the
 //   advancing front's stages, 3 for a tet made by the optimisation's moves.
 struct TetMesh {
   std::vector<Point3> points;
   std::vector<Tet> tets;
   std::vector<Triangle> boundary;
+  std::vector<int> boundary_markers;
   std::vector<std::uint8_t> tet_stage;
 };
 

@@ -89,11 +89,27 @@ py::array_t<double> points_to_array(const std::vector<Point3>& points) {
   return a;
 }
 
-py::array_t<std::int64_t> tets_to_array(const std::vector<Tet>& tets) {
-  py::array_t<std::int64_t> a({py::ssize_t(tets.size()), py::ssize_t(4)});
+template <std::size_t K>
+py::array_t<std::int64_t> cells_to_array(const std::vector<std::array<int, K>>& cells) {
+  py::array_t<std::int64_t> a({py::ssize_t(cells.size()), py::ssize_t(K)});
   auto view = a.mutable_unchecked<2>();
-  for (std::size_t r = 0; r < tets.size(); ++r)
-    for (int k = 0; k < 4; ++k) view(r, k) = tets[r][k];
+  for (std::size_t r = 0; r < cells.size(); ++r)
+    for (std::size_t k = 0; k < K; ++k) view(r, k) = cells[r][k];
+  return a;
+}
+
+py::array_t<std::int64_t> tets_to_array(const std::vector<Tet>& tets) {
+  return cells_to_array(tets);
+}
+
+py::array_t<std::int64_t> triangles_to_array(const std::vector<Triangle>& triangles) {
+  return cells_to_array(triangles);
+}
+
+py::array_t<std::int64_t> markers_to_array(const std::vector<int>& markers, std::size_t count) {
+  py::array_t<std::int64_t> a(py::ssize_t{static_cast<py::ssize_t>(count)});
+  auto view = a.mutable_unchecked<1>();
+  for (std::size_t r = 0; r < count; ++r) view(r) = markers.empty() ? 1 : markers[r];
   return a;
 }
 

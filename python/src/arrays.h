@@ -28,8 +28,11 @@ std::vector<Triangle> triangles_from_array(const py::handle& object, const char*
 std::vector<Tet> tets_from_array(const py::handle& object, const char* name,
                                  std::size_t vertex_count);
 
-// float64 (N, 3) and int64 (N, 4) copies.
+// float64 (N, 3), int64 (N, 4) and (N, 3) copies.
 py::array_t<double> points_to_array(const std::vector<Point3>& points);
 py::array_t<std::int64_t> tets_to_array(const std::vector<Tet>& tets);
+py::array_t<std::int64_t> triangles_to_array(const std::vector<Triangle>& triangles);
+// int64 (count,): the markers, or 1 for each of `count` when there are none.
+py::array_t<std::int64_t> markers_to_array(const std::vector<int>& markers, std::size_t count);
 
 }  // namespace tetfront::python

@@ -179,6 +179,25 @@ PYBIND11_MODULE(_tetfront, m) {
       "the CLI's message.");
 
   m.def(
+      "read_surface",
+      [](const std::string& path, bool orient) {
+        SurfaceMesh surface;
+        {
+          py::gil_scoped_release release;
+          surface = read_surface(path, orient);
+        }
+        return py::make_tuple(points_to_array(surface.points),
+                              triangles_to_array(surface.triangles),
+                              markers_to_array(surface.triangle_markers, surface.triangles.size()));
+      },
+      py::arg("path"), py::arg("orient") = false,
+      "Reads and validates a surface file as mesh_file() does and returns (points,\n"
+      "triangles, markers): float64 (N, 3), int64 (M, 3), and int64 (M,), each triangle's\n"
+      "boundary marker (its Medit reference, Gmsh physical group, OBJ group or STL solid;\n"
+      "1 where the file has none). mesh(points, triangles) keeps these triangles as its\n"
+      "boundary, so the markers are those of the mesh's boundary triangles too.");
+
+  m.def(
       "quality",
       [](const py::object& points, const py::object& tets) {
         const TetMesh mesh = tet_mesh_from_arrays(points, tets);

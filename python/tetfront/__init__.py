@@ -3,6 +3,8 @@
     import numpy as np, tetfront
     points, tets, report = tetfront.mesh(surface_points, surface_triangles, size=0.1)
     points, tets, report = tetfront.mesh_file("data/cube_h12.off")
+    points, triangles, markers = tetfront.read_surface("part.msh")
+                                            # markers: each triangle's group
     tetfront.quality(points, tets)          # dict, as `tetfront quality --json`
     tetfront.check(points, tets, surface=(surface_points, surface_triangles))
                                             # dict, as `tetfront check --json`
@@ -23,6 +25,7 @@ from ._tetfront import (
     plot_quality,
     plot_slice,
     quality,
+    read_surface,
 )
 
 __all__ = [
@@ -35,4 +38,5 @@ __all__ = [
     "plot_quality",
     "plot_slice",
     "quality",
+    "read_surface",
 ]

@@ -1,5 +1,6 @@
 #include "cli/report.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -123,12 +124,31 @@ std::string describe_front_left(const MeshResult& r) {
   return std::to_string(r.front_components_left) + " components; the largest, " + box;
 }
 
+namespace {
+
+// ", N boundary markers (a, b, ...)" for a surface with markers: the
+// distinct values, the first few.
+std::string marker_summary(std::vector<int> markers) {
+  if (markers.empty()) return "";
+  std::sort(markers.begin(), markers.end());
+  markers.erase(std::unique(markers.begin(), markers.end()), markers.end());
+  constexpr std::size_t kListed = 8;
+  std::string out = ", " + std::to_string(markers.size()) + " boundary marker" +
+                    (markers.size() == 1 ? "" : "s") + " (";
+  for (std::size_t i = 0; i < markers.size() && i < kListed; ++i)
+    out += (i ? ", " : "") + std::to_string(markers[i]);
+  return out + (markers.size() > kListed ? ", ...)" : ")");
+}
+
+}  // namespace
+
 std::string format_mesh_report(const std::string& input, const SurfaceMesh& surface,
                                const MeshResult& r, const quality::QualityReport& q) {
   const double generated = double(r.stage1_tets + r.stage2_tets);
   const double tets = double(r.mesh.tets.size());
   std::string out = "input: " + input + " (" + std::to_string(surface.points.size()) +
-                    " vertices, " + std::to_string(surface.triangles.size()) + " triangles)\n";
+                    " vertices, " + std::to_string(surface.triangles.size()) + " triangles" +
+                    marker_summary(surface.triangle_markers) + ")\n";
   const SizeFieldReport& f = r.size_field;
   if (f.graded)
     out += format("size: graded (gradation %.3g), h %.4g..%.4g", f.gradation, f.h_min,

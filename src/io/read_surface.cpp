@@ -388,15 +388,53 @@ void read_obj_face(const LineReader& r, Soup& soup) {
   soup.faces.push_back(std::move(face));
 }
 
+// Face markers from group names, numbered 1, 2, ... in the order their
+// first faces come; kept only when two groups or more have faces.
+class GroupMarkers {
+ public:
+  void enter(std::string group) {
+    current_ = std::move(group);
+    marker_ = 0;  // looked up at its first face
+  }
+  void face_added(Soup& soup) {
+    if (marker_ == 0)
+      marker_ = numbers_.try_emplace(current_, int(numbers_.size()) + 1).first->second;
+    soup.face_markers.resize(soup.faces.size(), marker_);
+  }
+  void finish(Soup& soup) const {
+    if (numbers_.size() < 2) soup.face_markers.clear();
+  }
+
+ private:
+  std::unordered_map<std::string, int> numbers_;  // of the groups with faces
+  std::string current_ = "default";               // OBJ's group before any `g`
+  int marker_ = 0;                                 // current_'s number, once known
+};
+
+// The name a `g` or `o` record gives (its tokens after the keyword).
+std::string obj_group_name(const std::vector<std::string_view>& t) {
+  std::string name;
+  for (std::size_t k = 1; k < t.size(); ++k) (name += k > 1 ? " " : "") += std::string(t[k]);
+  return name;
+}
+
 Soup read_obj(std::string_view text, const std::string& name) {
   LineReader r(text, name, "OBJ", true);
   Soup soup;
+  GroupMarkers groups;
   while (r.next()) {
     const std::string_view keyword = r.tokens()[0];
-    if (keyword == "v") read_obj_vertex(r, soup);
-    else if (keyword == "f") read_obj_face(r, soup);
-    // Other records (vt, vn, g, o, s, usemtl, l, ...) carry nothing we need.
+    if (keyword == "v") {
+      read_obj_vertex(r, soup);
+    } else if (keyword == "f") {
+      read_obj_face(r, soup);
+      groups.face_added(soup);
+    } else if (keyword == "g" || keyword == "o") {
+      groups.enter(obj_group_name(r.tokens()));  // the faces' marker from here on
+    }
+    // Other records (vt, vn, s, usemtl, l, ...) carry nothing we need.
   }
+  groups.finish(soup);
   return soup;
 }
 
@@ -461,10 +499,12 @@ Soup read_ascii_stl(std::string_view text, const std::string& name) {
   CornerMerger merger(soup);
   ts.expect("solid");
   ts.skip_line();  // the solid's name
+  int solid = 1;   // the facets' marker: their solid, 1, 2, ... (kept when 2 or more)
   for (;;) {
     const std::string_view token = ts.require("endsolid");
     if (iequals(token, "facet")) {
       read_stl_facet(ts, merger, soup);
+      soup.face_markers.resize(soup.faces.size(), solid);
       continue;
     }
     if (!iequals(token, "endsolid"))
@@ -475,7 +515,9 @@ Soup read_ascii_stl(std::string_view text, const std::string& name) {
     if (!iequals(more, "solid"))
       fail(ts.where(), "expected 'solid' after 'endsolid', got " + quoted(more));
     ts.skip_line();
+    ++solid;
   }
+  if (solid == 1) soup.face_markers.clear();
   return soup;
 }
 
@@ -880,6 +922,7 @@ Soup soup_of_mesh(std::string_view bytes, const std::string& format, const std::
   soup.points = mesh.points;
   soup.point_lines.assign(mesh.points.size(), 0);
   for (const Triangle& t : mesh.boundary) soup.faces.push_back({{t[0], t[1], t[2]}, 0});
+  soup.face_markers = mesh.boundary_markers;
   return soup;
 }
 

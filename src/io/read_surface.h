@@ -36,6 +36,7 @@ struct Soup {
   std::vector<Point3> points;
   std::vector<int> point_lines;  // 1-based line of each point, 0 when unknown
   std::vector<SoupFace> faces;
+  std::vector<int> face_markers;  // per face (SurfaceMesh::triangle_markers), or empty
 };
 
 // Reads the file at `path`; the format is chosen by its extension.

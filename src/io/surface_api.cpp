@@ -13,6 +13,7 @@ io::Soup soup_of(const SurfaceMesh& surface) {
   soup.faces.reserve(surface.triangles.size());
   for (const Triangle& t : surface.triangles)
     soup.faces.push_back(io::SoupFace{{t[0], t[1], t[2]}, 0});
+  soup.face_markers = surface.triangle_markers;
   return soup;
 }
 

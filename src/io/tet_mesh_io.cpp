@@ -14,6 +14,7 @@
 #include <cstring>
 #include <filesystem>
 #include <limits>
+#include <map>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -140,9 +141,17 @@ void check_writable(const TetMesh& mesh, const std::string& path) {
   for (std::size_t i = 0; i < mesh.tets.size(); ++i) check_cell(mesh.tets[i], "tet", i);
   for (std::size_t i = 0; i < mesh.boundary.size(); ++i)
     check_cell(mesh.boundary[i], "boundary triangle", i);
+  if (!mesh.boundary_markers.empty() && mesh.boundary_markers.size() != mesh.boundary.size())
+    refuse("boundary_markers has " + std::to_string(mesh.boundary_markers.size()) +
+           " entries for " + std::to_string(mesh.boundary.size()) + " boundary triangles");
   if (!mesh.tet_stage.empty() && mesh.tet_stage.size() != mesh.tets.size())
     refuse("tet_stage has " + std::to_string(mesh.tet_stage.size()) + " entries for " +
            std::to_string(mesh.tets.size()) + " tets");
+}
+
+// Boundary triangle i's marker: 1 when the mesh has none.
+int marker_of(const TetMesh& mesh, std::size_t i) {
+  return mesh.boundary_markers.empty() ? 1 : mesh.boundary_markers[i];
 }
 
 template <class Cell>
@@ -159,9 +168,9 @@ void write_medit_body(const TetMesh& mesh, AtomicWriter& out) {
     out.real(p[0]).ch(' ').real(p[1]).ch(' ').real(p[2]).text(" 0\n");
   if (!mesh.boundary.empty()) {
     out.text("Triangles\n").integer(mesh.boundary.size()).ch('\n');
-    for (const Triangle& t : mesh.boundary) {
-      put_cell_one_based(out, t);
-      out.text(" 1\n");
+    for (std::size_t i = 0; i < mesh.boundary.size(); ++i) {
+      put_cell_one_based(out, mesh.boundary[i]);
+      out.ch(' ').integer(marker_of(mesh, i)).ch('\n');
     }
   }
   if (!mesh.tets.empty()) {
@@ -186,32 +195,66 @@ std::array<double, 6> bounding_box(const TetMesh& mesh) {
   return box;
 }
 
-// Gmsh 4.1: one surface entity (tag 1) holding the boundary triangles, one
-// volume entity (tag 1) bounded by it holding the nodes and the tets.
-void write_gmsh_header(const TetMesh& mesh, AtomicWriter& out) {
-  const bool has_surface = !mesh.boundary.empty();
+// The boundary's surface entities in a .msh: one per distinct marker,
+// ascending, tagged 1, 2, ...; each marker > 0 is also its physical tag.
+struct GmshSurfaces {
+  std::vector<int> markers;                  // of entity tag i + 1
+  std::vector<std::vector<int>> triangles;   // per entity, in boundary order
+};
+
+GmshSurfaces gmsh_surfaces(const TetMesh& mesh) {
+  GmshSurfaces g;
+  if (mesh.boundary.empty()) return g;
+  g.markers = mesh.boundary_markers.empty() ? std::vector<int>{1} : mesh.boundary_markers;
+  std::sort(g.markers.begin(), g.markers.end());
+  g.markers.erase(std::unique(g.markers.begin(), g.markers.end()), g.markers.end());
+  g.triangles.resize(g.markers.size());
+  for (std::size_t i = 0; i < mesh.boundary.size(); ++i) {
+    const auto at = std::lower_bound(g.markers.begin(), g.markers.end(), marker_of(mesh, i));
+    g.triangles[at - g.markers.begin()].push_back(int(i));
+  }
+  return g;
+}
+
+// Gmsh 4.1: a surface entity per marker (gmsh_surfaces) holding its boundary
+// triangles, one volume entity (tag 1) bounded by them holding the nodes and
+// the tets. Physical names: "boundary" when every marker is 1 (or none are
+// given), else "boundary_M" per marker M > 0; the volume is physical 2, "domain".
+void write_gmsh_header(const TetMesh& mesh, const GmshSurfaces& surfaces, AtomicWriter& out) {
+  const bool plain = surfaces.markers.size() == 1 && surfaces.markers[0] == 1;
+  std::vector<int> physical;
+  for (int m : surfaces.markers)
+    if (m > 0) physical.push_back(m);
   out.text("$MeshFormat\n4.1 0 8\n$EndMeshFormat\n");
-  out.text("$PhysicalNames\n").integer(has_surface ? 2 : 1).ch('\n');
-  if (has_surface) out.text("2 1 \"boundary\"\n");
+  out.text("$PhysicalNames\n").integer(physical.size() + 1).ch('\n');
+  for (int m : physical) {
+    out.text("2 ").integer(m).text(" \"boundary");
+    if (!plain) out.ch('_').integer(m);
+    out.text("\"\n");
+  }
   out.text("3 2 \"domain\"\n$EndPhysicalNames\n");
   const auto box = bounding_box(mesh);
   auto put_box = [&] {
     for (const double x : box) out.ch(' ').real(x);
   };
-  out.text("$Entities\n0 0 ").integer(has_surface ? 1 : 0).text(" 1\n");
-  if (has_surface) {
-    out.ch('1');
+  out.text("$Entities\n0 0 ").integer(surfaces.markers.size()).text(" 1\n");
+  for (std::size_t e = 0; e < surfaces.markers.size(); ++e) {
+    const int m = surfaces.markers[e];
+    out.integer(e + 1LL);
     put_box();
-    out.text(" 1 1 0\n");  // one physical tag (1), no bounding curves
+    if (m > 0) out.text(" 1 ").integer(m).text(" 0\n");  // its physical tag, no bounding curves
+    else out.text(" 0 0\n");
   }
   out.ch('1');
   put_box();
-  out.text(has_surface ? " 1 2 1 1\n" : " 1 2 0\n");  // physical 2, bounding surface 1
-  out.text("$EndEntities\n");
+  out.text(" 1 2 ").integer(surfaces.markers.size());  // physical 2, bounded by the surfaces
+  for (std::size_t e = 0; e < surfaces.markers.size(); ++e) out.ch(' ').integer(e + 1LL);
+  out.text("\n$EndEntities\n");
 }
 
 void write_gmsh_body(const TetMesh& mesh, AtomicWriter& out) {
-  write_gmsh_header(mesh, out);
+  const GmshSurfaces surfaces = gmsh_surfaces(mesh);
+  write_gmsh_header(mesh, surfaces, out);
   const long long n = mesh.points.size();
   out.text("$Nodes\n").integer(n ? 1 : 0).ch(' ').integer(n).ch(' ');
   out.integer(n ? 1 : 0).ch(' ').integer(n).ch('\n');
@@ -224,15 +267,15 @@ void write_gmsh_body(const TetMesh& mesh, AtomicWriter& out) {
   out.text("$EndNodes\n");
 
   const long long triangles = mesh.boundary.size(), tets = mesh.tets.size();
-  const int blocks = (triangles ? 1 : 0) + (tets ? 1 : 0);
+  const long long blocks = (long long)surfaces.markers.size() + (tets ? 1 : 0);
   out.text("$Elements\n").integer(blocks).ch(' ').integer(triangles + tets).ch(' ');
   out.integer(triangles + tets ? 1 : 0).ch(' ').integer(triangles + tets).ch('\n');
   long long tag = 0;
-  if (triangles) {
-    out.text("2 1 2 ").integer(triangles).ch('\n');
-    for (const Triangle& t : mesh.boundary) {
+  for (std::size_t e = 0; e < surfaces.markers.size(); ++e) {
+    out.text("2 ").integer(e + 1LL).text(" 2 ").integer(surfaces.triangles[e].size()).ch('\n');
+    for (int i : surfaces.triangles[e]) {
       out.integer(++tag).ch(' ');
-      put_cell_one_based(out, t);
+      put_cell_one_based(out, mesh.boundary[i]);
       out.ch('\n');
     }
   }
@@ -328,7 +371,8 @@ void write_vtu_body(const TetMesh& mesh, AtomicWriter& out) {
 }
 
 // VTK legacy 4.2: the tets (VTK_TETRA) and then the boundary triangles
-// (VTK_TRIANGLE), 0-based; no cell data (.vtu has the quality arrays).
+// (VTK_TRIANGLE), 0-based; cell data only for a mesh with boundary markers:
+// "boundary_marker", 0 on the tets (.vtu has the quality arrays).
 void write_vtk_body(const TetMesh& mesh, AtomicWriter& out) {
   out.text("# vtk DataFile Version 4.2\ntetfront\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS ")
       .integer(mesh.points.size()).text(" double\n");
@@ -344,12 +388,17 @@ void write_vtk_body(const TetMesh& mesh, AtomicWriter& out) {
   out.text("CELL_TYPES ").integer(cells).ch('\n');
   for (std::size_t i = 0; i < mesh.tets.size(); ++i) out.text("10\n");
   for (std::size_t i = 0; i < mesh.boundary.size(); ++i) out.text("5\n");
+  if (mesh.boundary_markers.empty()) return;
+  out.text("CELL_DATA ").integer(cells).text("\nSCALARS boundary_marker int 1\n");
+  out.text("LOOKUP_TABLE default\n");
+  for (std::size_t i = 0; i < mesh.tets.size(); ++i) out.text("0\n");
+  for (int m : mesh.boundary_markers) out.integer(m).ch('\n');
 }
 
 // TetGen's files, numbered from 1 (its default without -z): .node "i x y z",
-// .ele "i a b c d" (positively oriented, as TetGen's own), .face "i a b c 1"
-// (boundary marker 1; the input triangles as given, outward, where TetGen
-// writes its own faces inward).
+// .ele "i a b c d" (positively oriented, as TetGen's own), .face "i a b c m"
+// (m the boundary marker, 1 when the mesh has none; the input triangles as
+// given, outward, where TetGen writes its own faces inward).
 void write_tetgen_node(const TetMesh& mesh, AtomicWriter& out) {
   out.integer(mesh.points.size()).text(" 3 0 0\n");
   for (std::size_t i = 0; i < mesh.points.size(); ++i) {
@@ -372,7 +421,12 @@ void write_tetgen_ele(const TetMesh& mesh, AtomicWriter& out) {
   write_tetgen_cells(mesh.tets, " 4 0\n", "\n", out);
 }
 void write_tetgen_face(const TetMesh& mesh, AtomicWriter& out) {
-  write_tetgen_cells(mesh.boundary, " 1\n", " 1\n", out);
+  out.integer(mesh.boundary.size()).text(" 1\n");
+  for (std::size_t i = 0; i < mesh.boundary.size(); ++i) {
+    out.integer(i + 1LL).ch(' ');
+    put_cell_one_based(out, mesh.boundary[i]);
+    out.ch(' ').integer(marker_of(mesh, i)).ch('\n');
+  }
 }
 
 template <class Body>
@@ -604,8 +658,10 @@ int medit_skipped_entry_size(const std::string& keyword) {
   return -1;
 }
 
+// The cells of a section and, when `refs`, their references.
 template <std::size_t N>
-void read_medit_cells(Cursor& in, std::vector<std::array<int, N>>& cells, IndexBound& bound) {
+void read_medit_cells(Cursor& in, std::vector<std::array<int, N>>& cells, IndexBound& bound,
+                      std::vector<int>* refs = nullptr) {
   const std::size_t count = in.count("an element count");
   reserve_capped(cells, count, in);
   for (std::size_t i = 0; i < count; ++i) {
@@ -615,7 +671,8 @@ void read_medit_cells(Cursor& in, std::vector<std::array<int, N>>& cells, IndexB
       bound.note(v, in.token_line());
       cell[k] = static_cast<int>(v - 1);
     }
-    in.integer("a reference");
+    const std::int64_t ref = in.integer("a reference", INT_MIN, INT_MAX);
+    if (refs) refs->push_back(static_cast<int>(ref));
     cells.push_back(cell);
   }
 }
@@ -735,14 +792,15 @@ bool is_gmsh_point_or_line(std::int64_t type) {
   return type == 15 || type == 1 || type == 8 || type == 26 || type == 27 || type == 28;
 }
 
-// Reads one element of `type` after its tag: a tet, a triangle, or a point or
-// line that is skipped (the rest of its line).
+// Reads one element of `type` after its tag: a tet, a triangle (with
+// `marker`), or a point or line that is skipped (the rest of its line).
 void read_gmsh_element(Cursor& in, std::int64_t type, bool skippable, const NodeTags& tags,
-                       TetMesh& mesh) {
+                       int marker, TetMesh& mesh) {
   if (type == 4) {
     mesh.tets.push_back(read_gmsh_cell<4>(in, tags));
   } else if (type == 2) {
     mesh.boundary.push_back(read_gmsh_cell<3>(in, tags));
+    mesh.boundary_markers.push_back(marker);
   } else if (skippable) {
     in.skip_line();
   } else {
@@ -751,7 +809,56 @@ void read_gmsh_element(Cursor& in, std::int64_t type, bool skippable, const Node
   }
 }
 
-void read_gmsh_elements(Cursor& in, GmshVersion version, const NodeTags& tags, TetMesh& mesh) {
+// 4.1 surface entity tags to their first physical tags, from $Entities.
+using GmshPhysicals = std::map<std::int64_t, std::int64_t>;
+
+// Skips a 4.1 $Entities entry's box (or point) and reads its physical tags
+// (the first kept) and, unless a point, its bounding entities.
+std::optional<std::int64_t> read_gmsh_entity(Cursor& in, bool point) {
+  for (int k = 0; k < (point ? 3 : 6); ++k) in.real("an entity coordinate");
+  std::optional<std::int64_t> first;
+  const std::size_t physicals = in.count("a physical tag count");
+  for (std::size_t k = 0; k < physicals; ++k) {
+    const std::int64_t tag = in.integer("a physical tag", INT_MIN, INT_MAX);
+    if (!first) first = tag;
+  }
+  if (!point) {
+    const std::size_t bounding = in.count("a bounding entity count");
+    for (std::size_t k = 0; k < bounding; ++k) in.integer("a bounding entity tag");
+  }
+  return first;
+}
+
+GmshPhysicals read_gmsh_entities(Cursor& in) {
+  std::size_t counts[4];
+  for (std::size_t& c : counts) c = in.count("an entity count");
+  GmshPhysicals surfaces;
+  for (int dim = 0; dim < 4; ++dim)
+    for (std::size_t i = 0; i < counts[dim]; ++i) {
+      const std::int64_t tag = in.integer("an entity tag", INT_MIN, INT_MAX);
+      const std::optional<std::int64_t> physical = read_gmsh_entity(in, dim == 0);
+      if (dim == 2 && physical) surfaces[tag] = *physical;
+    }
+  return surfaces;
+}
+
+// A triangle's marker in 2.2: its physical tag (the first), else, where
+// that is 0 or absent, its elementary tag (the second); 1 with no tags.
+int gmsh_v2_marker(const std::int64_t* element_tags, std::size_t count) {
+  if (count >= 1 && element_tags[0] != 0) return int(element_tags[0]);
+  if (count >= 2) return int(element_tags[1]);
+  return 1;
+}
+
+// The marker of a 4.1 surface entity: its first physical tag ($Entities),
+// else its own tag.
+int gmsh_v41_marker(const GmshPhysicals& physicals, std::int64_t entity) {
+  const auto it = physicals.find(entity);
+  return int(it != physicals.end() ? it->second : entity);
+}
+
+void read_gmsh_elements(Cursor& in, GmshVersion version, const NodeTags& tags,
+                        const GmshPhysicals& physicals, TetMesh& mesh) {
   if (version == GmshVersion::v2) {
     const std::size_t count = in.count("an element count");
     reserve_capped(mesh.tets, count, in);
@@ -759,8 +866,13 @@ void read_gmsh_elements(Cursor& in, GmshVersion version, const NodeTags& tags, T
       in.integer("an element tag");
       const std::int64_t type = in.integer("an element type");
       const std::size_t tag_count = in.count("a tag count");
-      for (std::size_t k = 0; k < tag_count; ++k) in.integer("an element tag value");
-      read_gmsh_element(in, type, is_gmsh_point_or_line(type), tags, mesh);
+      std::int64_t first_tags[2] = {0, 0};  // physical, elementary: ints in Gmsh
+      for (std::size_t k = 0; k < tag_count; ++k) {
+        if (k < 2) first_tags[k] = in.integer("an element tag value", INT_MIN, INT_MAX);
+        else in.integer("an element tag value");
+      }
+      read_gmsh_element(in, type, is_gmsh_point_or_line(type), tags,
+                        gmsh_v2_marker(first_tags, std::min<std::size_t>(tag_count, 2)), mesh);
     }
     return;
   }
@@ -772,13 +884,14 @@ void read_gmsh_elements(Cursor& in, GmshVersion version, const NodeTags& tags, T
   std::size_t seen = 0;
   for (std::size_t b = 0; b < blocks; ++b) {
     const std::int64_t dim = in.integer("an entity dimension", 0, 3);
-    in.integer("an entity tag");
+    const std::int64_t entity = in.integer("an entity tag", INT_MIN, INT_MAX);
     const std::int64_t type = in.integer("an element type");
     const std::size_t count = in.count("an element count");
     const bool skippable = dim <= 1 || is_gmsh_point_or_line(type);
+    const int marker = gmsh_v41_marker(physicals, entity);
     for (std::size_t i = 0; i < count; ++i) {
       in.integer("an element tag");
-      read_gmsh_element(in, type, skippable, tags, mesh);
+      read_gmsh_element(in, type, skippable, tags, marker, mesh);
     }
     seen += count;
   }
@@ -953,17 +1066,22 @@ int checked_nodes_per_element(BinaryCursor& in, std::int64_t type) {
   return nodes;
 }
 
-// One element's node tags, kept when it is a tet or a triangle.
+// One element's node tags, kept when it is a tet or a triangle (with
+// `marker`).
 void add_gmsh_element(BinaryCursor& in, std::int64_t type, const std::int64_t* node_tags,
-                      const NodeTags& tags, TetMesh& mesh) {
+                      const NodeTags& tags, int marker, TetMesh& mesh) {
   if (type != 4 && type != 2) return;
   int v[4];
   for (int k = 0; k < (type == 4 ? 4 : 3); ++k) {
     v[k] = tags.index_of(node_tags[k]);
     if (v[k] < 0) in.fail("unknown node tag " + std::to_string(node_tags[k]));
   }
-  if (type == 4) mesh.tets.push_back({v[0], v[1], v[2], v[3]});
-  else mesh.boundary.push_back({v[0], v[1], v[2]});
+  if (type == 4) {
+    mesh.tets.push_back({v[0], v[1], v[2], v[3]});
+  } else {
+    mesh.boundary.push_back({v[0], v[1], v[2]});
+    mesh.boundary_markers.push_back(marker);
+  }
 }
 
 GmshNodes read_gmsh_binary_nodes(BinaryCursor& in, const GmshFormat& f) {
@@ -1022,17 +1140,45 @@ void read_gmsh_binary_elements_v2(BinaryCursor& in, const NodeTags& tags, TetMes
     in.require(follow, 4 * ints, "an element block");
     for (std::int32_t i = 0; i < follow; ++i) {
       std::int64_t node_tags[6];
+      std::int64_t element_tags[2] = {0, 0};
       for (std::size_t k = 0; k < ints; ++k) {
         const std::int32_t v = in.get<std::int32_t>("an element");
         if (k + nodes >= ints) node_tags[k + nodes - ints] = v;
+        else if (k >= 1 && k <= 2) element_tags[k - 1] = v;
       }
-      add_gmsh_element(in, type, node_tags, tags, mesh);
+      add_gmsh_element(in, type, node_tags, tags,
+                       gmsh_v2_marker(element_tags, std::min<std::size_t>(tag_count, 2)), mesh);
     }
     seen += static_cast<std::size_t>(follow);
   }
 }
 
-void read_gmsh_binary_elements_v41(BinaryCursor& in, const GmshFormat& f, const NodeTags& tags, TetMesh& mesh) {
+// $Entities of a binary 4.1 file (as read_gmsh_entities): int tags,
+// double coordinates, size_t counts.
+GmshPhysicals read_gmsh_binary_entities(BinaryCursor& in, const GmshFormat& f) {
+  std::size_t counts[4];
+  for (std::size_t& c : counts) c = in.size_field(f.data_size, "an entity count");
+  GmshPhysicals surfaces;
+  for (int dim = 0; dim < 4; ++dim)
+    for (std::size_t i = 0; i < counts[dim]; ++i) {
+      const std::int32_t tag = in.get<std::int32_t>("an entity tag");
+      for (int k = 0; k < (dim == 0 ? 3 : 6); ++k) in.get<double>("an entity coordinate");
+      const std::size_t physicals = in.size_field(f.data_size, "a physical tag count");
+      in.require(physicals, 4, "physical tags");
+      for (std::size_t k = 0; k < physicals; ++k) {
+        const std::int32_t physical = in.get<std::int32_t>("a physical tag");
+        if (dim == 2 && k == 0) surfaces[tag] = physical;
+      }
+      if (dim == 0) continue;
+      const std::size_t bounding = in.size_field(f.data_size, "a bounding entity count");
+      in.require(bounding, 4, "bounding entity tags");
+      for (std::size_t k = 0; k < bounding; ++k) in.get<std::int32_t>("a bounding entity tag");
+    }
+  return surfaces;
+}
+
+void read_gmsh_binary_elements_v41(BinaryCursor& in, const GmshFormat& f, const NodeTags& tags,
+                                   const GmshPhysicals& physicals, TetMesh& mesh) {
   const std::size_t blocks = in.size_field(f.data_size, "an entity block count");
   const std::size_t total = in.size_field(f.data_size, "an element count");
   in.size_field(f.data_size, "a minimum element tag");
@@ -1040,7 +1186,7 @@ void read_gmsh_binary_elements_v41(BinaryCursor& in, const GmshFormat& f, const 
   std::size_t seen = 0;
   for (std::size_t b = 0; b < blocks; ++b) {
     in.get<std::int32_t>("an entity dimension");
-    in.get<std::int32_t>("an entity tag");
+    const int marker = gmsh_v41_marker(physicals, in.get<std::int32_t>("an entity tag"));
     const std::int32_t type = in.get<std::int32_t>("an element type");
     const int nodes = checked_nodes_per_element(in, type);
     const std::size_t count = in.size_field(f.data_size, "an element count");
@@ -1050,7 +1196,7 @@ void read_gmsh_binary_elements_v41(BinaryCursor& in, const GmshFormat& f, const 
       in.size_field(f.data_size, "an element tag");
       std::int64_t node_tags[6];
       for (int k = 0; k < nodes; ++k) node_tags[k] = static_cast<std::int64_t>(in.size_field(f.data_size, "a node tag"));
-      add_gmsh_element(in, type, node_tags, tags, mesh);
+      add_gmsh_element(in, type, node_tags, tags, marker, mesh);
     }
     seen += count;
   }
@@ -1064,6 +1210,7 @@ TetMesh parse_gmsh_binary(std::string_view bytes, std::size_t pos, const GmshFor
   BinaryCursor in(bytes, pos, name, f.swap_bytes);
   TetMesh mesh;
   std::optional<NodeTags> tags;
+  GmshPhysicals physicals;  // set by $Entities (4.1)
   bool have_elements = false;
   while (!in.at_end()) {
     const std::string_view section = in.word("a section");
@@ -1079,9 +1226,13 @@ TetMesh parse_gmsh_binary(std::string_view bytes, std::size_t pos, const GmshFor
       if (!tags) in.fail("$Elements before $Nodes");
       if (have_elements) in.fail("a second $Elements section");
       if (f.version == GmshVersion::v2) read_gmsh_binary_elements_v2(in, *tags, mesh);
-      else read_gmsh_binary_elements_v41(in, f, *tags, mesh);
+      else read_gmsh_binary_elements_v41(in, f, *tags, physicals, mesh);
       in.expect("$EndElements");
       have_elements = true;
+    } else if (section == "$Entities" && f.version == GmshVersion::v41) {
+      if (have_elements) in.fail("$Entities after $Elements");
+      physicals = read_gmsh_binary_entities(in, f);
+      in.expect("$EndEntities");
     } else {
       in.skip_past("$End" + std::string(section.substr(1)));
     }
@@ -1642,7 +1793,7 @@ TetMesh parse_medit(std::string_view text, const std::string& name) {
       have_vertices = true;
       read_medit_vertices(in, mesh.points);
     } else if (keyword == "triangles") {
-      read_medit_cells(in, mesh.boundary, bound);
+      read_medit_cells(in, mesh.boundary, bound, &mesh.boundary_markers);
     } else if (keyword == "tetrahedra") {
       read_medit_cells(in, mesh.tets, bound);
     } else if (keyword == "hexahedra" || keyword == "prisms" || keyword == "pyramids") {
@@ -1666,6 +1817,7 @@ TetMesh parse_gmsh(std::string_view file, const std::string& name) {
   const GmshVersion version = format.version;
   TetMesh mesh;
   std::optional<NodeTags> tags;  // set by $Nodes
+  GmshPhysicals physicals;       // set by $Entities (4.1)
   bool have_elements = false;
   while (!in.at_end()) {
     const std::string_view section = in.token("a section");
@@ -1680,9 +1832,13 @@ TetMesh parse_gmsh(std::string_view file, const std::string& name) {
     } else if (section == "$Elements") {
       if (!tags) in.fail("$Elements before $Nodes");
       if (have_elements) in.fail("a second $Elements section");
-      read_gmsh_elements(in, version, *tags, mesh);
+      read_gmsh_elements(in, version, *tags, physicals, mesh);
       in.expect("$EndElements");
       have_elements = true;
+    } else if (section == "$Entities" && version == GmshVersion::v41) {
+      if (have_elements) in.fail("$Entities after $Elements");
+      physicals = read_gmsh_entities(in);
+      in.expect("$EndEntities");
     } else {
       skip_gmsh_section(in, section);
     }

@@ -57,6 +57,9 @@ void check_sizes(const Context& c) {
   if (c.soup.faces.empty()) c.at_file("no faces");
   if (c.soup.points.size() > INT_MAX || c.soup.faces.size() > INT_MAX)
     c.at_file("too many vertices or faces (more than 2^31-1)");
+  if (!c.soup.face_markers.empty() && c.soup.face_markers.size() != c.soup.faces.size())
+    c.at_file(str(c.soup.face_markers.size()) + " triangle markers for " +
+              str(c.soup.faces.size()) + " triangles");
 }
 
 void check_finite(const Context& c) {
@@ -442,7 +445,7 @@ SurfaceMesh validate_soup(const Soup& soup, const std::string& name, bool orient
   Mesh mesh = build_mesh(c, triangles);
   check_no_self_intersections(c, mesh);
   if (orient_outward(c, mesh, orient)) triangles = triangles_as_in(mesh, std::move(triangles));
-  return SurfaceMesh{soup.points, std::move(triangles)};
+  return SurfaceMesh{soup.points, std::move(triangles), soup.face_markers};
 }
 
 }  // namespace tetfront::io

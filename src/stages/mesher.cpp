@@ -312,6 +312,8 @@ MeshResult mesh_surface_with_clock(const SurfaceMesh& surface, const Options& op
     result = build_mesh(scaled_surface(surface, k), scaled, seconds);
     scale_back(result, surface, k);
   }
+  // The boundary is the input's triangles, in its order: so are its markers.
+  result.mesh.boundary_markers = surface.triangle_markers;
   // On the returned coordinates: a Steiner point scaled back to a
   // subnormal one would have rounded.
   if (result.converged && options.certify && result.status != Status::cancelled)

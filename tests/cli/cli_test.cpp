@@ -4,11 +4,13 @@
 
 #include <algorithm>
 #include <catch2/catch.hpp>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -243,6 +245,50 @@ TEST_CASE("cli: .msh, .vtu, .vtk and TetGen outputs", "[cli]") {
   }
   CHECK(out.entries() == std::vector<std::string>{"x.msh", "x.vtk", "x.vtu", "y.ele", "y.face",
                                                   "y.node"});
+}
+
+TEST_CASE("cli: the groups of an OBJ surface become the output's boundary markers", "[cli]") {
+  TempDir scratch, out;
+  const tetfront::SurfaceMesh cube = tetfront::read_surface(kCube);
+  auto number = [](double x) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.17g", x);
+    return std::string(text);
+  };
+  std::string obj;
+  for (const tetfront::Point3& p : cube.points)
+    obj += "v " + number(p[0]) + " " + number(p[1]) + " " + number(p[2]) + "\n";
+  // The triangles on z = 0 in group "bottom", the others in "rest":
+  // numbered 1 and 2 in the order their first triangles come.
+  std::vector<int> expected;
+  int bottom_marker = 0, rest_marker = 0;
+  for (const tetfront::Triangle& t : cube.triangles) {
+    const bool bottom = cube.points[t[0]][2] == 0 && cube.points[t[1]][2] == 0 &&
+                        cube.points[t[2]][2] == 0;
+    int& marker = bottom ? bottom_marker : rest_marker;
+    if (marker == 0) marker = bottom_marker + rest_marker == 0 ? 1 : 2;
+    expected.push_back(marker);
+    obj += std::string(bottom ? "g bottom" : "g rest") + "\nf " + std::to_string(t[0] + 1) + " " +
+           std::to_string(t[1] + 1) + " " + std::to_string(t[2] + 1) + "\n";
+  }
+  REQUIRE(bottom_marker * rest_marker == 2);  // both groups have triangles
+  const std::string input = scratch.file("groups.obj");
+  std::ofstream(input) << obj;
+  for (const char* name : {"g.mesh", "g.msh"}) {
+    INFO(name);
+    const Run r = run_cli({"mesh", input, "-o", out.file(name), "--quiet"}, scratch);
+    INFO(r.out << r.err);
+    REQUIRE(r.exit_code == 0);
+    CHECK_THAT(r.out, Contains("(218 vertices, 432 triangles, 2 boundary markers (1, 2))"));
+    const tetfront::TetMesh m = tetfront::io::read_tet_mesh(out.file(name));
+    REQUIRE(m.boundary_markers.size() == expected.size());
+    // .msh groups the triangles by marker: compare each triangle's marker.
+    std::map<tetfront::Triangle, int> marker_of;
+    for (std::size_t i = 0; i < m.boundary.size(); ++i)
+      marker_of[m.boundary[i]] = m.boundary_markers[i];
+    for (std::size_t i = 0; i < cube.triangles.size(); ++i)
+      CHECK(marker_of[cube.triangles[i]] == expected[i]);
+  }
 }
 
 TEST_CASE("cli: two runs write byte-identical meshes", "[cli]") {

@@ -4,6 +4,7 @@
 // exception) is a finding. What parses is then checked, so the checker also
 // meets arbitrary meshes.
 #include <cstddef>
+#include <cstdlib>
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -43,6 +44,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } catch (const tetfront::InputError&) {
     return 0;  // the expected outcome for garbage
   }
+  // A reader gives no boundary markers or one per boundary triangle.
+  if (!mesh.boundary_markers.empty() && mesh.boundary_markers.size() != mesh.boundary.size())
+    std::abort();
   if (mesh.tets.size() <= 64) tetfront::check_tet_mesh(mesh, nullptr);
   return 0;
 }

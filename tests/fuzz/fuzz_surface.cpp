@@ -8,7 +8,8 @@
 // "fuzz.FMT[:LINE]: error: ..." (":byte N" in binary .msh data). A finding
 // is anything else: a crash, a sanitizer report, another exception
 // (libFuzzer reports the abort), a message breaking that form or whose text
-// begins "internal error", or --orient and the default disagreeing (below).
+// begins "internal error", --orient and the default disagreeing (below), or
+// an accepted surface whose markers are not one per triangle.
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -67,7 +68,15 @@ Outcome validate(const tetfront::io::Soup& soup, bool orient) {
 }
 
 bool same(const tetfront::SurfaceMesh& a, const tetfront::SurfaceMesh& b) {
-  return a.points == b.points && a.triangles == b.triangles;
+  return a.points == b.points && a.triangles == b.triangles &&
+         a.triangle_markers == b.triangle_markers;
+}
+
+// A surface that passes has no markers or one per triangle.
+void check_markers(const tetfront::SurfaceMesh& s) {
+  if (!s.triangle_markers.empty() && s.triangle_markers.size() != s.triangles.size())
+    finding(std::to_string(s.triangle_markers.size()) + " markers for " +
+            std::to_string(s.triangles.size()) + " triangles");
 }
 
 // What --orient returns is valid as it is.
@@ -96,6 +105,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const Outcome plain = validate(soup, false);
   const Outcome oriented = validate(soup, true);
   if (plain.surface) {
+    check_markers(*plain.surface);
     if (!oriented.surface || !same(*plain.surface, *oriented.surface))
       finding("accepted as is but not identically with --orient: " + oriented.error);
     return 0;
@@ -115,6 +125,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // Every other check passed, so the shells are closed, consistently
   // oriented and disjoint: orienting them cannot fail.
   if (!oriented.surface) finding("--orient failed on an inward surface: " + oriented.error);
+  check_markers(*oriented.surface);
   passes_without_orient(*oriented.surface);
   return 0;
 }

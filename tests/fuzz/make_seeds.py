@@ -3,7 +3,9 @@
 tests/io/read_tet_formats_test.cpp): a Gmsh mesh of the unit cube (83 tets)
 as .msh 2.2 and 4.1, binary and ASCII (the twins), and the same mesh as
 .vtu with base64 inline data (meshio, uncompressed), appended raw data and
-appended base64 data (written here, UInt64 headers, as VTK does).
+appended base64 data (written here, UInt64 headers, as VTK does). Also
+Gmsh surface meshes of the cube with physical groups (tests/io/
+read_surface_test.cpp reads their markers): seeds/surface_msh/box_*.msh.
 
   /usr/bin/python3 tests/fuzz/make_seeds.py
 """
@@ -32,6 +34,30 @@ def gmsh_seeds():
         for binary, name in ((1, tag + "_binary.msh"), (0, tag + "_binary_twin.msh")):
             gmsh.option.setNumber("Mesh.Binary", binary)
             gmsh.write(str(SEEDS / "gmsh" / name))
+    gmsh.finalize()
+
+
+def marked_surface_seeds():
+    """The cube's surface, its faces 1-2 in physical group 7 and 3-6 in 9, as
+    .msh 2.2 and 4.1, ASCII and binary; and 4.1 binary without the groups
+    (the markers are then the entity tags 1-6)."""
+    gmsh.initialize()
+    gmsh.option.setNumber("General.Terminal", 0)
+    gmsh.model.occ.addBox(0, 0, 0, 1, 1, 1)
+    gmsh.model.occ.synchronize()
+    gmsh.option.setNumber("Mesh.MeshSizeMin", 0.7)
+    gmsh.option.setNumber("Mesh.MeshSizeMax", 0.7)
+    gmsh.model.mesh.generate(2)
+    gmsh.model.addPhysicalGroup(2, [1, 2], 7)
+    gmsh.model.addPhysicalGroup(2, [3, 4, 5, 6], 9)
+    for version, tag in ((2.2, "22"), (4.1, "41")):
+        gmsh.option.setNumber("Mesh.MshFileVersion", version)
+        for binary, suffix in ((0, ""), (1, "_binary")):
+            gmsh.option.setNumber("Mesh.Binary", binary)
+            gmsh.write(str(SEEDS / "surface_msh" / ("box_physicals_%s%s.msh" % (tag, suffix))))
+    gmsh.model.removePhysicalGroups()
+    gmsh.option.setNumber("Mesh.Binary", 1)
+    gmsh.write(str(SEEDS / "surface_msh" / "box_entities_41_binary.msh"))
     gmsh.finalize()
 
 
@@ -72,3 +98,4 @@ def vtu_seeds():
 if __name__ == "__main__":
     gmsh_seeds()
     vtu_seeds()
+    marked_surface_seeds()

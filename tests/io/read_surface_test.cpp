@@ -662,3 +662,140 @@ TEST_CASE("validate_surface checks an in-memory surface", "[io][validate]") {
   const SurfaceMesh fixed = tetfront::validate_surface(cube, "memory", true);
   CHECK(fixed.triangles == kCubeTriangles);
 }
+
+// ----- Markers: a surface id per triangle, carried to the mesh's boundary.
+
+namespace {
+
+// The cube's triangles in kCubeTriangles order lie on z = lo (0-1), z = hi
+// (2-3), y = lo (4-5), x = hi (6-7), y = hi (8-9) and x = lo (10-11).
+std::string cube_obj_with_groups(const std::vector<std::string>& group_of_side) {
+  std::string s;
+  for (const Point3& p : cube_points(0, 1))
+    s += "v " + number(p[0]) + " " + number(p[1]) + " " + number(p[2]) + "\n";
+  for (std::size_t f = 0; f < kCubeTriangles.size(); ++f) {
+    if (f % 2 == 0 && !group_of_side[f / 2].empty()) s += group_of_side[f / 2] + "\n";
+    const Triangle& t = kCubeTriangles[f];
+    s += "f " + std::to_string(t[0] + 1) + " " + std::to_string(t[1] + 1) + " " +
+         std::to_string(t[2] + 1) + "\n";
+  }
+  return s;
+}
+
+std::string seed_path(const std::string& name) {
+  return std::string(TETFRONT_DATA_DIR) + "/../tests/fuzz/seeds/surface_msh/" + name;
+}
+
+// The coordinate axis (0-2) and value on which all of t's vertices lie, as
+// a marker's Gmsh box face should; {-1, 0} when none.
+std::pair<int, double> common_plane(const SurfaceMesh& s, const Triangle& t) {
+  for (int axis = 0; axis < 3; ++axis) {
+    const double x = s.points[t[0]][axis];
+    if (s.points[t[1]][axis] == x && s.points[t[2]][axis] == x) return {axis, x};
+  }
+  return {-1, 0.0};
+}
+
+}  // namespace
+
+TEST_CASE("OBJ groups and STL solids number the triangles' markers", "[io][markers]") {
+  TempDir dir;
+  SECTION("one group, or none: no markers") {
+    const std::string none = cube_obj_with_groups({"", "", "", "", "", ""});
+    const std::string one = cube_obj_with_groups({"g all", "", "", "", "", ""});
+    CHECK(tetfront::read_surface(dir.write("none.obj", none)).triangle_markers.empty());
+    CHECK(tetfront::read_surface(dir.write("one.obj", one)).triangle_markers.empty());
+  }
+  SECTION("groups numbered in the order of their first faces; `o` counts as a group") {
+    // Faces before any group are OBJ's default group; a group named again
+    // keeps its number; a group without faces takes none.
+    const std::string text =
+        cube_obj_with_groups({"", "g top", "g empty\ng side", "o lid", "g top", "g side"});
+    const SurfaceMesh s = tetfront::read_surface(dir.write("g.obj", text));
+    CHECK(s.triangle_markers == std::vector<int>{1, 1, 2, 2, 3, 3, 4, 4, 2, 2, 3, 3});
+  }
+  SECTION("STL: the solids 1, 2, ... in file order; one solid gives none") {
+    const auto points = cube_points(0, 1);
+    const std::string whole = ascii_stl(points, cube_faces());
+    CHECK(tetfront::read_surface(dir.write("one.stl", whole)).triangle_markers.empty());
+    const Faces faces = cube_faces();
+    const std::string first = ascii_stl(points, Faces(faces.begin(), faces.begin() + 4));
+    const std::string second = ascii_stl(points, Faces(faces.begin() + 4, faces.end()));
+    const SurfaceMesh s = tetfront::read_surface(dir.write("two.stl", first + second));
+    CHECK(s.triangle_markers == std::vector<int>{1, 1, 1, 1, 2, 2, 2, 2, 2, 2, 2, 2});
+  }
+  SECTION("OFF has none") {
+    CHECK(tetfront::read_surface(dir.write("c.off", off_text(cube_points(0, 1), cube_faces())))
+              .triangle_markers.empty());
+  }
+}
+
+TEST_CASE("Medit references and Gmsh tags are the markers of a mesh file's triangles",
+          "[io][markers]") {
+  TempDir dir;
+  SECTION("Medit: each triangle's reference") {
+    tetfront::TetMesh m;
+    m.points = cube_points(0, 1);
+    m.boundary = kCubeTriangles;
+    m.boundary_markers = {5, 5, 0, 0, -3, -3, 8, 8, 5, 5, 2, 2};
+    const std::string path = dir.write("c.mesh", "");
+    tetfront::io::write_medit(m, path);
+    const SurfaceMesh s = tetfront::read_surface(path);
+    CHECK(s.triangles == kCubeTriangles);
+    CHECK(s.triangle_markers == m.boundary_markers);
+  }
+  SECTION("Gmsh 2.2 and 4.1, ASCII and binary: the physical groups") {
+    // Gmsh's box: surfaces 1-2 (x = 0, x = 1) in group 7, 3-6 in group 9.
+    for (const char* name : {"box_physicals_22.msh", "box_physicals_22_binary.msh",
+                             "box_physicals_41.msh", "box_physicals_41_binary.msh"}) {
+      CAPTURE(name);
+      const SurfaceMesh s = tetfront::read_surface(seed_path(name));
+      REQUIRE(s.triangle_markers.size() == s.triangles.size());
+      int sevens = 0, nines = 0;
+      for (std::size_t i = 0; i < s.triangles.size(); ++i) {
+        const auto [axis, at] = common_plane(s, s.triangles[i]);
+        CAPTURE(i, axis, at);
+        if (s.triangle_markers[i] == 7) {
+          ++sevens;
+          CHECK(axis == 0);
+        } else {
+          ++nines;
+          CHECK(s.triangle_markers[i] == 9);
+          CHECK((axis == 1 || axis == 2));
+        }
+      }
+      CHECK(sevens == 28);
+      CHECK(nines == 56);
+    }
+  }
+  SECTION("Gmsh 4.1 without groups: the surface entity tags") {
+    const SurfaceMesh s = tetfront::read_surface(seed_path("box_entities_41_binary.msh"));
+    REQUIRE(s.triangle_markers.size() == s.triangles.size());
+    // OpenCASCADE's box: x = 0, x = 1, y = 0, y = 1, z = 0, z = 1.
+    for (std::size_t i = 0; i < s.triangles.size(); ++i) {
+      const auto [axis, at] = common_plane(s, s.triangles[i]);
+      CAPTURE(i, s.triangle_markers[i]);
+      CHECK(axis == (s.triangle_markers[i] - 1) / 2);
+      CHECK(at == (s.triangle_markers[i] - 1) % 2);
+    }
+  }
+  SECTION("Gmsh 2.2 ASCII: the physical tag, else the elementary one") {
+    const std::string text =
+        "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n4\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 0 0 1\n"
+        "$EndNodes\n$Elements\n4\n1 2 2 4 11 1 3 2\n2 2 2 0 12 1 2 4\n3 2 0 2 3 4\n"
+        "4 2 3 6 13 99 1 4 3\n$EndElements\n";
+    const SurfaceMesh s = tetfront::read_surface(dir.write("tags.msh", text));
+    CHECK(s.triangle_markers == std::vector<int>{4, 12, 1, 6});
+  }
+}
+
+TEST_CASE("a marker list of the wrong length is refused", "[io][markers][errors]") {
+  SurfaceMesh s;
+  s.points = cube_points(0, 1);
+  s.triangles = kCubeTriangles;
+  s.triangle_markers = {1, 2};
+  CHECK_THROWS_WITH(tetfront::validate_surface(s, "s"),
+                    StartsWith("s: error: 2 triangle markers for 12 triangles"));
+  s.triangle_markers.assign(12, 3);
+  CHECK(tetfront::validate_surface(s, "s").triangle_markers == s.triangle_markers);
+}

@@ -470,3 +470,88 @@ TEST_CASE("reading: dispatch by extension and unreadable paths", "[io]") {
   spit(dir.file("a.stl"), "solid");
   CHECK_THROWS_AS(io::read_tet_mesh(dir.file("a.stl")), InputError);
 }
+
+TEST_CASE("boundary markers are written and read back in every format that has them",
+          "[io][markers]") {
+  TempDir dir;
+  io::write_tet_mesh(cube_six_tets(), dir.file("cube.mesh"));
+  TetMesh m = io::read_tet_mesh(dir.file("cube.mesh"));  // its boundary rebuilt
+  std::filesystem::remove(dir.file("cube.mesh"));
+  REQUIRE(m.boundary.size() == 12);
+  REQUIRE(m.boundary_markers.empty());
+  for (std::size_t i = 0; i < m.boundary.size(); ++i)
+    m.boundary_markers.push_back(i % 3 == 0 ? 4 : int(i % 3));  // 4 1 2 4 1 2 ...
+  // (sorted triangle, marker) pairs: .msh groups the triangles by marker.
+  auto marked = [](const TetMesh& mesh) {
+    std::vector<std::pair<tetfront::Triangle, int>> out;
+    for (std::size_t i = 0; i < mesh.boundary.size(); ++i) {
+      tetfront::Triangle t = mesh.boundary[i];
+      std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());  // keeps orientation
+      out.push_back({t, mesh.boundary_markers.empty() ? 1 : mesh.boundary_markers[i]});
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+  };
+  SECTION("Medit: the triangles' references, in order") {
+    io::write_tet_mesh(m, dir.file("m.mesh"));
+    const TetMesh back = io::read_tet_mesh(dir.file("m.mesh"));
+    CHECK(back.boundary == m.boundary);
+    CHECK(back.boundary_markers == m.boundary_markers);
+  }
+  SECTION("Gmsh 4.1: a surface entity per marker, the marker its physical tag") {
+    io::write_tet_mesh(m, dir.file("m.msh"));
+    const std::string text = slurp(dir.file("m.msh"));
+    CHECK(text.find("2 1 \"boundary_1\"\n2 2 \"boundary_2\"\n2 4 \"boundary_4\"\n3 2 \"domain\"") !=
+          std::string::npos);
+    const TetMesh back = io::read_tet_mesh(dir.file("m.msh"));
+    CHECK(marked(back) == marked(m));
+    CHECK(back.tets == m.tets);
+  }
+  SECTION("a marker of 0 or below has no physical group in .msh, and reads back as its entity") {
+    m.boundary_markers.assign(12, 0);
+    m.boundary_markers[0] = 3;
+    io::write_tet_mesh(m, dir.file("z.msh"));
+    const TetMesh back = io::read_tet_mesh(dir.file("z.msh"));
+    std::vector<int> markers = back.boundary_markers;
+    std::sort(markers.begin(), markers.end());
+    // Entity 1 holds marker 0 (no physical: its tag), entity 2 marker 3.
+    CHECK(markers == std::vector<int>{1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 3});
+  }
+  SECTION("TetGen .face and VTK legacy cell data") {
+    io::write_tet_mesh(m, dir.file("t.node"));
+    CHECK(slurp(dir.file("t.face")).rfind("12 1\n1 ", 0) == 0);
+    std::istringstream face(slurp(dir.file("t.face")));
+    std::string header;
+    std::getline(face, header);
+    for (std::size_t i = 0; i < 12; ++i) {
+      long long index, a, b, c, marker;
+      face >> index >> a >> b >> c >> marker;
+      CHECK(marker == m.boundary_markers[i]);
+    }
+    io::write_tet_mesh(m, dir.file("v.vtk"));
+    const std::string vtk = slurp(dir.file("v.vtk"));
+    CHECK(vtk.find("CELL_DATA 18\nSCALARS boundary_marker int 1\nLOOKUP_TABLE default\n"
+                   "0\n0\n0\n0\n0\n0\n4\n1\n2\n4\n") != std::string::npos);
+    CHECK(io::read_checkable_mesh(dir.file("v.vtk")).boundary == m.boundary);
+  }
+  SECTION("without markers the files are as before: marker 1, one boundary entity") {
+    m.boundary_markers.clear();
+    io::write_tet_mesh(m, dir.file("p.mesh"));
+    io::write_tet_mesh(m, dir.file("p.msh"));
+    io::write_tet_mesh(m, dir.file("p.vtk"));
+    const tetfront::Triangle& first = m.boundary[0];
+    CHECK(slurp(dir.file("p.mesh")).find("Triangles\n12\n" + std::to_string(first[0] + 1) + " " +
+                                         std::to_string(first[1] + 1) + " " +
+                                         std::to_string(first[2] + 1) + " 1\n") !=
+          std::string::npos);
+    CHECK(slurp(dir.file("p.msh")).find("$PhysicalNames\n2\n2 1 \"boundary\"\n3 2 \"domain\"\n") !=
+          std::string::npos);
+    CHECK(slurp(dir.file("p.vtk")).find("CELL_DATA") == std::string::npos);
+  }
+  SECTION("a marker list of the wrong length is not written") {
+    m.boundary_markers.pop_back();
+    CHECK_THROWS_WITH(io::write_tet_mesh(m, dir.file("w.mesh")),
+                      Catch::Matchers::Contains("boundary_markers has 11 entries for 12"));
+    CHECK(dir.entries().empty());
+  }
+}

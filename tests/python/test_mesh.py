@@ -168,3 +168,19 @@ def test_threads_change_no_bit_of_the_mesh(cube):
     assert one[0].tobytes() == two[0].tobytes() and one[1].tobytes() == two[1].tobytes()
     with pytest.raises(ValueError, match="threads must be in"):
         tetfront.mesh(*cube, threads=-1)
+
+
+def test_read_surface_gives_the_triangles_and_their_markers(data_dir, cube, cube_mesh):
+    points, triangles, markers = tetfront.read_surface(str(data_dir / "cube_h5.off"))
+    assert np.array_equal(points, cube[0]) and np.array_equal(triangles, cube[1])
+    assert markers.dtype == np.int64 and markers.shape == (len(triangles),)
+    assert (markers == 1).all()  # OFF has no groups
+    assert np.array_equal(tetfront.mesh(points, triangles)[1], cube_mesh[1])
+    # Gmsh's box: physical group 7 on the faces x = 0 and x = 1, 9 on the others.
+    box = data_dir.parent / "tests" / "fuzz" / "seeds" / "surface_msh" / "box_physicals_41.msh"
+    points, triangles, markers = tetfront.read_surface(str(box))
+    on_x_face = np.array([(points[t, 0] == points[t[0], 0]).all() and points[t[0], 0] in (0, 1)
+                          for t in triangles])
+    assert np.array_equal(markers, np.where(on_x_face, 7, 9))
+    with pytest.raises(tetfront.InputError):
+        tetfront.read_surface(str(data_dir / "absent.off"))

@@ -27,7 +27,8 @@ SurfaceMesh cube_h5() { return tetfront::read_surface(tetfront_test::data_path("
 
 TEST_CASE("exact scale: a cube of side 2^k meshes as the unit cube, times 2^k",
           "[stages][exact_scale]") {
-  const SurfaceMesh unit = cube_h5();
+  SurfaceMesh unit = cube_h5();
+  for (std::size_t i = 0; i < unit.triangles.size(); ++i) unit.triangle_markers.push_back(int(i));
   const MeshResult base = tetfront::mesh_surface(unit);
   REQUIRE(base.status == tetfront::Status::ok);
   for (int k : {-600, 600}) {
@@ -41,6 +42,7 @@ TEST_CASE("exact scale: a cube of side 2^k meshes as the unit cube, times 2^k",
     CHECK(r.size_field.h_max == base.size_field.h_max * factor);
     // Every construction scales exactly with the coordinates: the same mesh.
     REQUIRE(r.mesh.tets == base.mesh.tets);
+    CHECK(r.mesh.boundary_markers == unit.triangle_markers);
     REQUIRE(r.mesh.points.size() == base.mesh.points.size());
     std::size_t differ = 0;
     for (std::size_t i = 0; i < r.mesh.points.size(); ++i) {

@@ -178,6 +178,22 @@ TEST_CASE("mesher: a time limit of a nanosecond stops Stage 1", "[stages][mesher
   CHECK(r.stage2_tets == 0);
 }
 
+TEST_CASE("mesher: the boundary keeps the surface's triangle markers", "[stages][mesher]") {
+  SurfaceMesh surface = tetfront::read_surface(tetfront_test::data_path("cube_h5.off"));
+  for (std::size_t i = 0; i < surface.triangles.size(); ++i)
+    surface.triangle_markers.push_back(int(i % 7) - 2);  // any ints, 0 and below too
+  for (const bool optimize : {false, true}) {
+    tetfront::Options options;
+    options.optimize = optimize;
+    const MeshResult r = tetfront::mesh_surface(surface, options);
+    REQUIRE(r.status == tetfront::Status::ok);
+    CHECK(r.mesh.boundary == surface.triangles);
+    CHECK(r.mesh.boundary_markers == surface.triangle_markers);
+  }
+  surface.triangle_markers.clear();
+  CHECK(tetfront::mesh_surface(surface).mesh.boundary_markers.empty());
+}
+
 TEST_CASE("mesher: cube_h12", "[stages][mesher]") { check_mesh("cube_h12.off", 1.0, 0.0); }
 
 TEST_CASE("mesher: sphere", "[stages][mesher]") {
