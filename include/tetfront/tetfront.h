@@ -30,4 +30,18 @@ SurfaceMesh validate_surface(const SurfaceMesh& surface, const std::string& name
 // result.mesh.boundary is surface.triangles, with its triangle_markers.
 MeshResult mesh_surface(const SurfaceMesh& surface, const Options& options = {});
 
+// Optimises a tet mesh made by any mesher with the pass that follows
+// generation (Options: optimize, optimize_passes, optimize_min_gain,
+// threads, time_limit, should_stop, progress, certify). The mesh must be
+// valid, as check_tet_mesh(mesh, &its boundary) finds no defect: positively
+// oriented tets filling its boundary triangles (mesh.boundary) without
+// overlaps; this function does not check it (`tetfront optimize` does).
+// The boundary triangles, their markers and their vertices never change;
+// interior vertices move, and some are removed or added. The result is
+// renumbered: the boundary triangles' vertices first, bit-exact and in
+// their order of index, then the interior ones. result.status is ok,
+// cancelled or certificate_failed; result.optimization has the quality
+// before and after.
+MeshResult optimize_tet_mesh(const TetMesh& mesh, const Options& options = {});
+
 }  // namespace tetfront

@@ -13,6 +13,9 @@ const char* const kUsage =
     "                [--optimize-passes N] [--optimize-min-gain G] [--no-optimize]\n"
     "                [--time-limit SECONDS] [--threads N]\n"
     "                [--report FILE.json] [--partial FILE] [--quiet] [PICTURES]\n"
+    "  tetfront optimize MESH -o MESH [--optimize-passes N] [--optimize-min-gain G]\n"
+    "                [--no-certify] [--no-overlap] [--time-limit SECONDS] [--threads N]\n"
+    "                [--report FILE.json] [--quiet] [PICTURES]\n"
     "  tetfront quality MESH [--json] [PICTURES]\n"
     "  tetfront check MESH [--surface SURFACE] [--json] [--mark BAD.vtu]\n"
     "                 [--no-overlap] [--timing]\n"
@@ -147,6 +150,29 @@ MeshArguments parse_mesh_arguments(const std::vector<std::string>& args) {
   if (m.output.empty()) throw UsageError("mesh: no output given (-o MESH)");
   m.options.progress = !m.quiet;
   return m;
+}
+
+OptimizeArguments parse_optimize_arguments(const std::vector<std::string>& args) {
+  OptimizeArguments o;
+  ArgumentReader r(args);
+  while (!r.done()) {
+    const std::string& a = r.take();
+    if (a == "-o" || a == "--output") o.output = r.value_of(a);
+    else if (a == "--no-certify") o.options.certify = false;
+    else if (a == "--no-overlap") o.overlap = false;
+    else if (a == "--optimize-passes") o.options.optimize_passes = count(a, r.value_of(a));
+    else if (a == "--optimize-min-gain") o.options.optimize_min_gain = fraction(a, r.value_of(a));
+    else if (a == "--time-limit") o.options.time_limit = positive_number(a, r.value_of(a));
+    else if (a == "--threads") o.options.threads = count(a, r.value_of(a));
+    else if (a == "--report") o.report_json = r.value_of(a);
+    else if (a == "--quiet" || a == "-q") o.quiet = true;
+    else if (take_picture_option(a, r, o.pictures)) continue;
+    else set_positional(o.mesh, a, "mesh");
+  }
+  if (o.mesh.empty()) throw UsageError("optimize: no MESH given");
+  if (o.output.empty()) throw UsageError("optimize: no output given (-o MESH)");
+  o.options.progress = !o.quiet;
+  return o;
 }
 
 QualityArguments parse_quality_arguments(const std::vector<std::string>& args) {

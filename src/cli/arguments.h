@@ -38,6 +38,16 @@ struct MeshArguments {
   PictureArguments pictures;
 };
 
+struct OptimizeArguments {
+  std::string mesh;         // MESH
+  std::string output;       // -o MESH
+  std::string report_json;  // --report FILE.json
+  bool quiet = false;       // --quiet
+  bool overlap = true;      // --no-overlap: the input check skips the overlap tests
+  Options options;          // its optimisation, threads, time-limit and certify fields
+  PictureArguments pictures;
+};
+
 struct QualityArguments {
   std::string mesh;
   bool json = false;
@@ -46,6 +56,7 @@ struct QualityArguments {
 
 MeshArguments parse_mesh_arguments(const std::vector<std::string>& args);
 QualityArguments parse_quality_arguments(const std::vector<std::string>& args);
+OptimizeArguments parse_optimize_arguments(const std::vector<std::string>& args);
 
 extern const char* const kUsage;
 

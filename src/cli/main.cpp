@@ -40,12 +40,14 @@ int main(int argc, char** argv) {
   const std::vector<std::string> args(argv + (argc > 1 ? 2 : 1), argv + argc);
   const std::string command = argc > 1 ? argv[1] : "";
   try {
-    const bool known = command == "mesh" || command == "quality" || command == "check";
+    const bool known =
+        command == "mesh" || command == "optimize" || command == "quality" || command == "check";
     if (command == "--help" || command == "-h" || (known && asks_for_help(args))) {
       std::fputs(cli::kUsage, stdout);
       return 0;
     }
     if (command == "mesh") return cli::run_mesh(args);
+    if (command == "optimize") return cli::run_optimize(args);
     if (command == "quality") return cli::run_quality(args);
     if (command == "check") return cli::run_check(args);
     if (command == "--version") {

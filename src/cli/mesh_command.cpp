@@ -1,4 +1,5 @@
-// tetfront mesh: read, validate, mesh, certify, write, report.
+// tetfront mesh: read, validate, mesh, certify, write, report; tetfront
+// optimize: read, check, optimise, certify, write, report; tetfront quality.
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -11,9 +12,11 @@
 #include "io/read_tet_formats.h"
 #include "io/tet_mesh_io.h"
 #include "io/validate_surface.h"
+#include "optimize/boundary_first.h"
 #include "plot/histogram_svg.h"
 #include "plot/slice_svg.h"
 #include "quality/quality_report.h"
+#include "tetfront/check.h"
 #include "tetfront/tetfront.h"
 
 namespace tetfront::cli {
@@ -55,6 +58,22 @@ std::string orient_line(const io::Soup& soup, const SurfaceMesh& surface) {
   }
   return "orient: " + std::to_string(reversed) + " of " +
          std::to_string(surface.triangles.size()) + " triangles reversed\n";
+}
+
+// Throws InputError naming the first defect that check finds in `mesh` as
+// the filling of its own boundary triangles (what optimize_tet_mesh needs).
+void require_valid(const TetMesh& mesh, const std::string& name, bool overlap) {
+  const SurfaceMesh boundary{mesh.points, mesh.boundary, {}};
+  TetCheckOptions options;
+  options.overlap = overlap;
+  const CheckReport report = check_tet_mesh(mesh, &boundary, options);
+  for (const DefectClass& d : report.defects) {
+    if (d.count == 0) continue;
+    std::string what = std::to_string(d.count) + " " + d.title;
+    if (!d.first.empty()) what += ", the first: " + d.first.front().text;
+    throw InputError(name + ": error: not a valid tet mesh to optimise: " + what +
+                     " (tetfront check " + name + " lists them)");
+  }
 }
 
 }  // namespace
@@ -104,6 +123,33 @@ int run_mesh(const std::vector<std::string>& raw) {
                  "tetfront: error: convergence deficiency: %d front faces left after %d "
                  "restarts, in %s; no mesh written%s\n",
                  result.front_faces_left, result.restarts, where.c_str(), partial.c_str());
+  if (result.status == Status::certificate_failed)
+    std::fprintf(stderr, "tetfront: error: certificate failed (a bug); no mesh written\n");
+  return int(result.status);
+}
+
+int run_optimize(const std::vector<std::string>& raw) {
+  const OptimizeArguments args = parse_optimize_arguments(raw);
+  if (!io::is_written_mesh_extension(args.output))
+    throw UsageError("output " + args.output + ": use .mesh, .msh, .vtu, .vtk, .node or .ele");
+  TetMesh given = io::read_checkable_mesh(args.mesh);
+  if (given.tets.empty()) throw InputError(args.mesh + ": error: no tets to optimise");
+  given.boundary = optimize::outward_boundary(given);  // TetGen's .face is inward
+  require_valid(given, args.mesh, args.overlap);
+  const MeshResult result = optimize_tet_mesh(given, args.options);
+  const quality::QualityReport quality = quality::measure_quality(result.mesh);
+  std::fputs(format_optimize_report(args.mesh, given, result, quality).c_str(), stdout);
+  try {
+    if (!args.report_json.empty())
+      write_text_file(args.report_json, optimize_report_json(result, quality) + "\n");
+    if (result.status == Status::ok) {
+      io::write_tet_mesh(result.mesh, args.output);
+      write_pictures(result.mesh, args.pictures, args.mesh);
+    }
+  } catch (const std::runtime_error& e) {
+    std::fprintf(stderr, "tetfront: error: %s\n", e.what());
+    return kOutputFailed;
+  }
   if (result.status == Status::certificate_failed)
     std::fprintf(stderr, "tetfront: error: certificate failed (a bug); no mesh written\n");
   return int(result.status);

@@ -140,6 +140,18 @@ std::string marker_summary(std::vector<int> markers) {
   return out + (markers.size() > kListed ? ", ...)" : ")");
 }
 
+// The certificate's lines of a report (empty when it was not asked for).
+std::string format_certificate(const MeshResult& r) {
+  std::string out;
+  if (r.certificate_failures.empty() && r.certified)
+    out += format("certified (%.3f s)\n", r.seconds.certify);
+  else if (!r.certified && r.certificate_failures.empty())
+    out += "not certified (--no-certify)\n";
+  for (const std::string& failure : r.certificate_failures)
+    out += "CERTIFICATE FAILED: " + failure + "\n";
+  return out;
+}
+
 }  // namespace
 
 std::string format_mesh_report(const std::string& input, const SurfaceMesh& surface,
@@ -172,12 +184,8 @@ std::string format_mesh_report(const std::string& input, const SurfaceMesh& surf
     out += "NOT CONVERGED: " + std::to_string(r.front_faces_left) + " front faces left" +
            (r.time_limit_reached ? " at the time limit" : "") + ", in " +
            describe_front_left(r) + "\n";
-  else if (r.certificate_failures.empty() && r.certified)
-    out += format("certified (%.3f s)\n", r.seconds.certify);
-  else if (!r.certified && r.certificate_failures.empty())
-    out += "not certified (--no-certify)\n";
-  for (const std::string& failure : r.certificate_failures)
-    out += "CERTIFICATE FAILED: " + failure + "\n";
+  else
+    out += format_certificate(r);
   return out;
 }
 
@@ -209,6 +217,37 @@ std::string mesh_report_json(const MeshResult& r, const quality::QualityReport& 
       .add("front_faces_left", r.front_faces_left)
       .add("front_components_left", r.front_components_left)
       .add("front_regions", front_regions_json(r.front_regions))
+      .add("certificate_failures", failures)
+      .add("seconds", seconds);
+  return json.merge(quality::to_json_object(q))
+      .add("optimization", optimization_json(r.optimization))
+      .str();
+}
+
+std::string format_optimize_report(const std::string& input, const TetMesh& given,
+                                   const MeshResult& r, const quality::QualityReport& q) {
+  std::string out = "input: " + input + " (" + std::to_string(given.points.size()) +
+                    " vertices, " + std::to_string(given.tets.size()) + " tets, " +
+                    std::to_string(given.boundary.size()) + " boundary triangles" +
+                    marker_summary(given.boundary_markers) + ")\n";
+  if (r.optimization.ran) out += format_optimization(r.optimization, r.seconds.optimize);
+  else if (r.optimization.cut_by_time_limit) out += "optimisation: none, past the time limit\n";
+  else out += "optimisation: none (--optimize-passes 0)\n";
+  out += format("total: %.3f s\n", r.seconds.total);
+  return out + quality::format_table(q) + format_certificate(r);
+}
+
+std::string optimize_report_json(const MeshResult& r, const quality::QualityReport& q) {
+  io::JsonObject seconds;
+  seconds.add("optimize", r.seconds.optimize)
+      .add("certify", r.seconds.certify)
+      .add("total", r.seconds.total);
+  io::JsonArray failures;
+  for (const std::string& f : r.certificate_failures) failures.push(f);
+  io::JsonObject json;
+  json.add("certified", r.certified)
+      .add("status", status_name(r.status))
+      .add("time_limit_reached", r.time_limit_reached)
       .add("certificate_failures", failures)
       .add("seconds", seconds);
   return json.merge(quality::to_json_object(q))

@@ -24,4 +24,15 @@ std::string describe_front_left(const MeshResult& result);
 // (edge_length, volume, sigma_min, rho, eta, dihedral, ...).
 std::string mesh_report_json(const MeshResult& result, const quality::QualityReport& quality);
 
+// The optimize command's report on `input` (as read): its size, what the
+// optimisation did, the quality table of the result and the certificate.
+std::string format_optimize_report(const std::string& input, const TetMesh& given,
+                                   const MeshResult& result,
+                                   const quality::QualityReport& quality);
+
+// Keys: certified, status, time_limit_reached, certificate_failures,
+// seconds {optimize, certify, total}, the quality report's keys and
+// optimization (as in mesh_report_json).
+std::string optimize_report_json(const MeshResult& result, const quality::QualityReport& quality);
+
 }  // namespace tetfront::cli

@@ -284,8 +284,9 @@ std::vector<long long> read_vtk_types(ByteCursor& in, const VtkHeader& h, std::s
 }
 
 // TetGen .face: "count markers", then "number a b c [marker]" per face.
+// The .face's triangles and, when it has them, their boundary markers.
 std::vector<Triangle> read_tetgen_faces(std::string_view text, const std::string& name, long long base,
-                                        std::size_t points) {
+                                        std::size_t points, std::vector<int>& marker_values) {
   ByteCursor faces(without_utf8_bom(text), name, true);
   const auto count = static_cast<std::size_t>(faces.integer("a face count", 0, INT_MAX));
   const long long markers = faces.integer("a boundary marker flag", 0, 1, true);
@@ -296,7 +297,7 @@ std::vector<Triangle> read_tetgen_faces(std::string_view text, const std::string
     faces.integer("a face number", LLONG_MIN, LLONG_MAX);
     Triangle t;
     for (int k = 0; k < 3; ++k) t[k] = static_cast<int>(faces.integer("a node number", base, last, true) - base);
-    if (markers) faces.integer("a boundary marker", LLONG_MIN, LLONG_MAX, true);
+    if (markers) marker_values.push_back(int(faces.integer("a boundary marker", INT_MIN, INT_MAX, true)));
     triangles.push_back(t);
   }
   return triangles;
@@ -383,7 +384,7 @@ TetMesh parse_tetgen(std::string_view node, const std::string& node_name, std::s
   if (face_name.empty()) {
     complete_boundary(mesh);
   } else {
-    mesh.boundary = read_tetgen_faces(face, face_name, base, mesh.points.size());
+    mesh.boundary = read_tetgen_faces(face, face_name, base, mesh.points.size(), mesh.boundary_markers);
   }
   return mesh;
 }

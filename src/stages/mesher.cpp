@@ -8,6 +8,7 @@
 
 #include "certify/certificate.h"
 #include "numerics/power_of_two_scale.h"
+#include "optimize/boundary_first.h"
 #include "optimize/optimize_mesh.h"
 #include "quality/quality_report.h"
 #include "size/size_field.h"
@@ -327,6 +328,35 @@ MeshResult mesh_surface_with_clock(const SurfaceMesh& surface, const Options& op
 MeshResult mesh_surface(const SurfaceMesh& surface, const Options& options) {
   const Clock::time_point start = Clock::now();
   return stages::mesh_surface_with_clock(surface, options, [start] { return seconds_since(start); });
+}
+
+MeshResult optimize_tet_mesh(const TetMesh& mesh, const Options& options) {
+  const Clock::time_point start = Clock::now();
+  const std::function<double()> seconds = [start] { return seconds_since(start); };
+  optimize::BoundaryFirst given = optimize::boundary_vertices_first(mesh);
+  // The boundary as the surface the result must keep: its points come first.
+  SurfaceMesh boundary;
+  boundary.points.assign(given.mesh.points.begin(),
+                         given.mesh.points.begin() + given.boundary_vertices);
+  boundary.triangles = given.mesh.boundary;
+  // Far from unit size, on a copy scaled by 2^k (exact), as mesh_surface.
+  const int k = numerics::normalising_exponent(given.mesh.points);
+  MeshResult result;
+  result.mesh = std::move(given.mesh);
+  numerics::scale_points(result.mesh.points, k);
+  result.converged = true;
+  stages::Progress progress(options.progress, options.should_stop,
+                            time_limit_check(options, seconds));
+  if (options.optimize && options.optimize_passes > 0 && !progress.out_of_time())
+    run_optimization(options, stages::scaled_surface(boundary, k), progress, result);
+  result.optimization.cut_by_time_limit = progress.out_of_time();
+  result.time_limit_reached = progress.out_of_time();
+  result.status = progress.cancelled() ? Status::cancelled : Status::ok;
+  if (k != 0) stages::scale_back(result, boundary, k);
+  result.mesh.boundary_markers = mesh.boundary_markers;
+  if (options.certify && result.status != Status::cancelled) certify_result(boundary, result);
+  result.seconds.total = seconds();
+  return result;
 }
 
 }  // namespace tetfront

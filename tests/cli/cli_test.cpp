@@ -291,6 +291,72 @@ TEST_CASE("cli: the groups of an OBJ surface become the output's boundary marker
   }
 }
 
+TEST_CASE("cli: optimize improves another mesher's file, its boundary kept", "[cli][optimize]") {
+  TempDir scratch, out;
+  const tetfront::SurfaceMesh cube = tetfront::read_surface(kCube);
+  tetfront::Options generate_only;
+  generate_only.optimize = false;
+  tetfront::TetMesh generated = tetfront::mesh_surface(cube, generate_only).mesh;
+  for (std::size_t i = 0; i < generated.boundary.size(); ++i)
+    generated.boundary_markers.push_back(1 + int(i % 3));
+  SECTION("TetGen files with the faces inward, as TetGen writes them") {
+    tetfront::io::write_tet_mesh(generated, scratch.file("t.node"));
+    std::istringstream face(read_text(scratch.file("t.face")));
+    std::string line, inward;
+    std::getline(face, line);
+    inward = line + "\n";
+    long long i, a, b, c, marker;
+    while (face >> i >> a >> b >> c >> marker)
+      inward += std::to_string(i) + " " + std::to_string(a) + " " + std::to_string(c) + " " +
+                std::to_string(b) + " " + std::to_string(marker) + "\n";
+    std::ofstream(scratch.file("t.face")) << inward;
+    const Run r = run_cli({"optimize", scratch.file("t.node"), "-o", out.file("o.mesh"), "--quiet",
+                           "--report", out.file("o.json")}, scratch);
+    INFO(r.out << r.err);
+    REQUIRE(r.exit_code == 0);
+    CHECK_THAT(r.out, Contains("boundary triangles, 3 boundary markers (1, 2, 3))"));
+    CHECK_THAT(r.out, Contains("certified"));
+    const std::string json = read_text(out.file("o.json"));
+    CHECK(value_of(json, "certified") == "true");
+    CHECK(has_key(object_of(json, "optimization"), "after"));
+    // The result fills the cube: its surface, bit-exact, as the boundary.
+    const Run checked = run_cli({"check", out.file("o.mesh"), "--surface", kCube}, scratch);
+    CHECK(checked.exit_code == 0);
+    CHECK_THAT(checked.out, Contains("verdict: valid"));
+    const tetfront::TetMesh m = tetfront::io::read_tet_mesh(out.file("o.mesh"));
+    CHECK(m.boundary == cube.triangles);  // outward again, in the file's order
+    CHECK(m.boundary_markers == generated.boundary_markers);
+    CHECK(same_bits(m.points, cube.points, cube.points.size()));
+    // As good as the mesher's own optimisation of the same mesh.
+    const tetfront::MeshResult meshed = tetfront::mesh_surface(cube);
+    CHECK(m.tets == meshed.mesh.tets);
+  }
+  SECTION("an invalid mesh, one without tets, or a bad output: exit 3 or 2, no file") {
+    tetfront::TetMesh inverted = generated;
+    std::swap(inverted.tets[5][0], inverted.tets[5][1]);
+    tetfront::io::write_tet_mesh(inverted, scratch.file("bad.mesh"));
+    Run r = run_cli({"optimize", scratch.file("bad.mesh"), "-o", out.file("o.mesh")}, scratch);
+    CHECK(r.exit_code == 3);
+    CHECK_THAT(r.err, StartsWith("tetfront: " + scratch.file("bad.mesh") +
+                                 ": error: not a valid tet mesh to optimise: "));
+    CHECK_THAT(r.err, Contains("tet 5"));
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    tetfront::TetMesh empty;
+    empty.points = cube.points;
+    empty.boundary = cube.triangles;
+    tetfront::io::write_tet_mesh(empty, scratch.file("surface.mesh"));
+    r = run_cli({"optimize", scratch.file("surface.mesh"), "-o", out.file("o.mesh")}, scratch);
+    CHECK(r.exit_code == 3);
+    CHECK_THAT(r.err, Contains("no tets to optimise"));
+    tetfront::io::write_tet_mesh(generated, scratch.file("good.mesh"));
+    r = run_cli({"optimize", scratch.file("good.mesh"), "-o", out.file("o.stl")}, scratch);
+    CHECK(r.exit_code == 2);
+    r = run_cli({"optimize", scratch.file("good.mesh")}, scratch);
+    CHECK(r.exit_code == 2);
+    CHECK(out.entries().empty());
+  }
+}
+
 TEST_CASE("cli: two runs write byte-identical meshes", "[cli]") {
   TempDir scratch, out;
   const std::string a = out.file("a.mesh"), b = out.file("b.mesh");

@@ -528,6 +528,7 @@ TEST_CASE("boundary markers are written and read back in every format that has t
       face >> index >> a >> b >> c >> marker;
       CHECK(marker == m.boundary_markers[i]);
     }
+    CHECK(io::read_checkable_mesh(dir.file("t.node")).boundary_markers == m.boundary_markers);
     io::write_tet_mesh(m, dir.file("v.vtk"));
     const std::string vtk = slurp(dir.file("v.vtk"));
     CHECK(vtk.find("CELL_DATA 18\nSCALARS boundary_marker int 1\nLOOKUP_TABLE default\n"

@@ -19,6 +19,7 @@ using tetfront::SurfaceMesh;
 using tetfront::TetMesh;
 using tetfront_test::check_mesh_of;
 using tetfront_test::identical;
+using tetfront_test::same_bits;
 
 namespace {
 
@@ -192,6 +193,73 @@ TEST_CASE("mesher: the boundary keeps the surface's triangle markers", "[stages]
   }
   surface.triangle_markers.clear();
   CHECK(tetfront::mesh_surface(surface).mesh.boundary_markers.empty());
+}
+
+TEST_CASE("optimize_tet_mesh: a generated mesh gets the mesher's own optimisation",
+          "[stages][mesher][optimize]") {
+  const SurfaceMesh surface = tetfront::read_surface(tetfront_test::data_path("cube_h5.off"));
+  tetfront::Options generate_only;
+  generate_only.optimize = false;
+  for (const double scale : {1.0, std::ldexp(1.0, 600)}) {
+    INFO("scale " << scale);
+    SurfaceMesh scaled = surface;
+    for (Point3& p : scaled.points)
+      for (double& x : p) x *= scale;
+    const MeshResult generated = tetfront::mesh_surface(scaled, generate_only);
+    const MeshResult meshed = tetfront::mesh_surface(scaled);
+    REQUIRE(generated.status == tetfront::Status::ok);
+    REQUIRE(meshed.status == tetfront::Status::ok);
+    // The surface's points are the first, as optimize_tet_mesh numbers them:
+    // the same fixed vertices, so the same sweeps and the same mesh.
+    const MeshResult r = tetfront::optimize_tet_mesh(generated.mesh);
+    REQUIRE(r.status == tetfront::Status::ok);
+    CHECK(r.certified);
+    CHECK(identical(r.mesh, meshed.mesh));
+    CHECK(r.optimization.after.eta_mean == meshed.optimization.after.eta_mean);
+  }
+}
+
+TEST_CASE("optimize_tet_mesh: any numbering; the boundary, its markers and points kept",
+          "[stages][mesher][optimize]") {
+  const SurfaceMesh surface = tetfront::read_surface(tetfront_test::data_path("cube_h5.off"));
+  tetfront::Options generate_only;
+  generate_only.optimize = false;
+  const TetMesh generated = tetfront::mesh_surface(surface, generate_only).mesh;
+  // Reversed numbering: the interior vertices first.
+  const int n = int(generated.points.size());
+  TetMesh reversed;
+  for (int v = n - 1; v >= 0; --v) reversed.points.push_back(generated.points[v]);
+  auto flip = [n](auto cells) {
+    for (auto& cell : cells)
+      for (int& v : cell) v = n - 1 - v;
+    return cells;
+  };
+  reversed.tets = flip(generated.tets);
+  reversed.boundary = flip(generated.boundary);
+  for (std::size_t i = 0; i < reversed.boundary.size(); ++i)
+    reversed.boundary_markers.push_back(int(i % 5));
+  const MeshResult r = tetfront::optimize_tet_mesh(reversed);
+  REQUIRE(r.status == tetfront::Status::ok);
+  CHECK(r.certified);
+  CHECK(r.optimization.after.eta_mean > r.optimization.before.eta_mean);
+  CHECK(r.optimization.after.dihedral_min >= r.optimization.before.dihedral_min);
+  // Boundary vertices first, in index order: the surface's, from the last.
+  const int b = int(surface.points.size());
+  int moved = 0;
+  for (int v = 0; v < b; ++v) moved += !same_bits(r.mesh.points[v], reversed.points[n - b + v]);
+  CHECK(moved == 0);
+  CHECK(r.mesh.boundary_markers == reversed.boundary_markers);
+  // Each boundary triangle as given, renumbered: the same corners, bit-exact.
+  REQUIRE(r.mesh.boundary.size() == reversed.boundary.size());
+  for (std::size_t i = 0; i < r.mesh.boundary.size(); ++i)
+    for (int k = 0; k < 3; ++k)
+      moved += !same_bits(r.mesh.points[r.mesh.boundary[i][k]],
+                          reversed.points[reversed.boundary[i][k]]);
+  CHECK(moved == 0);
+  tetfront::Options one_thread;
+  one_thread.threads = 1;
+  const MeshResult again = tetfront::optimize_tet_mesh(reversed, one_thread);
+  CHECK(identical(again.mesh, r.mesh));
 }
 
 TEST_CASE("mesher: cube_h12", "[stages][mesher]") { check_mesh("cube_h12.off", 1.0, 0.0); }

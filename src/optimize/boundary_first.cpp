@@ -1,0 +1,61 @@
+#include "optimize/boundary_first.h"
+
+#include <algorithm>
+#include <map>
+#include <vector>
+
+namespace tetfront::optimize {
+
+BoundaryFirst boundary_vertices_first(const TetMesh& mesh) {
+  std::vector<char> on_boundary(mesh.points.size(), 0);
+  for (const Triangle& t : mesh.boundary)
+    for (int v : t) on_boundary[v] = 1;
+  std::vector<int> new_index(mesh.points.size(), -1);
+  BoundaryFirst out;
+  for (const bool boundary : {true, false})
+    for (std::size_t v = 0; v < mesh.points.size(); ++v)
+      if (bool(on_boundary[v]) == boundary) {
+        new_index[v] = int(out.mesh.points.size());
+        out.mesh.points.push_back(mesh.points[v]);
+        out.boundary_vertices += boundary;
+      }
+  auto renumber = [&](auto cells) {
+    for (auto& cell : cells)
+      for (int& v : cell) v = new_index[v];
+    return cells;
+  };
+  out.mesh.tets = renumber(mesh.tets);
+  out.mesh.boundary = renumber(mesh.boundary);
+  out.mesh.boundary_markers = mesh.boundary_markers;
+  out.mesh.tet_stage = mesh.tet_stage;
+  return out;
+}
+
+std::vector<Triangle> outward_boundary(const TetMesh& mesh) {
+  // A positively oriented tet's faces, each seen from outside.
+  constexpr int kOutward[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
+  auto sorted = [](Triangle t) {
+    std::sort(t.begin(), t.end());
+    return t;
+  };
+  std::map<Triangle, Triangle> outward;  // by vertex set: the boundary's, then its tet's face
+  for (const Triangle& t : mesh.boundary) outward.emplace(sorted(t), t);
+  for (const Tet& tet : mesh.tets)
+    for (const auto& f : kOutward) {
+      const Triangle face{tet[f[0]], tet[f[1]], tet[f[2]]};
+      const auto it = outward.find(sorted(face));
+      if (it != outward.end()) it->second = face;
+    }
+  // t as given when it is a rotation of its face, else reversed.
+  auto same_turn = [](const Triangle& t, const Triangle& face) {
+    for (int r = 0; r < 3; ++r)
+      if (t[0] == face[r] && t[1] == face[(r + 1) % 3]) return true;
+    return false;
+  };
+  std::vector<Triangle> out = mesh.boundary;
+  for (Triangle& t : out)
+    if (!same_turn(t, outward.at(sorted(t)))) std::swap(t[1], t[2]);
+  return out;
+}
+
+}  // namespace tetfront::optimize

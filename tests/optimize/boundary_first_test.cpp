@@ -1,0 +1,67 @@
+// Renumbering a tet mesh for the optimiser (boundary vertices first) and
+// turning its boundary triangles outward, as `tetfront optimize` does with
+// any mesher's file.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+
+#include "optimize/boundary_first.h"
+
+using namespace tetfront;
+
+namespace {
+
+// Two tets on the triangle (0, 1, 2), their apexes 3 above and 4 below:
+// its six outer faces, outward; point 5 is used by no tet.
+TetMesh bipyramid() {
+  TetMesh m;
+  m.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.3, 0.3, 1}, {0.3, 0.3, -1}, {9, 9, 9}};
+  m.tets = {{0, 1, 2, 3}, {0, 2, 1, 4}};
+  m.boundary = {{0, 1, 3}, {1, 2, 3}, {2, 0, 3}, {0, 4, 1}, {1, 4, 2}, {2, 4, 0}};
+  return m;
+}
+
+}  // namespace
+
+TEST_CASE("boundary_vertices_first puts the boundary's vertices first, in index order",
+          "[optimize][boundary_first]") {
+  // A mesh whose interior vertex comes first: the octahedron around vertex 0.
+  TetMesh m;
+  m.points = {{0, 0, 0}, {1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  const int x[2] = {1, 2}, y[2] = {3, 4}, z[2] = {5, 6};
+  for (int a : x)
+    for (int b : y)
+      for (int c : z) m.tets.push_back({0, a, b, c});
+  m.boundary = {{1, 3, 5}};  // enough to name the fixed vertices
+  m.boundary_markers = {7};
+  m.tet_stage.assign(m.tets.size(), 2);
+  const optimize::BoundaryFirst b = optimize::boundary_vertices_first(m);
+  CHECK(b.boundary_vertices == 3);
+  // 1, 3, 5 become 0, 1, 2; then 0, 2, 4, 6 become 3, 4, 5, 6.
+  CHECK(b.mesh.points == std::vector<Point3>{m.points[1], m.points[3], m.points[5], m.points[0],
+                                             m.points[2], m.points[4], m.points[6]});
+  CHECK(b.mesh.boundary == std::vector<Triangle>{{0, 1, 2}});
+  CHECK(b.mesh.tets.front() == Tet{3, 0, 1, 2});
+  CHECK(b.mesh.tets.back() == Tet{3, 4, 5, 6});
+  CHECK(b.mesh.boundary_markers == m.boundary_markers);
+  CHECK(b.mesh.tet_stage == m.tet_stage);
+}
+
+TEST_CASE("outward_boundary turns each boundary triangle as its tet's outer face",
+          "[optimize][boundary_first]") {
+  TetMesh m = bipyramid();
+  const std::vector<Triangle> outward = m.boundary;
+  CHECK(optimize::outward_boundary(m) == outward);  // already outward: unchanged
+  for (Triangle& t : m.boundary) std::swap(t[1], t[2]);  // as TetGen writes them
+  const std::vector<Triangle> inward = m.boundary;
+  const std::vector<Triangle> turned = optimize::outward_boundary(m);
+  // Each reversed back: (a, c, b) -> (a, b, c).
+  CHECK(turned == outward);
+  // Half of them inward: only those are reversed.
+  for (std::size_t i = 0; i < m.boundary.size(); i += 2) m.boundary[i] = outward[i];
+  CHECK(optimize::outward_boundary(m) == outward);
+  CHECK(m.boundary != inward);
+  // A triangle that is no tet's face is left for the check to name.
+  m.boundary.push_back({0, 3, 4});
+  CHECK(optimize::outward_boundary(m).back() == Triangle{0, 3, 4});
+}
