@@ -11,6 +11,7 @@
 #include "arrays.h"
 #include "check/report_json.h"
 #include "cli/report.h"
+#include "optimize/boundary_first.h"
 #include "options_kwargs.h"
 #include "plot/histogram_svg.h"
 #include "plot/slice_svg.h"
@@ -102,6 +103,36 @@ TetMesh tet_mesh_from_arrays(const py::handle& points, const py::handle& tets) {
   return mesh;
 }
 
+// optimize(): the mesh checked and optimised without the GIL, Ctrl-C
+// stopping it; returns (points, tets, report) as mesh() does.
+py::tuple optimize_to_python(TetMesh mesh, const MeshKeywords& k, const py::module_& module) {
+  MeshResult result;
+  quality::QualityReport quality;
+  std::string json;
+  std::optional<py::error_already_set> raised;
+  Options options = k.options;
+  options.should_stop = stop_on_python_signals(raised);
+  {
+    py::gil_scoped_release release;
+    optimize::prepare_to_optimize(mesh, "mesh");
+    result = optimize_tet_mesh(mesh, options);
+    if (result.status != Status::cancelled) {
+      quality = quality::measure_quality(result.mesh);
+      json = cli::optimize_report_json(result, quality);
+    }
+  }
+  if (raised) throw *raised;
+  raise_pending_signals();
+  const py::dict report = json_dict(json);
+  if (result.status == Status::certificate_failed) {
+    std::string what = "certificate failed (a bug); no mesh returned";
+    for (const std::string& failure : result.certificate_failures) what += "; " + failure;
+    raise_with_report(module.attr("CertificateError"), what, report);
+  }
+  return py::make_tuple(points_to_array(result.mesh.points), tets_to_array(result.mesh.tets),
+                        report);
+}
+
 // `surface` as the (points, triangles) pair that check() takes.
 SurfaceMesh surface_from_pair(const py::handle& surface) {
   if (!py::isinstance<py::sequence>(surface) || py::isinstance<py::str>(surface) ||
@@ -177,6 +208,24 @@ PYBIND11_MODULE(_tetfront, m) {
       "Reads a surface (.off .obj .stl .ply, or the triangles of a .mesh .msh .vtu .vtk)\n"
       "and meshes it as mesh() does; an unreadable or invalid file raises InputError with\n"
       "the CLI's message.");
+
+  m.def(
+      "optimize",
+      [m](const py::object& points, const py::object& tets, const py::object& triangles,
+          const py::kwargs& kwargs) {
+        const MeshKeywords k = mesh_keywords(py::none(), kwargs);
+        TetMesh mesh = tet_mesh_from_arrays(points, tets);
+        if (!triangles.is_none())
+          mesh.boundary = triangles_from_array(triangles, "triangles", mesh.points.size());
+        return optimize_to_python(std::move(mesh), k, m);
+      },
+      py::arg("points"), py::arg("tets"), py::arg("triangles") = py::none(),
+      "Optimises another mesher's tet mesh as `tetfront optimize` does and returns\n"
+      "(points, tets, report): its boundary triangles (`triangles`, else the faces of one\n"
+      "tet) and their vertices are kept bit-exact and come first in `points`; interior\n"
+      "vertices move, and some are removed or added. An invalid mesh raises InputError\n"
+      "naming its first defect. options: optimize_passes, optimize_min_gain, threads,\n"
+      "time_limit, certify, progress.");
 
   m.def(
       "read_surface",

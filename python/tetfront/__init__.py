@@ -5,6 +5,8 @@
     points, tets, report = tetfront.mesh_file("data/cube_h12.off")
     points, triangles, markers = tetfront.read_surface("part.msh")
                                             # markers: each triangle's group
+    points, tets, report = tetfront.optimize(other_points, other_tets)
+                                            # another mesher's mesh, its boundary kept
     tetfront.quality(points, tets)          # dict, as `tetfront quality --json`
     tetfront.check(points, tets, surface=(surface_points, surface_triangles))
                                             # dict, as `tetfront check --json`
@@ -22,6 +24,7 @@ from ._tetfront import (
     check,
     mesh,
     mesh_file,
+    optimize,
     plot_quality,
     plot_slice,
     quality,
@@ -35,6 +38,7 @@ __all__ = [
     "check",
     "mesh",
     "mesh_file",
+    "optimize",
     "plot_quality",
     "plot_slice",
     "quality",

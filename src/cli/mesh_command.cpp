@@ -16,7 +16,6 @@
 #include "plot/histogram_svg.h"
 #include "plot/slice_svg.h"
 #include "quality/quality_report.h"
-#include "tetfront/check.h"
 #include "tetfront/tetfront.h"
 
 namespace tetfront::cli {
@@ -58,22 +57,6 @@ std::string orient_line(const io::Soup& soup, const SurfaceMesh& surface) {
   }
   return "orient: " + std::to_string(reversed) + " of " +
          std::to_string(surface.triangles.size()) + " triangles reversed\n";
-}
-
-// Throws InputError naming the first defect that check finds in `mesh` as
-// the filling of its own boundary triangles (what optimize_tet_mesh needs).
-void require_valid(const TetMesh& mesh, const std::string& name, bool overlap) {
-  const SurfaceMesh boundary{mesh.points, mesh.boundary, {}};
-  TetCheckOptions options;
-  options.overlap = overlap;
-  const CheckReport report = check_tet_mesh(mesh, &boundary, options);
-  for (const DefectClass& d : report.defects) {
-    if (d.count == 0) continue;
-    std::string what = std::to_string(d.count) + " " + d.title;
-    if (!d.first.empty()) what += ", the first: " + d.first.front().text;
-    throw InputError(name + ": error: not a valid tet mesh to optimise: " + what +
-                     " (tetfront check " + name + " lists them)");
-  }
 }
 
 }  // namespace
@@ -133,9 +116,7 @@ int run_optimize(const std::vector<std::string>& raw) {
   if (!io::is_written_mesh_extension(args.output))
     throw UsageError("output " + args.output + ": use .mesh, .msh, .vtu, .vtk, .node or .ele");
   TetMesh given = io::read_checkable_mesh(args.mesh);
-  if (given.tets.empty()) throw InputError(args.mesh + ": error: no tets to optimise");
-  given.boundary = optimize::outward_boundary(given);  // TetGen's .face is inward
-  require_valid(given, args.mesh, args.overlap);
+  optimize::prepare_to_optimize(given, args.mesh, args.overlap);
   const MeshResult result = optimize_tet_mesh(given, args.options);
   const quality::QualityReport quality = quality::measure_quality(result.mesh);
   std::fputs(format_optimize_report(args.mesh, given, result, quality).c_str(), stdout);

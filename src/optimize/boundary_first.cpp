@@ -4,6 +4,9 @@
 #include <map>
 #include <vector>
 
+#include "tetfront/check.h"
+#include "tetfront/result.h"
+
 namespace tetfront::optimize {
 
 BoundaryFirst boundary_vertices_first(const TetMesh& mesh) {
@@ -31,13 +34,33 @@ BoundaryFirst boundary_vertices_first(const TetMesh& mesh) {
   return out;
 }
 
+namespace {
+
+// A positively oriented tet's faces, each seen from outside.
+constexpr int kOutward[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
+
+Triangle sorted(Triangle t) {
+  std::sort(t.begin(), t.end());
+  return t;
+}
+
+// The tets' faces used once, outward, in tet order.
+std::vector<Triangle> faces_used_once(const std::vector<Tet>& tets) {
+  std::map<Triangle, int> uses;
+  for (const Tet& tet : tets)
+    for (const auto& f : kOutward) ++uses[sorted({tet[f[0]], tet[f[1]], tet[f[2]]})];
+  std::vector<Triangle> once;
+  for (const Tet& tet : tets)
+    for (const auto& f : kOutward) {
+      const Triangle face{tet[f[0]], tet[f[1]], tet[f[2]]};
+      if (uses[sorted(face)] == 1) once.push_back(face);
+    }
+  return once;
+}
+
+}  // namespace
+
 std::vector<Triangle> outward_boundary(const TetMesh& mesh) {
-  // A positively oriented tet's faces, each seen from outside.
-  constexpr int kOutward[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
-  auto sorted = [](Triangle t) {
-    std::sort(t.begin(), t.end());
-    return t;
-  };
   std::map<Triangle, Triangle> outward;  // by vertex set: the boundary's, then its tet's face
   for (const Triangle& t : mesh.boundary) outward.emplace(sorted(t), t);
   for (const Tet& tet : mesh.tets)
@@ -56,6 +79,22 @@ std::vector<Triangle> outward_boundary(const TetMesh& mesh) {
   for (Triangle& t : out)
     if (!same_turn(t, outward.at(sorted(t)))) std::swap(t[1], t[2]);
   return out;
+}
+
+void prepare_to_optimize(TetMesh& mesh, const std::string& name, bool overlap) {
+  if (mesh.tets.empty()) throw InputError(name + ": error: no tets to optimise");
+  mesh.boundary = mesh.boundary.empty() ? faces_used_once(mesh.tets) : outward_boundary(mesh);
+  const SurfaceMesh boundary{mesh.points, mesh.boundary, {}};
+  TetCheckOptions options;
+  options.overlap = overlap;
+  const CheckReport report = check_tet_mesh(mesh, &boundary, options);
+  for (const DefectClass& d : report.defects) {
+    if (d.count == 0) continue;
+    std::string what = std::to_string(d.count) + " " + d.title;
+    if (!d.first.empty()) what += ", the first: " + d.first.front().text;
+    throw InputError(name + ": error: not a valid tet mesh to optimise: " + what +
+                     " (tetfront check " + name + " lists them)");
+  }
 }
 
 }  // namespace tetfront::optimize

@@ -2,6 +2,7 @@
 // first ones (optimize_mesh's contract): the vertices of the boundary
 // triangles first, in increasing index, then the others, in increasing index.
 #pragma once
+#include <string>
 #include <vector>
 
 #include "tetfront/mesh.h"
@@ -20,5 +21,13 @@ BoundaryFirst boundary_vertices_first(const TetMesh& mesh);
 // .face inward): reversed where it is not; the others are left as they are,
 // for the check to name.
 std::vector<Triangle> outward_boundary(const TetMesh& mesh);
+
+// Makes another mesher's mesh ready for optimize_tet_mesh, or throws
+// InputError "NAME: error: ..." naming why it cannot be: no tets, or the
+// first defect that check_tet_mesh finds in it as the filling of its own
+// boundary triangles, once they are turned outward (outward_boundary); with
+// none, its boundary becomes the tets' faces used once.
+// `overlap`: run the check's overlap tests (its costliest part).
+void prepare_to_optimize(TetMesh& mesh, const std::string& name, bool overlap = true);
 
 }  // namespace tetfront::optimize

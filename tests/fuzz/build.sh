@@ -4,6 +4,7 @@
 #   fuzz_medit fuzz_gmsh fuzz_vtu fuzz_vtk fuzz_tetgen  tet-mesh readers + check (fuzz_reader.cpp)
 #   fuzz_off fuzz_obj fuzz_stl fuzz_ply  surface reader + validation (fuzz_surface.cpp)
 #   fuzz_surface_mesh _msh _vtu _vtk      the triangles of a mesh file as a surface (the same)
+#   fuzz_optimize                         a valid Medit mesh through optimize_tet_mesh (fuzz_optimize.cpp)
 # Run one at a time, niced, one job; see tests/fuzz/README.md, e.g.
 #   nice -n 19 OUT_DIR/fuzz_off -max_total_time=660 -timeout=10 -rss_limit_mb=2048 \
 #     -max_len=65536 CORPUS_DIR tests/fuzz/seeds/off
@@ -38,4 +39,13 @@ for format in mesh msh vtu vtk; do
   "$cxx" "${flags[@]}" -DTETFRONT_FUZZ_FORMAT="\"$format\"" "$root/tests/fuzz/fuzz_surface.cpp" \
     "${objects[@]}" -lgmp -lmpfr -o "$out/fuzz_surface_$format"
 done
+# The optimiser needs the whole library (but the command line).
+library=()
+for s in $(find "$root/src" -name '*.cpp' -not -path '*/cli/*' | sort); do
+  o="$out/lib_$(echo "${s#$root/src/}" | tr / _ | sed 's/\.cpp$//').o"
+  "$cxx" "${flags[@]/-fsanitize=fuzzer,/-fsanitize=fuzzer-no-link,}" -c "$s" -o "$o"
+  library+=("$o")
+done
+"$cxx" "${flags[@]}" "$root/tests/fuzz/fuzz_optimize.cpp" "${library[@]}" -lgmp -lmpfr -lpthread \
+  -o "$out/fuzz_optimize"
 echo "built: $(ls "$out"/fuzz_* | tr '\n' ' ')"

@@ -65,3 +65,31 @@ TEST_CASE("outward_boundary turns each boundary triangle as its tet's outer face
   m.boundary.push_back({0, 3, 4});
   CHECK(optimize::outward_boundary(m).back() == Triangle{0, 3, 4});
 }
+
+TEST_CASE("prepare_to_optimize rebuilds a missing boundary and refuses an invalid mesh",
+          "[optimize][boundary_first]") {
+  TetMesh m = bipyramid();
+  m.points.pop_back();  // the unused point: a defect of its own
+  const std::vector<Triangle> outward = m.boundary;
+  m.boundary.clear();
+  optimize::prepare_to_optimize(m, "m");
+  std::vector<Triangle> rebuilt = m.boundary, expected = outward;
+  auto canonical = [](std::vector<Triangle>& ts) {
+    for (Triangle& t : ts) std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+    std::sort(ts.begin(), ts.end());
+  };
+  canonical(rebuilt);
+  canonical(expected);
+  CHECK(rebuilt == expected);
+  TetMesh inverted = bipyramid();
+  inverted.points.pop_back();
+  std::swap(inverted.tets[1][0], inverted.tets[1][1]);
+  CHECK_THROWS_WITH(optimize::prepare_to_optimize(inverted, "x.mesh"),
+                    Catch::Matchers::StartsWith("x.mesh: error: not a valid tet mesh to optimise: 1 inverted tets"));
+  TetMesh unused = bipyramid();  // point 5 is used by no tet
+  CHECK_THROWS_WITH(optimize::prepare_to_optimize(unused, "u.mesh"),
+                    Catch::Matchers::Contains("1 vertices used by no tet, the first: vertex 5"));
+  TetMesh empty;
+  CHECK_THROWS_WITH(optimize::prepare_to_optimize(empty, "e.mesh"),
+                    "e.mesh: error: no tets to optimise");
+}

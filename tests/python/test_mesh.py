@@ -184,3 +184,23 @@ def test_read_surface_gives_the_triangles_and_their_markers(data_dir, cube, cube
     assert np.array_equal(markers, np.where(on_x_face, 7, 9))
     with pytest.raises(tetfront.InputError):
         tetfront.read_surface(str(data_dir / "absent.off"))
+
+
+def test_optimize_improves_another_mesh_and_keeps_its_boundary(cube):
+    generated = tetfront.mesh(*cube, optimize=False)
+    points, tets, report = tetfront.optimize(generated[0], generated[1])
+    assert report["certified"] and report["status"] == "ok"
+    before, after = report["optimization"]["before"], report["optimization"]["after"]
+    assert after["eta_mean"] > before["eta_mean"] and after["tets"] == len(tets)
+    # tetfront's own optimisation of the same mesh, the same surface points first.
+    meshed = tetfront.mesh(*cube)
+    assert np.array_equal(points, meshed[0]) and np.array_equal(tets, meshed[1])
+    check_mesh_of(*cube, points, tets)
+    # With the boundary given, reversed (as TetGen writes it): the same.
+    reversed_triangles = cube[1][:, ::-1]
+    again = tetfront.optimize(generated[0], generated[1], triangles=reversed_triangles)
+    assert np.array_equal(again[1], tets)
+    bad = generated[1].copy()
+    bad[3, [0, 1]] = bad[3, [1, 0]]
+    with pytest.raises(tetfront.InputError, match="not a valid tet mesh to optimise: 1 inverted"):
+        tetfront.optimize(generated[0], bad)
