@@ -205,7 +205,7 @@ class RetryFilter {
   static constexpr std::uint64_t kBit63 = std::uint64_t(1) << 63;
   WaiterLists waiters_;
   VerdictsByFace verdicts_;
-  const std::vector<CandidateVerdict> none_;
+  const std::vector<CandidateVerdict> none_{};
   search::SphereIndex spheres_;
   std::vector<int> hits_;
   int next_ticket_ = 1;
