@@ -54,46 +54,64 @@ std::function<bool()> stop_on_python_signals(std::optional<py::error_already_set
   };
 }
 
-// Meshes a surface that is not yet validated; the work runs without the GIL
-// and stops at once on Ctrl-C.
-py::tuple mesh_surface_to_python(const SurfaceMesh& unchecked, const std::string& name,
-                                 const MeshKeywords& k, const py::module_& module) {
+// What `work` made of the options, run without the GIL and stopped at once
+// on Ctrl-C, with its report as a dict (report_json's text, parsed).
+struct Released {
   MeshResult result;
-  quality::QualityReport quality;
+  py::dict report;
+};
+
+Released run_released(const MeshKeywords& k, const std::function<MeshResult(const Options&)>& work,
+                      std::string (*report_json)(const MeshResult&,
+                                                 const quality::QualityReport&)) {
+  MeshResult result;
   std::string json;
   std::optional<py::error_already_set> raised;
   Options options = k.options;
   options.should_stop = stop_on_python_signals(raised);
   {
     py::gil_scoped_release release;
-    const SurfaceMesh surface = validate_surface(unchecked, name, options.orient);
-    result = mesh_surface(surface, options);
-    if (result.status != Status::cancelled) {
-      quality = quality::measure_quality(result.mesh);
-      json = cli::mesh_report_json(result, quality);
-    }
+    result = work(options);
+    if (result.status != Status::cancelled)
+      json = report_json(result, quality::measure_quality(result.mesh));
   }
   if (raised) throw *raised;
   raise_pending_signals();
-  const py::dict report = json_dict(json);
-  if (result.status == Status::not_converged && !k.partial) {
-    char why[96] = "convergence deficiency: ";
-    if (result.time_limit_reached)
-      std::snprintf(why, sizeof why, "time limit of %g s reached with ", options.time_limit);
-    raise_with_report(module.attr("ConvergenceError"),
-                      why + std::to_string(result.front_faces_left) + " front faces left after " +
-                          std::to_string(result.restarts) + " restarts, in " +
-                          cli::describe_front_left(result) +
-                          "; no mesh returned (partial=True returns what was built)",
-                      report);
-  }
-  if (result.status == Status::certificate_failed) {
+  return {std::move(result), json_dict(json)};
+}
+
+// (points, tets, report), or CertificateError when the certificate failed.
+py::tuple mesh_tuple(const Released& r, const py::module_& module) {
+  if (r.result.status == Status::certificate_failed) {
     std::string what = "certificate failed (a bug); no mesh returned";
-    for (const std::string& failure : result.certificate_failures) what += "; " + failure;
-    raise_with_report(module.attr("CertificateError"), what, report);
+    for (const std::string& failure : r.result.certificate_failures) what += "; " + failure;
+    raise_with_report(module.attr("CertificateError"), what, r.report);
   }
-  return py::make_tuple(points_to_array(result.mesh.points), tets_to_array(result.mesh.tets),
-                        report);
+  return py::make_tuple(points_to_array(r.result.mesh.points), tets_to_array(r.result.mesh.tets),
+                        r.report);
+}
+
+// Meshes a surface that is not yet validated.
+py::tuple mesh_surface_to_python(const SurfaceMesh& unchecked, const std::string& name,
+                                 const MeshKeywords& k, const py::module_& module) {
+  const Released r = run_released(
+      k,
+      [&](const Options& options) {
+        return mesh_surface(validate_surface(unchecked, name, options.orient), options);
+      },
+      cli::mesh_report_json);
+  if (r.result.status == Status::not_converged && !k.partial) {
+    char why[96] = "convergence deficiency: ";
+    if (r.result.time_limit_reached)
+      std::snprintf(why, sizeof why, "time limit of %g s reached with ", k.options.time_limit);
+    raise_with_report(module.attr("ConvergenceError"),
+                      why + std::to_string(r.result.front_faces_left) + " front faces left after " +
+                          std::to_string(r.result.restarts) + " restarts, in " +
+                          cli::describe_front_left(r.result) +
+                          "; no mesh returned (partial=True returns what was built)",
+                      r.report);
+  }
+  return mesh_tuple(r, module);
 }
 
 TetMesh tet_mesh_from_arrays(const py::handle& points, const py::handle& tets) {
@@ -103,34 +121,16 @@ TetMesh tet_mesh_from_arrays(const py::handle& points, const py::handle& tets) {
   return mesh;
 }
 
-// optimize(): the mesh checked and optimised without the GIL, Ctrl-C
-// stopping it; returns (points, tets, report) as mesh() does.
+// Checks and optimises another mesher's mesh (optimize()).
 py::tuple optimize_to_python(TetMesh mesh, const MeshKeywords& k, const py::module_& module) {
-  MeshResult result;
-  quality::QualityReport quality;
-  std::string json;
-  std::optional<py::error_already_set> raised;
-  Options options = k.options;
-  options.should_stop = stop_on_python_signals(raised);
-  {
-    py::gil_scoped_release release;
-    optimize::prepare_to_optimize(mesh, "mesh");
-    result = optimize_tet_mesh(mesh, options);
-    if (result.status != Status::cancelled) {
-      quality = quality::measure_quality(result.mesh);
-      json = cli::optimize_report_json(result, quality);
-    }
-  }
-  if (raised) throw *raised;
-  raise_pending_signals();
-  const py::dict report = json_dict(json);
-  if (result.status == Status::certificate_failed) {
-    std::string what = "certificate failed (a bug); no mesh returned";
-    for (const std::string& failure : result.certificate_failures) what += "; " + failure;
-    raise_with_report(module.attr("CertificateError"), what, report);
-  }
-  return py::make_tuple(points_to_array(result.mesh.points), tets_to_array(result.mesh.tets),
-                        report);
+  return mesh_tuple(run_released(
+                        k,
+                        [&](const Options& options) {
+                          optimize::prepare_to_optimize(mesh, "mesh");
+                          return optimize_tet_mesh(mesh, options);
+                        },
+                        cli::optimize_report_json),
+                    module);
 }
 
 // `surface` as the (points, triangles) pair that check() takes.
