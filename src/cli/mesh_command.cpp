@@ -116,10 +116,15 @@ int run_optimize(const std::vector<std::string>& raw) {
   if (!io::is_written_mesh_extension(args.output))
     throw UsageError("output " + args.output + ": use .mesh, .msh, .vtu, .vtk, .node or .ele");
   TetMesh given = io::read_checkable_mesh(args.mesh);
-  optimize::prepare_to_optimize(given, args.mesh, args.overlap);
+  const int added = optimize::prepare_to_optimize(given, args.mesh, args.overlap);
   const MeshResult result = optimize_tet_mesh(given, args.options);
   const quality::QualityReport quality = quality::measure_quality(result.mesh);
-  std::fputs(format_optimize_report(args.mesh, given, result, quality).c_str(), stdout);
+  std::string report = format_optimize_report(args.mesh, given, result, quality);
+  if (added > 0)  // (a file without triangles has its boundary rebuilt by the reader)
+    report.insert(report.find('\n') + 1,
+                  "boundary: " + std::to_string(added) +
+                      " faces of one tet that the file's triangles lack were added (marker 0)\n");
+  std::fputs(report.c_str(), stdout);
   try {
     if (!args.report_json.empty())
       write_text_file(args.report_json, optimize_report_json(result, quality) + "\n");

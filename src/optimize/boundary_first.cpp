@@ -81,9 +81,26 @@ std::vector<Triangle> outward_boundary(const TetMesh& mesh) {
   return out;
 }
 
-void prepare_to_optimize(TetMesh& mesh, const std::string& name, bool overlap) {
+// Appends the tets' faces used once that mesh.boundary lacks (marker 0 when
+// it has markers); how many.
+int add_unlisted_boundary_faces(TetMesh& mesh) {
+  std::vector<Triangle> listed;
+  for (const Triangle& t : mesh.boundary) listed.push_back(sorted(t));
+  std::sort(listed.begin(), listed.end());
+  int added = 0;
+  for (const Triangle& face : faces_used_once(mesh.tets)) {
+    if (std::binary_search(listed.begin(), listed.end(), sorted(face))) continue;
+    mesh.boundary.push_back(face);
+    if (!mesh.boundary_markers.empty()) mesh.boundary_markers.push_back(0);
+    ++added;
+  }
+  return added;
+}
+
+int prepare_to_optimize(TetMesh& mesh, const std::string& name, bool overlap) {
   if (mesh.tets.empty()) throw InputError(name + ": error: no tets to optimise");
-  mesh.boundary = mesh.boundary.empty() ? faces_used_once(mesh.tets) : outward_boundary(mesh);
+  mesh.boundary = outward_boundary(mesh);
+  const int added = add_unlisted_boundary_faces(mesh);
   const SurfaceMesh boundary{mesh.points, mesh.boundary, {}};
   TetCheckOptions options;
   options.overlap = overlap;
@@ -95,6 +112,7 @@ void prepare_to_optimize(TetMesh& mesh, const std::string& name, bool overlap) {
     throw InputError(name + ": error: not a valid tet mesh to optimise: " + what +
                      " (tetfront check " + name + " lists them)");
   }
+  return added;
 }
 
 }  // namespace tetfront::optimize

@@ -25,9 +25,11 @@ std::vector<Triangle> outward_boundary(const TetMesh& mesh);
 // Makes another mesher's mesh ready for optimize_tet_mesh, or throws
 // InputError "NAME: error: ..." naming why it cannot be: no tets, or the
 // first defect that check_tet_mesh finds in it as the filling of its own
-// boundary triangles, once they are turned outward (outward_boundary); with
-// none, its boundary becomes the tets' faces used once.
+// boundary triangles, once they are turned outward (outward_boundary) and
+// the tets' faces used once that they lack are appended (marker 0 when it
+// has markers: Gmsh writes only the surfaces in physical groups). Returns
+// how many were appended (all of them for a mesh without triangles).
 // `overlap`: run the check's overlap tests (its costliest part).
-void prepare_to_optimize(TetMesh& mesh, const std::string& name, bool overlap = true);
+int prepare_to_optimize(TetMesh& mesh, const std::string& name, bool overlap = true);
 
 }  // namespace tetfront::optimize

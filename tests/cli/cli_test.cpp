@@ -331,6 +331,24 @@ TEST_CASE("cli: optimize improves another mesher's file, its boundary kept", "[c
     const tetfront::MeshResult meshed = tetfront::mesh_surface(cube);
     CHECK(m.tets == meshed.mesh.tets);
   }
+  SECTION("triangles for part of the boundary: the rest added, marker 0") {
+    tetfront::TetMesh part = generated;
+    part.boundary.resize(100);
+    part.boundary_markers.resize(100);
+    tetfront::io::write_tet_mesh(part, scratch.file("part.mesh"));
+    const Run r = run_cli({"optimize", scratch.file("part.mesh"), "-o", out.file("p.mesh"),
+                           "--quiet"}, scratch);
+    INFO(r.out << r.err);
+    REQUIRE(r.exit_code == 0);
+    CHECK_THAT(r.out, Contains("\nboundary: 332 faces of one tet that the file's triangles lack "
+                               "were added (marker 0)\n"));
+    const tetfront::TetMesh m = tetfront::io::read_tet_mesh(out.file("p.mesh"));
+    REQUIRE(m.boundary.size() == 432);
+    CHECK(std::vector<int>(m.boundary_markers.begin(), m.boundary_markers.begin() + 100) ==
+          part.boundary_markers);
+    CHECK(std::count(m.boundary_markers.begin(), m.boundary_markers.end(), 0) == 332);
+    CHECK(run_cli({"check", out.file("p.mesh"), "--surface", kCube}, scratch).exit_code == 0);
+  }
   SECTION("an invalid mesh, one without tets, or a bad output: exit 3 or 2, no file") {
     tetfront::TetMesh inverted = generated;
     std::swap(inverted.tets[5][0], inverted.tets[5][1]);

@@ -93,3 +93,22 @@ TEST_CASE("prepare_to_optimize rebuilds a missing boundary and refuses an invali
   CHECK_THROWS_WITH(optimize::prepare_to_optimize(empty, "e.mesh"),
                     "e.mesh: error: no tets to optimise");
 }
+
+TEST_CASE("prepare_to_optimize appends the boundary faces the triangles lack, marker 0",
+          "[optimize][boundary_first]") {
+  TetMesh m = bipyramid();
+  m.points.pop_back();
+  const std::vector<Triangle> all = m.boundary;
+  m.boundary.resize(2);  // as Gmsh writes only the surfaces in physical groups
+  m.boundary_markers = {7, 7};
+  CHECK(optimize::prepare_to_optimize(m, "m") == 4);
+  CHECK(m.boundary_markers == std::vector<int>{7, 7, 0, 0, 0, 0});
+  REQUIRE(m.boundary.size() == all.size());
+  CHECK(std::vector<Triangle>(m.boundary.begin(), m.boundary.begin() + 2) ==
+        std::vector<Triangle>(all.begin(), all.begin() + 2));
+  m.boundary.resize(3);
+  m.boundary_markers.clear();  // no markers: none are added
+  CHECK(optimize::prepare_to_optimize(m, "m") == 3);
+  CHECK(m.boundary_markers.empty());
+  CHECK(m.boundary.size() == 6);
+}
