@@ -118,6 +118,21 @@ bool take_picture_option(const std::string& flag, ArgumentReader& r, PictureArgu
   return true;
 }
 
+// Takes an option that mesh and optimize share (the optimisation, the run,
+// the report); false if `flag` is none of them.
+bool take_run_option(const std::string& flag, ArgumentReader& r, Options& o,
+                     std::string& report_json, bool& quiet) {
+  if (flag == "--no-certify") o.certify = false;
+  else if (flag == "--optimize-passes") o.optimize_passes = count(flag, r.value_of(flag));
+  else if (flag == "--optimize-min-gain") o.optimize_min_gain = fraction(flag, r.value_of(flag));
+  else if (flag == "--time-limit") o.time_limit = positive_number(flag, r.value_of(flag));
+  else if (flag == "--threads") o.threads = count(flag, r.value_of(flag));
+  else if (flag == "--report") report_json = r.value_of(flag);
+  else if (flag == "--quiet" || flag == "-q") quiet = true;
+  else return false;
+  return true;
+}
+
 }  // namespace
 
 MeshArguments parse_mesh_arguments(const std::vector<std::string>& args) {
@@ -128,7 +143,6 @@ MeshArguments parse_mesh_arguments(const std::vector<std::string>& args) {
     if (a == "-o" || a == "--output") m.output = r.value_of(a);
     else if (a == "-s" || a == "--size") m.options.size = positive_number(a, r.value_of(a));
     else if (a == "--orient") m.options.orient = true;
-    else if (a == "--no-certify") m.options.certify = false;
     else if (a == "--no-optimize") m.options.optimize = false;
     else if (a == "--uniform") m.options.size_mode = SizeMode::uniform;
     else if (a == "--graded") m.options.size_mode = SizeMode::graded;
@@ -136,13 +150,8 @@ MeshArguments parse_mesh_arguments(const std::vector<std::string>& args) {
       m.options.gradation = positive_number(a, r.value_of(a));
       if (m.options.gradation < 1.0) throw UsageError("--gradation needs a number >= 1");
     }
-    else if (a == "--optimize-passes") m.options.optimize_passes = count(a, r.value_of(a));
-    else if (a == "--optimize-min-gain") m.options.optimize_min_gain = fraction(a, r.value_of(a));
-    else if (a == "--time-limit") m.options.time_limit = positive_number(a, r.value_of(a));
-    else if (a == "--threads") m.options.threads = count(a, r.value_of(a));
-    else if (a == "--report") m.report_json = r.value_of(a);
     else if (a == "--partial") m.partial = r.value_of(a);
-    else if (a == "--quiet" || a == "-q") m.quiet = true;
+    else if (take_run_option(a, r, m.options, m.report_json, m.quiet)) continue;
     else if (take_picture_option(a, r, m.pictures)) continue;
     else set_positional(m.surface, a, "surface");
   }
@@ -158,14 +167,8 @@ OptimizeArguments parse_optimize_arguments(const std::vector<std::string>& args)
   while (!r.done()) {
     const std::string& a = r.take();
     if (a == "-o" || a == "--output") o.output = r.value_of(a);
-    else if (a == "--no-certify") o.options.certify = false;
     else if (a == "--no-overlap") o.overlap = false;
-    else if (a == "--optimize-passes") o.options.optimize_passes = count(a, r.value_of(a));
-    else if (a == "--optimize-min-gain") o.options.optimize_min_gain = fraction(a, r.value_of(a));
-    else if (a == "--time-limit") o.options.time_limit = positive_number(a, r.value_of(a));
-    else if (a == "--threads") o.options.threads = count(a, r.value_of(a));
-    else if (a == "--report") o.report_json = r.value_of(a);
-    else if (a == "--quiet" || a == "-q") o.quiet = true;
+    else if (take_run_option(a, r, o.options, o.report_json, o.quiet)) continue;
     else if (take_picture_option(a, r, o.pictures)) continue;
     else set_positional(o.mesh, a, "mesh");
   }

@@ -23,6 +23,12 @@ namespace {
 
 const int kOutputFailed = 6;
 
+// Refuses (UsageError) a mesh path, given by `what`, of a format not written.
+void require_written_format(const std::string& what, const std::string& path) {
+  if (!io::is_written_mesh_extension(path))
+    throw UsageError(what + " " + path + ": use .mesh, .msh, .vtu, .vtk, .node or .ele");
+}
+
 // Writes `text` to a temporary file renamed onto `path`, so that no partial
 // file is left. Throws std::runtime_error naming the path on failure.
 void write_text_file(const std::string& path, const std::string& text) {
@@ -63,11 +69,8 @@ std::string orient_line(const io::Soup& soup, const SurfaceMesh& surface) {
 
 int run_mesh(const std::vector<std::string>& raw) {
   const MeshArguments args = parse_mesh_arguments(raw);
-  const char* const written = ": use .mesh, .msh, .vtu, .vtk, .node or .ele";
-  if (!io::is_written_mesh_extension(args.output))
-    throw UsageError("output " + args.output + written);
-  if (!args.partial.empty() && !io::is_written_mesh_extension(args.partial))
-    throw UsageError("--partial " + args.partial + written);
+  require_written_format("output", args.output);
+  if (!args.partial.empty()) require_written_format("--partial", args.partial);
   // read_surface, with the soup kept to tell what --orient reversed.
   const io::Soup soup = io::read_soup(args.surface);
   const SurfaceMesh surface = io::validate_soup(soup, args.surface, args.options.orient);
@@ -113,8 +116,7 @@ int run_mesh(const std::vector<std::string>& raw) {
 
 int run_optimize(const std::vector<std::string>& raw) {
   const OptimizeArguments args = parse_optimize_arguments(raw);
-  if (!io::is_written_mesh_extension(args.output))
-    throw UsageError("output " + args.output + ": use .mesh, .msh, .vtu, .vtk, .node or .ele");
+  require_written_format("output", args.output);
   TetMesh given = io::read_checkable_mesh(args.mesh);
   const int added = optimize::prepare_to_optimize(given, args.mesh, args.overlap);
   const MeshResult result = optimize_tet_mesh(given, args.options);

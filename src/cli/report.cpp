@@ -140,6 +140,12 @@ std::string marker_summary(std::vector<int> markers) {
   return out + (markers.size() > kListed ? ", ...)" : ")");
 }
 
+io::JsonArray certificate_failures_json(const MeshResult& r) {
+  io::JsonArray failures;
+  for (const std::string& f : r.certificate_failures) failures.push(f);
+  return failures;
+}
+
 // The certificate's lines of a report (empty when it was not asked for).
 std::string format_certificate(const MeshResult& r) {
   std::string out;
@@ -197,8 +203,6 @@ std::string mesh_report_json(const MeshResult& r, const quality::QualityReport& 
       .add("optimize", r.seconds.optimize)
       .add("certify", r.seconds.certify)
       .add("total", r.seconds.total);
-  io::JsonArray failures;
-  for (const std::string& f : r.certificate_failures) failures.push(f);
   io::JsonObject json;
   json.add("converged", r.converged)
       .add("certified", r.certified)
@@ -217,7 +221,7 @@ std::string mesh_report_json(const MeshResult& r, const quality::QualityReport& 
       .add("front_faces_left", r.front_faces_left)
       .add("front_components_left", r.front_components_left)
       .add("front_regions", front_regions_json(r.front_regions))
-      .add("certificate_failures", failures)
+      .add("certificate_failures", certificate_failures_json(r))
       .add("seconds", seconds);
   return json.merge(quality::to_json_object(q))
       .add("optimization", optimization_json(r.optimization))
@@ -242,13 +246,11 @@ std::string optimize_report_json(const MeshResult& r, const quality::QualityRepo
   seconds.add("optimize", r.seconds.optimize)
       .add("certify", r.seconds.certify)
       .add("total", r.seconds.total);
-  io::JsonArray failures;
-  for (const std::string& f : r.certificate_failures) failures.push(f);
   io::JsonObject json;
   json.add("certified", r.certified)
       .add("status", status_name(r.status))
       .add("time_limit_reached", r.time_limit_reached)
-      .add("certificate_failures", failures)
+      .add("certificate_failures", certificate_failures_json(r))
       .add("seconds", seconds);
   return json.merge(quality::to_json_object(q))
       .add("optimization", optimization_json(r.optimization))
