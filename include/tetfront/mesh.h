@@ -31,12 +31,25 @@ struct SurfaceMesh {
 //   everywhere); a mesh of a SurfaceMesh has its triangle_markers.
 // - tet_stage: the step that made each tet (may be empty): 1 or 2 for the
 //   advancing front's stages, 3 for a tet made by the optimisation's moves.
+// - tet_edge_nodes, boundary_edge_nodes: empty for a linear mesh. A
+//   second-order (10-node) mesh has a node per edge, shared by the elements
+//   around it: per tet, the nodes of its edges in kTetEdges order; per
+//   boundary triangle, those of its edges 01, 12, 20. Edge nodes are points
+//   too, used by no tet corner (make_second_order puts them after the
+//   corners, at the edges' midpoints).
 struct TetMesh {
   std::vector<Point3> points;
   std::vector<Tet> tets;
   std::vector<Triangle> boundary;
   std::vector<int> boundary_markers;
   std::vector<std::uint8_t> tet_stage;
+  std::vector<std::array<int, 6>> tet_edge_nodes;
+  std::vector<std::array<int, 3>> boundary_edge_nodes;
 };
+
+// The corners of a tet's edges, in the order of TetMesh::tet_edge_nodes.
+inline constexpr int kTetEdges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+
+inline bool is_second_order(const TetMesh& mesh) { return !mesh.tet_edge_nodes.empty(); }
 
 }  // namespace tetfront

@@ -110,6 +110,11 @@ struct Options {
   // first below 1e-3 took 15% of the pass and gained 0.0006 of mean η.
   double optimize_min_gain = 1e-3;
 
+  // 1: linear (4-node) tets. 2: the result is made second-order
+  // (make_second_order: 10-node tets, a node at each edge's midpoint) after
+  // the certificate, which is of its linear mesh.
+  int element_order = 1;
+
   // Safety bound on the passes of one quality level ("repeat while elements
   // are created"); each pass creates at least one tet, so this never binds
   // on a converging run.

@@ -44,4 +44,14 @@ MeshResult mesh_surface(const SurfaceMesh& surface, const Options& options = {})
 // before and after.
 MeshResult optimize_tet_mesh(const TetMesh& mesh, const Options& options = {});
 
+// The second-order (10-node) form of a linear mesh, as Gmsh's -order 2 and
+// TetGen's -o2 make it: a node at the midpoint of each edge (rounded to
+// doubles), shared by every tet and boundary triangle around the edge. The
+// corners, the tets, the boundary and its markers are unchanged; the edge
+// nodes follow the corners, numbered in the order their edges first appear
+// (tet by tet, in kTetEdges order), so the result is deterministic. A
+// boundary edge that no tet has (an invalid mesh) gets its own node.
+// Throws std::invalid_argument for a mesh that is already second-order.
+TetMesh make_second_order(const TetMesh& linear);
+
 }  // namespace tetfront

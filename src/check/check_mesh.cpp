@@ -24,6 +24,7 @@ CheckReport check_tet_mesh(const TetMesh& mesh, const SurfaceMesh* surface,
     phases.emplace_back(name, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   };
   timed("vertices", [&] { check::check_vertices(state, log); });
+  timed("edge nodes", [&] { check::check_edge_nodes(state, log); });
   timed("orientation", [&] { check::check_orientation(state, log); });
   std::vector<check::BoundaryFace> boundary;
   timed("faces", [&] { boundary = check::check_faces(state, log); });

@@ -41,6 +41,13 @@ struct BoundaryFace {
 // identical coordinates (sets canonical), unused vertices.
 void check_vertices(MeshState& state, DefectLog& log);
 
+// mesh_edge_nodes.cpp: for a second-order mesh, edge node indices in range,
+// one node per edge for every element around it (tets and boundary
+// triangles), no edge node that is also a tet corner; figures: the number of
+// edge nodes and their largest offset from their edge's midpoint, over the
+// edge's length (0 for straight-sided elements). Nothing for a linear mesh.
+void check_edge_nodes(const MeshState& state, DefectLog& log);
+
 // mesh_orientation.cpp: degenerate (zero-volume) tets, the orientation
 // convention and the tets against it, duplicate tets; sets sign, convention
 // and live.

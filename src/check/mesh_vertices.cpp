@@ -69,6 +69,14 @@ void check_unused(const MeshState& s, DefectLog& log) {
   for (std::size_t t = 0; t < s.mesh.tets.size(); ++t)
     if (s.indices_ok[t])
       for (const int v : s.mesh.tets[t]) used[v] = 1;
+  // A second-order mesh's edge nodes are used too (check_edge_nodes
+  // reports those out of range).
+  const auto use = [&](const auto& nodes) {
+    for (const int v : nodes)
+      if (v >= 0 && v < static_cast<long long>(used.size())) used[v] = 1;
+  };
+  for (const auto& nodes : s.mesh.tet_edge_nodes) use(nodes);
+  for (const auto& nodes : s.mesh.boundary_edge_nodes) use(nodes);
   for (std::size_t v = 0; v < used.size(); ++v)
     if (!used[v])
       log.note(unused, {static_cast<long long>(v)}, [&] {

@@ -11,11 +11,11 @@ const char* const kUsage =
     "  tetfront mesh SURFACE -o MESH [-s H] [--uniform | --graded] [--gradation G]\n"
     "                [--orient] [--no-certify]\n"
     "                [--optimize-passes N] [--optimize-min-gain G] [--no-optimize]\n"
-    "                [--time-limit SECONDS] [--threads N]\n"
+    "                [--time-limit SECONDS] [--threads N] [--order 1|2]\n"
     "                [--report FILE.json] [--partial FILE] [--quiet] [PICTURES]\n"
     "  tetfront optimize MESH -o MESH [--optimize-passes N] [--optimize-min-gain G]\n"
     "                [--no-certify] [--no-overlap] [--time-limit SECONDS] [--threads N]\n"
-    "                [--report FILE.json] [--quiet] [PICTURES]\n"
+    "                [--order 1|2] [--report FILE.json] [--quiet] [PICTURES]\n"
     "  tetfront quality MESH [--json] [PICTURES]\n"
     "  tetfront check MESH [--surface SURFACE] [--json] [--mark BAD.vtu]\n"
     "                 [--no-overlap] [--timing]\n"
@@ -29,6 +29,7 @@ const char* const kUsage =
     "SURFACE: .off .obj .stl .ply, or (mesh only) the triangles of a .mesh .msh .vtu .vtk\n"
     "MESH: .mesh (Medit) .msh (Gmsh 4.1) .vtu (VTK) .vtk (VTK legacy)\n"
     "      .node/.ele (TetGen: writes .node, .ele and .face)\n"
+    "      --order 2: 10-node tets, written and read in all of these but .mesh\n"
     "exit codes: 0 ok, 2 usage, 3 invalid input, 4 not converged,\n"
     "            5 certificate failed, 6 output not written;\n"
     "check: 0 valid, 1 defects found, 2 usage, 3 unreadable or malformed file\n";
@@ -127,6 +128,11 @@ bool take_run_option(const std::string& flag, ArgumentReader& r, Options& o,
   else if (flag == "--optimize-min-gain") o.optimize_min_gain = fraction(flag, r.value_of(flag));
   else if (flag == "--time-limit") o.time_limit = positive_number(flag, r.value_of(flag));
   else if (flag == "--threads") o.threads = count(flag, r.value_of(flag));
+  else if (flag == "--order") {
+    const std::string& order = r.value_of(flag);
+    if (order != "1" && order != "2") throw UsageError("--order needs 1 or 2, not '" + order + "'");
+    o.element_order = order == "1" ? 1 : 2;
+  }
   else if (flag == "--report") report_json = r.value_of(flag);
   else if (flag == "--quiet" || flag == "-q") quiet = true;
   else return false;

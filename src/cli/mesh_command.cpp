@@ -23,10 +23,13 @@ namespace {
 
 const int kOutputFailed = 6;
 
-// Refuses (UsageError) a mesh path, given by `what`, of a format not written.
-void require_written_format(const std::string& what, const std::string& path) {
+// Refuses (UsageError) a mesh path, given by `what`, of a format not written
+// (at `order`: Medit's has no second-order tets).
+void require_written_format(const std::string& what, const std::string& path, int order) {
   if (!io::is_written_mesh_extension(path))
     throw UsageError(what + " " + path + ": use .mesh, .msh, .vtu, .vtk, .node or .ele");
+  if (order == 2 && io::is_medit_path(path))
+    throw UsageError(what + " " + path + " with --order 2: " + io::kMeditSecondOrder);
 }
 
 // Writes `text` to a temporary file renamed onto `path`, so that no partial
@@ -69,8 +72,9 @@ std::string orient_line(const io::Soup& soup, const SurfaceMesh& surface) {
 
 int run_mesh(const std::vector<std::string>& raw) {
   const MeshArguments args = parse_mesh_arguments(raw);
-  require_written_format("output", args.output);
-  if (!args.partial.empty()) require_written_format("--partial", args.partial);
+  require_written_format("output", args.output, args.options.element_order);
+  if (!args.partial.empty())
+    require_written_format("--partial", args.partial, args.options.element_order);
   // read_surface, with the soup kept to tell what --orient reversed.
   const io::Soup soup = io::read_soup(args.surface);
   const SurfaceMesh surface = io::validate_soup(soup, args.surface, args.options.orient);
@@ -116,8 +120,11 @@ int run_mesh(const std::vector<std::string>& raw) {
 
 int run_optimize(const std::vector<std::string>& raw) {
   const OptimizeArguments args = parse_optimize_arguments(raw);
-  require_written_format("output", args.output);
+  require_written_format("output", args.output, args.options.element_order);
   TetMesh given = io::read_checkable_mesh(args.mesh);
+  if (is_second_order(given))
+    throw InputError(args.mesh + ": error: a second-order mesh; optimise its linear mesh, then "
+                     "--order 2 adds the edge nodes");
   const int added = optimize::prepare_to_optimize(given, args.mesh, args.overlap);
   const MeshResult result = optimize_tet_mesh(given, args.options);
   const quality::QualityReport quality = quality::measure_quality(result.mesh);

@@ -13,6 +13,7 @@
 
 #include "io/tet_mesh_io.h"
 #include "io/text_encoding.h"
+#include "io/vtk_cells.h"
 
 namespace tetfront::io {
 namespace {
@@ -146,35 +147,6 @@ class ByteCursor {
   int line_ = 1;
 };
 
-// Outward faces of a positively oriented tet, opposite each vertex.
-constexpr int kOutwardFaces[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
-
-// The faces used by exactly one tet, in tet order (as tet_mesh_io.h does).
-void complete_boundary(TetMesh& mesh) {
-  if (!mesh.boundary.empty()) return;
-  std::vector<std::pair<std::array<int, 3>, std::size_t>> faces;
-  faces.reserve(4 * mesh.tets.size());
-  for (std::size_t t = 0; t < mesh.tets.size(); ++t)
-    for (int f = 0; f < 4; ++f) {
-      std::array<int, 3> key = {mesh.tets[t][kOutwardFaces[f][0]], mesh.tets[t][kOutwardFaces[f][1]],
-                                mesh.tets[t][kOutwardFaces[f][2]]};
-      std::sort(key.begin(), key.end());
-      faces.emplace_back(key, 4 * t + f);
-    }
-  std::sort(faces.begin(), faces.end());
-  std::vector<std::size_t> single;
-  for (std::size_t b = 0, e = 0; b < faces.size(); b = e) {
-    for (e = b + 1; e < faces.size() && faces[e].first == faces[b].first; ++e) {
-    }
-    if (e == b + 1) single.push_back(faces[b].second);
-  }
-  std::sort(single.begin(), single.end());
-  for (const std::size_t slot : single) {
-    const Tet& t = mesh.tets[slot / 4];
-    const int* f = kOutwardFaces[slot % 4];
-    mesh.boundary.push_back({t[f[0]], t[f[1]], t[f[2]]});
-  }
-}
 
 // ----- VTK legacy
 
@@ -283,10 +255,14 @@ std::vector<long long> read_vtk_types(ByteCursor& in, const VtkHeader& h, std::s
   return types;
 }
 
-// TetGen .face: "count markers", then "number a b c [marker]" per face.
-// The .face's triangles and, when it has them, their boundary markers.
+// TetGen .face: "count markers", then "number a b c [d e f] [marker]" per
+// face, d e f the edge nodes of a second-order mesh's faces (-o2), which
+// TetGen writes in the .face too. The .face's triangles and, when it has
+// them, their boundary markers and edge nodes.
 std::vector<Triangle> read_tetgen_faces(std::string_view text, const std::string& name, long long base,
-                                        std::size_t points, std::vector<int>& marker_values) {
+                                        std::size_t points, bool second_order,
+                                        std::vector<int>& marker_values,
+                                        std::vector<std::array<int, 3>>& edge_nodes) {
   ByteCursor faces(without_utf8_bom(text), name, true);
   const auto count = static_cast<std::size_t>(faces.integer("a face count", 0, INT_MAX));
   const long long markers = faces.integer("a boundary marker flag", 0, 1, true);
@@ -297,6 +273,11 @@ std::vector<Triangle> read_tetgen_faces(std::string_view text, const std::string
     faces.integer("a face number", LLONG_MIN, LLONG_MAX);
     Triangle t;
     for (int k = 0; k < 3; ++k) t[k] = static_cast<int>(faces.integer("a node number", base, last, true) - base);
+    if (second_order) {
+      std::array<int, 3> e{};
+      for (int& v : e) v = static_cast<int>(faces.integer("an edge node number", base, last, true) - base);
+      edge_nodes.push_back(e);
+    }
     if (markers) marker_values.push_back(int(faces.integer("a boundary marker", INT_MIN, INT_MAX, true)));
     triangles.push_back(t);
   }
@@ -328,11 +309,13 @@ TetMesh parse_vtk_legacy(std::string_view bytes, const std::string& name) {
       const std::vector<long long> types = read_vtk_types(in, header, cells.size());
       for (std::size_t c = 0; c < cells.size(); ++c) {
         const auto& v = cells[c];
-        if (types[c] == 10 && v.size() == 4) mesh.tets.push_back({int(v[0]), int(v[1]), int(v[2]), int(v[3])});
-        else if (types[c] == 5 && v.size() == 3) mesh.boundary.push_back({int(v[0]), int(v[1]), int(v[2])});
-        else if (types[c] < 1 || types[c] > 4)
+        const char* mixed = nullptr;
+        const VtkCellKind kind = add_vtk_cell(mesh, types[c], v.data(), std::int64_t(v.size()), mixed);
+        if (mixed) in.fail("cell " + std::to_string(c) + ": " + mixed);
+        if (kind == VtkCellKind::other && !is_vtk_point_or_line(types[c]))
           in.fail("cell " + std::to_string(c) + " of type " + std::to_string(types[c]) + " with " +
-                  std::to_string(v.size()) + " vertices is not supported (tets, triangles, points, lines are)");
+                  std::to_string(v.size()) +
+                  " vertices is not supported (tets and triangles, linear or quadratic, points, lines are)");
       }
       have_types = true;
     } else if (keyword == "FIELD" || keyword == "METADATA") {
@@ -343,7 +326,7 @@ TetMesh parse_vtk_legacy(std::string_view bytes, const std::string& name) {
   }
   if (!have_points) in.fail("no POINTS section");
   if (!have_types) in.fail(have_cells ? "no CELL_TYPES section" : "no CELLS section");
-  complete_boundary(mesh);
+  complete_boundary(mesh, name);
   return mesh;
 }
 
@@ -377,15 +360,20 @@ TetMesh parse_tetgen(std::string_view node, const std::string& node_name, std::s
     tets.integer("a tet number", LLONG_MIN, LLONG_MAX);
     Tet t;
     for (int k = 0; k < 4; ++k) t[k] = static_cast<int>(tets.integer("a node number", base, last, true) - base);
-    for (long long k = 4; k < corners; ++k) tets.integer("a node number", base, last, true);
+    if (corners == 10) {
+      std::array<int, 6> edges{};
+      for (int k = 0; k < 6; ++k)
+        edges[elements::kTetgenTetEdges[k]] =
+            static_cast<int>(tets.integer("a node number", base, last, true) - base);
+      mesh.tet_edge_nodes.push_back(edges);
+    }
     for (long long k = 0; k < tet_attributes; ++k) tets.real("an attribute", true);
     mesh.tets.push_back(t);
   }
-  if (face_name.empty()) {
-    complete_boundary(mesh);
-  } else {
-    mesh.boundary = read_tetgen_faces(face, face_name, base, mesh.points.size(), mesh.boundary_markers);
-  }
+  if (!face_name.empty())
+    mesh.boundary = read_tetgen_faces(face, face_name, base, mesh.points.size(), corners == 10,
+                                      mesh.boundary_markers, mesh.boundary_edge_nodes);
+  complete_boundary(mesh, face_name.empty() ? ele_name : face_name);
   return mesh;
 }
 

@@ -15,15 +15,18 @@ namespace tetfront::io {
 
 // VTK legacy, format versions 1.0 to 4.2 (CELLS with per-cell counts).
 // POINTS float or double; cells VTK_TETRA (10), VTK_TRIANGLE (5, taken as
-// the boundary), and vertices and lines (1-4, skipped). Sections after
-// CELL_TYPES (point and cell data) are ignored.
+// the boundary), their second-order forms (24 and 22, all or none), and
+// vertices and lines (1-4 and 21, skipped). Sections after CELL_TYPES (point
+// and cell data) are ignored.
 TetMesh parse_vtk_legacy(std::string_view bytes, const std::string& name);
 
 // TetGen: `node` is the .node text and `ele` the .ele text. Indices start at
 // the first node's number (0 or 1); attributes and markers are skipped;
-// 10-node tets keep their 4 corners. With a `face_name`, `face` is the .face
-// text and its triangles are the boundary (validated like the tets; the
-// checks rebuild the boundary from the tets and do not use it).
+// 10-node tets (tetgen -o2) are second-order: their edge nodes in TetGen's
+// order (elements::kTetgenTetEdges), and then the .face has 6 nodes a line.
+// With a `face_name`, `face` is the .face text and its triangles are the
+// boundary (validated like the tets; the checks rebuild the boundary from
+// the tets and do not use it).
 TetMesh parse_tetgen(std::string_view node, const std::string& node_name, std::string_view ele,
                      const std::string& ele_name, std::string_view face = {},
                      const std::string& face_name = "");

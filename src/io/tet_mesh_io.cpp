@@ -22,7 +22,9 @@
 #include <utility>
 #include <vector>
 
+#include "elements/second_order.h"
 #include "io/text_encoding.h"
+#include "io/vtk_cells.h"
 #include "quality/tet_metrics.h"
 
 namespace tetfront::io {
@@ -147,6 +149,16 @@ void check_writable(const TetMesh& mesh, const std::string& path) {
   if (!mesh.tet_stage.empty() && mesh.tet_stage.size() != mesh.tets.size())
     refuse("tet_stage has " + std::to_string(mesh.tet_stage.size()) + " entries for " +
            std::to_string(mesh.tets.size()) + " tets");
+  if (!is_second_order(mesh) && mesh.boundary_edge_nodes.empty()) return;
+  if (mesh.tet_edge_nodes.size() != mesh.tets.size() ||
+      mesh.boundary_edge_nodes.size() != mesh.boundary.size())
+    refuse("a second-order mesh needs edge nodes for each of its " +
+           std::to_string(mesh.tets.size()) + " tets and " + std::to_string(mesh.boundary.size()) +
+           " boundary triangles, not " + std::to_string(mesh.tet_edge_nodes.size()) + " and " +
+           std::to_string(mesh.boundary_edge_nodes.size()));
+  for (std::size_t i = 0; i < mesh.tets.size(); ++i) check_cell(mesh.tet_edge_nodes[i], "tet", i);
+  for (std::size_t i = 0; i < mesh.boundary.size(); ++i)
+    check_cell(mesh.boundary_edge_nodes[i], "boundary triangle", i);
 }
 
 // Boundary triangle i's marker: 1 when the mesh has none.
@@ -162,7 +174,17 @@ void put_cell_one_based(AtomicWriter& out, const Cell& cell) {
   }
 }
 
+template <class Cell>
+void put_cell(AtomicWriter& out, const Cell& cell) {
+  for (std::size_t k = 0; k < cell.size(); ++k) {
+    if (k) out.ch(' ');
+    out.integer(cell[k]);
+  }
+}
+
 void write_medit_body(const TetMesh& mesh, AtomicWriter& out) {
+  if (is_second_order(mesh))
+    throw std::runtime_error(out.path() + ": cannot write: " + kMeditSecondOrder);
   out.text("MeshVersionFormatted 2\nDimension 3\nVertices\n").integer(mesh.points.size()).ch('\n');
   for (const Point3& p : mesh.points)
     out.real(p[0]).ch(' ').real(p[1]).ch(' ').real(p[2]).text(" 0\n");
@@ -267,23 +289,25 @@ void write_gmsh_body(const TetMesh& mesh, AtomicWriter& out) {
   out.text("$EndNodes\n");
 
   const long long triangles = mesh.boundary.size(), tets = mesh.tets.size();
+  const bool second = is_second_order(mesh);
   const long long blocks = (long long)surfaces.markers.size() + (tets ? 1 : 0);
   out.text("$Elements\n").integer(blocks).ch(' ').integer(triangles + tets).ch(' ');
   out.integer(triangles + tets ? 1 : 0).ch(' ').integer(triangles + tets).ch('\n');
   long long tag = 0;
   for (std::size_t e = 0; e < surfaces.markers.size(); ++e) {
-    out.text("2 ").integer(e + 1LL).text(" 2 ").integer(surfaces.triangles[e].size()).ch('\n');
+    out.text("2 ").integer(e + 1LL).text(second ? " 9 " : " 2 ");  // 6- or 3-node triangles
+    out.integer(surfaces.triangles[e].size()).ch('\n');
     for (int i : surfaces.triangles[e]) {
       out.integer(++tag).ch(' ');
-      put_cell_one_based(out, mesh.boundary[i]);
+      put_cell_one_based(out, elements::triangle_nodes(mesh, i));
       out.ch('\n');
     }
   }
   if (tets) {
-    out.text("3 1 4 ").integer(tets).ch('\n');
-    for (const Tet& t : mesh.tets) {
+    out.text(second ? "3 1 11 " : "3 1 4 ").integer(tets).ch('\n');  // 10- or 4-node tets
+    for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
       out.integer(++tag).ch(' ');
-      put_cell_one_based(out, t);
+      put_cell_one_based(out, elements::tet_nodes(mesh, t, elements::kGmshTetEdges));
       out.ch('\n');
     }
   }
@@ -319,15 +343,19 @@ void close_array(AtomicWriter& out) { out.text("        </DataArray>\n"); }
 
 void write_vtu_cells(const TetMesh& mesh, AtomicWriter& out) {
   out.text("      <Cells>\n");
+  const bool second = is_second_order(mesh);
   open_array(out, "Int64", "connectivity");
-  for (const Tet& t : mesh.tets)
-    out.integer(t[0]).ch(' ').integer(t[1]).ch(' ').integer(t[2]).ch(' ').integer(t[3]).ch('\n');
+  for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
+    put_cell(out, elements::tet_nodes(mesh, t, elements::kVtkTetEdges));
+    out.ch('\n');
+  }
   close_array(out);
   open_array(out, "Int64", "offsets");
-  for (std::size_t i = 1; i <= mesh.tets.size(); ++i) out.integer(4 * i).ch('\n');
+  for (std::size_t i = 1; i <= mesh.tets.size(); ++i) out.integer((second ? 10 : 4) * i).ch('\n');
   close_array(out);
   open_array(out, "UInt8", "types");
-  for (std::size_t i = 0; i < mesh.tets.size(); ++i) out.text("10\n");  // VTK_TETRA
+  // VTK_QUADRATIC_TETRA or VTK_TETRA
+  for (std::size_t i = 0; i < mesh.tets.size(); ++i) out.text(second ? "24\n" : "10\n");
   close_array(out);
   out.text("      </Cells>\n");
 }
@@ -377,17 +405,26 @@ void write_vtk_body(const TetMesh& mesh, AtomicWriter& out) {
   out.text("# vtk DataFile Version 4.2\ntetfront\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS ")
       .integer(mesh.points.size()).text(" double\n");
   for (const Point3& p : mesh.points) out.real(p[0]).ch(' ').real(p[1]).ch(' ').real(p[2]).ch('\n');
+  const bool second = is_second_order(mesh);
   const std::size_t cells = mesh.tets.size() + mesh.boundary.size();
+  const std::size_t tet_nodes = second ? 10 : 4, triangle_nodes = second ? 6 : 3;
   out.text("CELLS ").integer(cells).ch(' ')
-      .integer(5 * mesh.tets.size() + 4 * mesh.boundary.size()).ch('\n');
-  for (const Tet& t : mesh.tets)
-    out.ch('4').ch(' ').integer(t[0]).ch(' ').integer(t[1]).ch(' ').integer(t[2]).ch(' ')
-        .integer(t[3]).ch('\n');
-  for (const Triangle& t : mesh.boundary)
-    out.ch('3').ch(' ').integer(t[0]).ch(' ').integer(t[1]).ch(' ').integer(t[2]).ch('\n');
+      .integer((tet_nodes + 1) * mesh.tets.size() + (triangle_nodes + 1) * mesh.boundary.size())
+      .ch('\n');
+  for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
+    out.integer(tet_nodes).ch(' ');
+    put_cell(out, elements::tet_nodes(mesh, t, elements::kVtkTetEdges));
+    out.ch('\n');
+  }
+  for (std::size_t i = 0; i < mesh.boundary.size(); ++i) {
+    out.integer(triangle_nodes).ch(' ');
+    put_cell(out, elements::triangle_nodes(mesh, i));
+    out.ch('\n');
+  }
   out.text("CELL_TYPES ").integer(cells).ch('\n');
-  for (std::size_t i = 0; i < mesh.tets.size(); ++i) out.text("10\n");
-  for (std::size_t i = 0; i < mesh.boundary.size(); ++i) out.text("5\n");
+  // VTK_QUADRATIC_TETRA and VTK_QUADRATIC_TRIANGLE, or VTK_TETRA and VTK_TRIANGLE
+  for (std::size_t i = 0; i < mesh.tets.size(); ++i) out.text(second ? "24\n" : "10\n");
+  for (std::size_t i = 0; i < mesh.boundary.size(); ++i) out.text(second ? "22\n" : "5\n");
   if (mesh.boundary_markers.empty()) return;
   out.text("CELL_DATA ").integer(cells).text("\nSCALARS boundary_marker int 1\n");
   out.text("LOOKUP_TABLE default\n");
@@ -406,25 +443,20 @@ void write_tetgen_node(const TetMesh& mesh, AtomicWriter& out) {
     out.integer(i + 1LL).ch(' ').real(p[0]).ch(' ').real(p[1]).ch(' ').real(p[2]).ch('\n');
   }
 }
-// "count header_rest", then "i v1 .. vk line_rest" per cell.
-template <class Cell>
-void write_tetgen_cells(const std::vector<Cell>& cells, const char* header_rest,
-                        const char* line_rest, AtomicWriter& out) {
-  out.integer(cells.size()).text(header_rest);
-  for (std::size_t i = 0; i < cells.size(); ++i) {
-    out.integer(i + 1LL).ch(' ');
-    put_cell_one_based(out, cells[i]);
-    out.text(line_rest);
+void write_tetgen_ele(const TetMesh& mesh, AtomicWriter& out) {
+  out.integer(mesh.tets.size()).text(is_second_order(mesh) ? " 10 0\n" : " 4 0\n");
+  for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
+    out.integer(t + 1LL).ch(' ');
+    put_cell_one_based(out, elements::tet_nodes(mesh, t, elements::kTetgenTetEdges));
+    out.ch('\n');
   }
 }
-void write_tetgen_ele(const TetMesh& mesh, AtomicWriter& out) {
-  write_tetgen_cells(mesh.tets, " 4 0\n", "\n", out);
-}
+// A second-order mesh's faces have their edge nodes too, as TetGen -o2 writes.
 void write_tetgen_face(const TetMesh& mesh, AtomicWriter& out) {
   out.integer(mesh.boundary.size()).text(" 1\n");
   for (std::size_t i = 0; i < mesh.boundary.size(); ++i) {
     out.integer(i + 1LL).ch(' ');
-    put_cell_one_based(out, mesh.boundary[i]);
+    put_cell_one_based(out, elements::triangle_nodes(mesh, i));
     out.ch(' ').integer(marker_of(mesh, i)).ch('\n');
   }
 }
@@ -615,9 +647,15 @@ std::vector<Triangle> boundary_of(const std::vector<Tet>& tets) {
   return boundary;
 }
 
-void complete_boundary(TetMesh& mesh) {
+}  // namespace
+
+void complete_boundary(TetMesh& mesh, const std::string& name) {
   if (mesh.boundary.empty()) mesh.boundary = boundary_of(mesh.tets);
+  const std::string wrong = elements::finish_second_order(mesh);
+  if (!wrong.empty()) throw InputError(name + ": error: " + wrong);
 }
+
+namespace {
 
 // The largest vertex index met so far and its line: elements may come before
 // the vertices, so the range is checked at the end.
@@ -787,6 +825,27 @@ std::array<int, N> read_gmsh_cell(Cursor& in, const NodeTags& tags) {
   return cell;
 }
 
+// Adds a tet (Gmsh type 4 or 11) or triangle (2 or 9, with `marker`) whose
+// node indices `v` are in Gmsh's order; or returns why not (it mixes orders).
+const char* add_gmsh_cell(TetMesh& mesh, std::int64_t type, const int* v, int marker) {
+  if (type == 4 || type == 11) {
+    const char* mixed = elements::mixed_tet_order(mesh, type == 11);
+    if (mixed) return mixed;
+    mesh.tets.push_back({v[0], v[1], v[2], v[3]});
+    if (type == 4) return nullptr;
+    std::array<int, 6> edges{};
+    for (int k = 0; k < 6; ++k) edges[elements::kGmshTetEdges[k]] = v[4 + k];
+    mesh.tet_edge_nodes.push_back(edges);
+  } else {
+    const char* mixed = elements::mixed_triangle_order(mesh, type == 9);
+    if (mixed) return mixed;
+    mesh.boundary.push_back({v[0], v[1], v[2]});
+    mesh.boundary_markers.push_back(marker);
+    if (type == 9) mesh.boundary_edge_nodes.push_back({v[3], v[4], v[5]});
+  }
+  return nullptr;
+}
+
 // Points and lines (linear or curved) carry nothing a tet mesh needs.
 bool is_gmsh_point_or_line(std::int64_t type) {
   return type == 15 || type == 1 || type == 8 || type == 26 || type == 27 || type == 28;
@@ -797,15 +856,23 @@ bool is_gmsh_point_or_line(std::int64_t type) {
 void read_gmsh_element(Cursor& in, std::int64_t type, bool skippable, const NodeTags& tags,
                        int marker, TetMesh& mesh) {
   if (type == 4) {
+    if (const char* mixed = elements::mixed_tet_order(mesh, false)) in.fail(mixed);
     mesh.tets.push_back(read_gmsh_cell<4>(in, tags));
+  } else if (type == 11) {
+    if (const char* mixed = add_gmsh_cell(mesh, type, read_gmsh_cell<10>(in, tags).data(), marker))
+      in.fail(mixed);
   } else if (type == 2) {
+    if (const char* mixed = elements::mixed_triangle_order(mesh, false)) in.fail(mixed);
     mesh.boundary.push_back(read_gmsh_cell<3>(in, tags));
     mesh.boundary_markers.push_back(marker);
+  } else if (type == 9) {
+    if (const char* mixed = add_gmsh_cell(mesh, type, read_gmsh_cell<6>(in, tags).data(), marker))
+      in.fail(mixed);
   } else if (skippable) {
     in.skip_line();
   } else {
     in.fail("element type " + std::to_string(type) +
-            " is not supported (linear tets, triangles, points and lines are)");
+            " is not supported (tets and triangles, linear or 10- and 6-node, points and lines are)");
   }
 }
 
@@ -1054,6 +1121,8 @@ int gmsh_nodes_per_element(std::int64_t type) {
     case 28: return 6;
     case 2: return 3;
     case 4: return 4;
+    case 9: return 6;
+    case 11: return 10;
     default: return -1;
   }
 }
@@ -1062,7 +1131,7 @@ int checked_nodes_per_element(BinaryCursor& in, std::int64_t type) {
   const int nodes = gmsh_nodes_per_element(type);
   if (nodes < 0)
     in.fail("element type " + std::to_string(type) +
-            " is not supported (linear tets, triangles, points and lines are)");
+            " is not supported (tets and triangles, linear or 10- and 6-node, points and lines are)");
   return nodes;
 }
 
@@ -1070,18 +1139,13 @@ int checked_nodes_per_element(BinaryCursor& in, std::int64_t type) {
 // `marker`).
 void add_gmsh_element(BinaryCursor& in, std::int64_t type, const std::int64_t* node_tags,
                       const NodeTags& tags, int marker, TetMesh& mesh) {
-  if (type != 4 && type != 2) return;
-  int v[4];
-  for (int k = 0; k < (type == 4 ? 4 : 3); ++k) {
+  if (type != 4 && type != 2 && type != 11 && type != 9) return;
+  int v[10];
+  for (int k = 0; k < gmsh_nodes_per_element(type); ++k) {
     v[k] = tags.index_of(node_tags[k]);
     if (v[k] < 0) in.fail("unknown node tag " + std::to_string(node_tags[k]));
   }
-  if (type == 4) {
-    mesh.tets.push_back({v[0], v[1], v[2], v[3]});
-  } else {
-    mesh.boundary.push_back({v[0], v[1], v[2]});
-    mesh.boundary_markers.push_back(marker);
-  }
+  if (const char* mixed = add_gmsh_cell(mesh, type, v, marker)) in.fail(mixed);
 }
 
 GmshNodes read_gmsh_binary_nodes(BinaryCursor& in, const GmshFormat& f) {
@@ -1139,7 +1203,7 @@ void read_gmsh_binary_elements_v2(BinaryCursor& in, const NodeTags& tags, TetMes
     const std::size_t ints = 1 + static_cast<std::size_t>(tag_count) + nodes;
     in.require(follow, 4 * ints, "an element block");
     for (std::int32_t i = 0; i < follow; ++i) {
-      std::int64_t node_tags[6];
+      std::int64_t node_tags[10];
       std::int64_t element_tags[2] = {0, 0};
       for (std::size_t k = 0; k < ints; ++k) {
         const std::int32_t v = in.get<std::int32_t>("an element");
@@ -1194,7 +1258,7 @@ void read_gmsh_binary_elements_v41(BinaryCursor& in, const GmshFormat& f, const 
     in.require(count, f.data_size * (1 + nodes), "an element block");
     for (std::size_t i = 0; i < count; ++i) {
       in.size_field(f.data_size, "an element tag");
-      std::int64_t node_tags[6];
+      std::int64_t node_tags[10];
       for (int k = 0; k < nodes; ++k) node_tags[k] = static_cast<std::int64_t>(in.size_field(f.data_size, "a node tag"));
       add_gmsh_element(in, type, node_tags, tags, marker, mesh);
     }
@@ -1237,7 +1301,7 @@ TetMesh parse_gmsh_binary(std::string_view bytes, std::size_t pos, const GmshFor
       in.skip_past("$End" + std::string(section.substr(1)));
     }
   }
-  complete_boundary(mesh);
+  complete_boundary(mesh, name);
   return mesh;
 }
 
@@ -1661,7 +1725,6 @@ VtuArrays scan_vtu(Cursor& in) {
 }
 
 // VTK cell types that carry nothing a tet mesh needs: vertices and lines.
-bool is_vtk_point_or_line(std::int64_t type) { return type >= 1 && type <= 4; }
 
 TetMesh assemble_vtu(const Cursor& in, const VtuArrays& a) {
   TetMesh mesh;
@@ -1686,16 +1749,16 @@ TetMesh assemble_vtu(const Cursor& in, const VtuArrays& a) {
       in.fail_at(a.cells_line, "offsets are not increasing within the connectivity");
     const std::int64_t size = end - begin;
     const std::int64_t* v = a.connectivity.data() + begin;
-    if (a.types[i] == 10 && size == 4) {  // VTK_TETRA
-      mesh.tets.push_back({int(v[0]), int(v[1]), int(v[2]), int(v[3])});
-      if (has_stage) stage.push_back(static_cast<std::uint8_t>(a.stage[i]));
-    } else if (a.types[i] == 5 && size == 3) {  // VTK_TRIANGLE
-      mesh.boundary.push_back({int(v[0]), int(v[1]), int(v[2])});
-    } else if (!is_vtk_point_or_line(a.types[i])) {
+    const char* mixed = nullptr;
+    const VtkCellKind kind = add_vtk_cell(mesh, a.types[i], v, size, mixed);
+    if (mixed) in.fail_at(a.cells_line, "cell " + std::to_string(i) + ": " + mixed);
+    if (kind == VtkCellKind::tet && has_stage)
+      stage.push_back(static_cast<std::uint8_t>(a.stage[i]));
+    if (kind == VtkCellKind::other && !is_vtk_point_or_line(a.types[i]))
       in.fail_at(a.cells_line, "cell " + std::to_string(i) + " of type " +
                                    std::to_string(a.types[i]) + " with " + std::to_string(size) +
-                                   " vertices is not supported (tets, triangles, points, lines are)");
-    }
+                                   " vertices is not supported (tets and triangles, linear or "
+                                   "quadratic, points, lines are)");
     begin = end;
   }
   if (std::any_of(stage.begin(), stage.end(), [](std::uint8_t s) { return s != 0; }))
@@ -1710,6 +1773,8 @@ TetMesh read_with(const std::string& path, Parse parse) {
 }
 
 }  // namespace
+
+bool is_medit_path(const std::string& path) { return lower_extension(path) == ".mesh"; }
 
 bool is_tet_mesh_extension(const std::string& path) {
   const std::string ext = lower_extension(path);
@@ -1805,7 +1870,7 @@ TetMesh parse_medit(std::string_view text, const std::string& name) {
     }
   }
   bound.check(in, mesh.points.size(), 1);
-  complete_boundary(mesh);
+  complete_boundary(mesh, name);
   return mesh;
 }
 
@@ -1843,7 +1908,7 @@ TetMesh parse_gmsh(std::string_view file, const std::string& name) {
       skip_gmsh_section(in, section);
     }
   }
-  complete_boundary(mesh);
+  complete_boundary(mesh, name);
   return mesh;
 }
 
@@ -1851,7 +1916,7 @@ TetMesh parse_vtu(std::string_view text, const std::string& name) {
   Cursor in(text, name);
   const VtuArrays arrays = scan_vtu(in);
   TetMesh mesh = assemble_vtu(in, arrays);
-  complete_boundary(mesh);
+  complete_boundary(mesh, name);
   return mesh;
 }
 

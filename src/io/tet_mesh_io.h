@@ -10,8 +10,15 @@
 
 namespace tetfront::io {
 
+// Why .mesh is not written second-order.
+inline constexpr const char* kMeditSecondOrder =
+    "Medit .mesh has no agreed node order for 10-node tets; write .msh, .vtu, .vtk or "
+    "TetGen's .node/.ele for a second-order mesh";
+
 // True for .mesh, .msh and .vtu, in any letter case (read and written).
 bool is_tet_mesh_extension(const std::string& path);
+// True for .mesh in any letter case.
+bool is_medit_path(const std::string& path);
 // True for what write_tet_mesh writes: those, .vtk, and .node or .ele.
 bool is_written_mesh_extension(const std::string& path);
 // `path` with extension `lower`, or `upper` when path's extension ends in a
@@ -32,6 +39,10 @@ std::string sibling_path(const std::string& path, const char* lower, const char*
 //   cell data.
 // - .node or .ele: TetGen's PATH.node, PATH.ele and PATH.face (boundary
 //   marker 1), numbered from 1; the three appear together or not at all.
+// A second-order mesh (TetMesh::tet_edge_nodes) is written with 10-node
+// tets and 6-node boundary triangles: .msh types 11 and 9, VTK types 24 and
+// 22, TetGen's -o2 layout (.ele "n 10 0", .face with the edge nodes). Medit
+// refuses it (kMeditSecondOrder).
 void write_tet_mesh(const TetMesh& mesh, const std::string& path);  // by extension
 void write_medit(const TetMesh& mesh, const std::string& path);
 void write_gmsh(const TetMesh& mesh, const std::string& path);
@@ -50,14 +61,23 @@ void write_tetgen(const TetMesh& mesh, const std::string& path);  // PATH.node/.
 // - .msh: 4.1 or 2.x, ASCII or binary (either byte order; messages in binary
 //   data name the byte offset, "FILE:byte N: error: ..."); points and lines
 //   are skipped, triangles are the boundary, other elements are an error.
+//   Tets and triangles may be second-order (types 11 and 9: edge nodes into
+//   TetMesh::tet_edge_nodes and boundary_edge_nodes), all or none of them.
 // - .vtu: UnstructuredGrid with one Piece; DataArrays ascii, binary (base64,
 //   uncompressed, UInt32 or UInt64 headers) or appended (raw or base64);
-//   VTK_TETRA cells, VTK_TRIANGLE cells as the boundary, vertices and lines
-//   skipped.
+//   VTK_TETRA cells, VTK_TRIANGLE cells as the boundary, or their quadratic
+//   forms (24 and 22), vertices and lines (also quadratic) skipped.
 TetMesh read_tet_mesh(const std::string& path);  // by extension
 TetMesh read_medit(const std::string& path);
 TetMesh read_gmsh(const std::string& path);
 TetMesh read_vtu(const std::string& path);
+
+// For readers: a mesh without triangles gets the tet faces used once as its
+// boundary (outward for positively oriented tets), and a second-order one
+// the edge nodes of its 3-node boundary triangles (elements::
+// finish_second_order). Throws InputError "NAME: error: ..." for a
+// second-order mesh whose elements do not fit together.
+void complete_boundary(TetMesh& mesh, const std::string& name);
 
 // The readers' parsers, on text in memory; `name` stands for the file name in
 // the messages.

@@ -21,7 +21,6 @@
 namespace tetfront::optimize {
 namespace {
 
-constexpr int kTetEdges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
 // Tets planned at once in a flip sweep with two threads (a plan takes some
 // microseconds; most find nothing and change nothing).
 constexpr std::size_t kFlipBatch = 64;

@@ -54,7 +54,6 @@ GroupedKeys<Rest> group_unique(std::size_t vertex_count, ForEachKey for_each_key
   return groups;
 }
 
-constexpr int kTetEdges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
 constexpr int kTetFaces[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
 
 // Unique edges, grouped by their smaller vertex; rest is the larger one.
@@ -304,9 +303,23 @@ void scale_back(Stats& s, int k, int power) {
   for (double* x : {&s.min, &s.mean, &s.max, &s.std}) *x = std::ldexp(*x, -k * power);
 }
 
+// The distinct edge nodes of a second-order mesh (0 for a linear one).
+std::size_t count_edge_nodes(const TetMesh& mesh) {
+  std::vector<char> seen(mesh.points.size(), 0);
+  std::size_t count = 0;
+  const auto mark = [&](const auto& nodes) {
+    for (const int v : nodes)
+      if (v >= 0 && v < int(seen.size()) && !seen[v]) seen[v] = 1, ++count;
+  };
+  for (const auto& nodes : mesh.tet_edge_nodes) mark(nodes);
+  for (const auto& nodes : mesh.boundary_edge_nodes) mark(nodes);
+  return count;
+}
+
 QualityReport measure_quality_as_given(const TetMesh& mesh) {
   QualityReport report;
-  report.vertices = mesh.points.size();
+  report.edge_nodes = count_edge_nodes(mesh);
+  report.vertices = mesh.points.size() - report.edge_nodes;
   report.tets = mesh.tets.size();
   const auto edges = unique_edges(mesh);
   report.edges = edges.rest.size();
@@ -358,7 +371,9 @@ double printable_fraction(double fraction, double resolution) {
 std::string format_table(const QualityReport& r) {
   std::string out;
   out += "vertices " + std::to_string(r.vertices) + "  edges " + std::to_string(r.edges) +
-         "  faces " + std::to_string(r.faces) + "  tets " + std::to_string(r.tets) + "\n";
+         "  faces " + std::to_string(r.faces) + "  tets " + std::to_string(r.tets) +
+         (r.edge_nodes ? "  (second order: " + std::to_string(r.edge_nodes) + " edge nodes)" : "") +
+         "\n";
   out += pad("", 10);
   out += "         min           μ         max           σ  |";
   out += "    norm min    norm max      norm σ  |    frac>0.5\n";
@@ -386,6 +401,7 @@ std::string format_table(const QualityReport& r) {
 io::JsonObject to_json_object(const QualityReport& r) {
   io::JsonObject object;
   object.add("vertices", r.vertices).add("edges", r.edges).add("faces", r.faces);
+  object.add("edge_nodes", r.edge_nodes);
   object.add("tets", r.tets).add("dihedrals_below_10_deg", r.dihedrals_below_10_deg);
   object.add("tets_with_dihedral_below_10_deg", r.tets_with_dihedral_below_10_deg);
   object.add("edge_length", stats_json(r.edge_length));

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <functional>
 #include <memory>
+#include <stdexcept>
 
 #include "certify/certificate.h"
 #include "numerics/power_of_two_scale.h"
@@ -319,6 +320,7 @@ MeshResult mesh_surface_with_clock(const SurfaceMesh& surface, const Options& op
   // subnormal one would have rounded.
   if (result.converged && options.certify && result.status != Status::cancelled)
     certify_result(surface, result);
+  if (options.element_order == 2) result.mesh = make_second_order(result.mesh);
   result.seconds.total = seconds_since(start);
   return result;
 }
@@ -331,6 +333,8 @@ MeshResult mesh_surface(const SurfaceMesh& surface, const Options& options) {
 }
 
 MeshResult optimize_tet_mesh(const TetMesh& mesh, const Options& options) {
+  if (is_second_order(mesh))
+    throw std::invalid_argument("optimize_tet_mesh: the mesh is second-order; give its linear mesh");
   const Clock::time_point start = Clock::now();
   const std::function<double()> seconds = [start] { return seconds_since(start); };
   optimize::BoundaryFirst given = optimize::boundary_vertices_first(mesh);
@@ -355,6 +359,7 @@ MeshResult optimize_tet_mesh(const TetMesh& mesh, const Options& options) {
   if (k != 0) stages::scale_back(result, boundary, k);
   result.mesh.boundary_markers = mesh.boundary_markers;
   if (options.certify && result.status != Status::cancelled) certify_result(boundary, result);
+  if (options.element_order == 2) result.mesh = make_second_order(result.mesh);
   result.seconds.total = seconds();
   return result;
 }

@@ -52,6 +52,38 @@ TEST_CASE("TetGen meshes: -pYq keeps the surface, -pq loses input triangles") {
   CHECK(lost.out.find("verdict: valid") == std::string::npos);
 }
 
+TEST_CASE("TetGen's and Gmsh's second-order meshes are read and checked with their edge nodes") {
+  TempDir dir("peer_order2");
+  const std::string off = dir.file("cube.off");
+  fs::copy_file(data_path("cube_h5.off"), off);
+  if (installed("command -v tetgen")) {
+    REQUIRE(run_shell("cd " + shell_quoted(dir.path.string()) + " && tetgen -pYo2Q " + shell_quoted(off)) == 0);
+    const Run run = run_cli({"check", dir.file("cube.1.ele"), "--surface", off}, dir);
+    CHECK(run.exit_code == 0);
+    CHECK(run.out.find("verdict: valid") != std::string::npos);
+    // TetGen puts its edge nodes at the midpoints, in the order the reader expects.
+    CHECK(run.out.find("edge_node_max_offset: 0\n") != std::string::npos);
+  } else {
+    WARN("SKIPPED: tetgen is not installed");
+  }
+  if (installed("/usr/bin/python3 -c 'import gmsh'")) {
+    const std::string script = std::string(TETFRONT_DATA_DIR) + "/../tests/check/gmsh_volume.py";
+    const std::string vtk = dir.file("cube_p2.vtk");
+    REQUIRE(run_shell("/usr/bin/python3 " + shell_quoted(script) + " " + shell_quoted(off) + " " +
+                      shell_quoted(vtk) + " 1 1 2") == 0);
+    const Run run = run_cli({"check", vtk, "--surface", off}, dir);
+    CHECK(run.exit_code == 0);
+    CHECK(run.out.find("verdict: valid") != std::string::npos);
+    CHECK(run.out.find("edge_nodes: ") != std::string::npos);
+    // Straight-sided: the edge nodes at the midpoints, to rounding.
+    const std::size_t at = run.out.find("edge_node_max_offset: ");
+    REQUIRE(at != std::string::npos);
+    CHECK(std::stod(run.out.substr(at + 22)) < 1e-12);
+  } else {
+    WARN("SKIPPED: python3-gmsh is not installed");
+  }
+}
+
 TEST_CASE("Gmsh meshes (Delaunay and HXT, one thread) keep the surface") {
   if (!installed("/usr/bin/python3 -c 'import gmsh'")) {
     WARN("SKIPPED: python3-gmsh is not installed");

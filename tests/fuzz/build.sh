@@ -18,7 +18,8 @@ flags=(-std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recov
 sources=("$root"/src/io/tet_mesh_io.cpp "$root"/src/io/read_tet_formats.cpp
          "$root"/src/io/read_surface.cpp "$root"/src/io/validate_surface.cpp
          "$root"/src/io/surface_api.cpp
-         "$root"/src/quality/tet_metrics.cpp "$root"/src/predicates/*.cpp "$root"/src/check/*.cpp)
+         "$root"/src/quality/tet_metrics.cpp "$root"/src/predicates/*.cpp "$root"/src/check/*.cpp
+         "$root"/src/elements/*.cpp)
 # One object set, shared by every target.
 objects=()
 for s in "${sources[@]}"; do

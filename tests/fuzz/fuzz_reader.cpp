@@ -47,6 +47,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // A reader gives no boundary markers or one per boundary triangle.
   if (!mesh.boundary_markers.empty() && mesh.boundary_markers.size() != mesh.boundary.size())
     std::abort();
+  // A second-order mesh has edge nodes for every tet and boundary triangle.
+  if (!mesh.tet_edge_nodes.empty() && (mesh.tet_edge_nodes.size() != mesh.tets.size() ||
+                                       mesh.boundary_edge_nodes.size() != mesh.boundary.size()))
+    std::abort();
+  if (mesh.tet_edge_nodes.empty() && !mesh.boundary_edge_nodes.empty()) std::abort();
   if (mesh.tets.size() <= 64) tetfront::check_tet_mesh(mesh, nullptr);
   return 0;
 }

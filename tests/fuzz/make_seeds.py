@@ -6,6 +6,9 @@ as .msh 2.2 and 4.1, binary and ASCII (the twins), and the same mesh as
 appended base64 data (written here, UInt64 headers, as VTK does). Also
 Gmsh surface meshes of the cube with physical groups (tests/io/
 read_surface_test.cpp reads their markers): seeds/surface_msh/box_*.msh.
+And the second-order (10-node) form of the cube's mesh (gmsh -order 2):
+seeds/gmsh/tiny*_p2*.msh, seeds/vtk/tiny_p2.vtk, seeds/vtu/tiny_p2.vtu and
+seeds/tetgen/tiny_p2_with_face (TetGen's -o2 layout).
 
   /usr/bin/python3 tests/fuzz/make_seeds.py
 """
@@ -95,7 +98,49 @@ def vtu_seeds():
         (SEEDS / "vtu" / ("tiny_appended_%s.vtu" % encoding)).write_bytes(appended_vtu(points, tets, encoding))
 
 
+# TetGen -o2's edge order after the corners (0-based corner pairs).
+TETGEN_TET_EDGES = [(2, 3), (0, 3), (0, 1), (1, 2), (1, 3), (0, 2)]
+
+
+def tetgen_p2_text(points, tets, triangles):
+    """node, ele and face texts joined by NUL bytes (the fuzz_tetgen input)."""
+    node = "%d 3 0 0\n" % len(points) + "".join(
+        "%d %r %r %r\n" % (i + 1, *map(float, p)) for i, p in enumerate(points))
+    mid = {}
+    for t in tets:  # meshio's (VTK's) order: corners, then edges 01, 12, 02, 03, 13, 23
+        for k, (a, b) in enumerate([(0, 1), (1, 2), (0, 2), (0, 3), (1, 3), (2, 3)]):
+            mid[frozenset((t[a], t[b]))] = t[4 + k]
+    ele = "%d 10 0\n" % len(tets) + "".join(
+        "%d %s\n" % (i + 1, " ".join(str(v + 1) for v in list(t[:4]) + [mid[frozenset((t[a], t[b]))] for a, b in TETGEN_TET_EDGES]))
+        for i, t in enumerate(tets))
+    face = "%d 1\n" % len(triangles) + "".join(
+        "%d %s 1\n" % (i + 1, " ".join(str(v + 1) for v in f))  # 6 nodes: edges 01, 12, 20
+        for i, f in enumerate(triangles))
+    return (node + "\0" + ele + "\0" + face).encode()
+
+
+def second_order_seeds():
+    gmsh.initialize()
+    gmsh.option.setNumber("General.Terminal", 0)
+    gmsh.open(str(SEEDS / "gmsh" / "tiny41_binary.msh"))
+    gmsh.model.mesh.setOrder(2)
+    for version, tag in ((2.2, "22"), (4.1, "41")):
+        gmsh.option.setNumber("Mesh.MshFileVersion", version)
+        for binary, suffix in ((0, ""), (1, "_binary")):
+            gmsh.option.setNumber("Mesh.Binary", binary)
+            gmsh.write(str(SEEDS / "gmsh" / ("tiny%s_p2%s.msh" % (tag, suffix))))
+    gmsh.option.setNumber("Mesh.Binary", 0)
+    gmsh.write(str(SEEDS / "vtk" / "tiny_p2.vtk"))
+    gmsh.finalize()
+    mesh = meshio.read(SEEDS / "gmsh" / "tiny41_p2_binary.msh")
+    tets, triangles = mesh.cells_dict["tetra10"], mesh.cells_dict["triangle6"]
+    meshio.write(SEEDS / "vtu" / "tiny_p2.vtu", meshio.Mesh(mesh.points, [("tetra10", tets)]),
+                 binary=False)
+    (SEEDS / "tetgen" / "tiny_p2_with_face").write_bytes(tetgen_p2_text(mesh.points, tets, triangles))
+
+
 if __name__ == "__main__":
     gmsh_seeds()
     vtu_seeds()
     marked_surface_seeds()
+    second_order_seeds()

@@ -10,6 +10,7 @@
 #include "io/read_tet_formats.h"
 #include "io/tet_mesh_io.h"
 #include "test_support.h"
+#include "tetfront/check.h"
 
 using namespace tetfront;
 using namespace tetfront_test;
@@ -48,6 +49,36 @@ TEST_CASE("VTK binary (Gmsh's) reads the same mesh as its ASCII twin") {
   CHECK(!ascii.tets.empty());
 }
 
+TEST_CASE("Gmsh's second-order cube reads the same from every format") {
+  // Gmsh's -order 2 of the linear seeds' cube; meshio wrote the .vtu, and
+  // make_seeds.py the TetGen files in tetgen -o2's layout.
+  const TetMesh linear = io::parse_gmsh(seed("gmsh/tiny41_binary.msh"), "l.msh");
+  const std::string tetgen = seed("tetgen/tiny_p2_with_face");
+  const std::size_t a = tetgen.find('\0'), b = tetgen.find('\0', a + 1);
+  const std::vector<TetMesh> meshes = {
+      io::parse_gmsh(seed("gmsh/tiny41_p2_binary.msh"), "a.msh"),
+      io::parse_gmsh(seed("gmsh/tiny22_p2_binary.msh"), "b.msh"),
+      io::parse_gmsh(seed("gmsh/tiny41_p2.msh"), "c.msh"),
+      io::parse_vtk_legacy(seed("vtk/tiny_p2.vtk"), "d.vtk"),
+      io::parse_vtu(seed("vtu/tiny_p2.vtu"), "e.vtu"),
+      io::parse_tetgen(tetgen.substr(0, a), "f.node", tetgen.substr(a + 1, b - a - 1), "f.ele",
+                       tetgen.substr(b + 1), "f.face")};
+  for (std::size_t i = 0; i < meshes.size(); ++i) {
+    CAPTURE(i);
+    const TetMesh& m = meshes[i];
+    CHECK(m.tets.size() == linear.tets.size());  // Gmsh renumbered the nodes
+    CHECK(m.tets == meshes[0].tets);
+    CHECK(m.tet_edge_nodes == meshes[0].tet_edge_nodes);
+    CHECK(m.boundary_edge_nodes.size() == m.boundary.size());
+    const tetfront::CheckReport report = tetfront::check_tet_mesh(m, nullptr);
+    CHECK(report.valid());
+    for (const tetfront::Figure& f : report.figures) {
+      if (f.key == "edge_nodes") CHECK(f.value == 158);
+      if (f.key == "edge_node_max_offset") CHECK(f.value < 1e-11);  // ASCII's 16 digits
+    }
+  }
+}
+
 namespace {
 
 const std::pair<const char*, const char*> kSeeds[] = {
@@ -56,7 +87,9 @@ const std::pair<const char*, const char*> kSeeds[] = {
     {"msh", "gmsh/tiny22.msh"},             {"msh", "gmsh/tiny41_binary.msh"},
     {"msh", "gmsh/tiny22_binary.msh"},      {"vtu", "vtu/tiny.vtu"},
     {"vtu", "vtu/tiny_base64.vtu"},         {"vtu", "vtu/tiny_appended_raw.vtu"},
-    {"vtu", "vtu/tiny_appended_base64.vtu"}};
+    {"vtu", "vtu/tiny_appended_base64.vtu"}, {"msh", "gmsh/tiny41_p2.msh"},
+    {"msh", "gmsh/tiny22_p2_binary.msh"},   {"vtk", "vtk/tiny_p2.vtk"},
+    {"vtu", "vtu/tiny_p2.vtu"}};
 
 // Parses `bytes` as `format`; an InputError must name the file and say error.
 void parse_or_reject(const std::string& format, const std::string& bytes) {
