@@ -1,5 +1,7 @@
 #include "arrays.h"
 
+#include "elements/second_order.h"
+
 #include <cmath>
 #include <string>
 
@@ -100,6 +102,16 @@ py::array_t<std::int64_t> cells_to_array(const std::vector<std::array<int, K>>& 
 
 py::array_t<std::int64_t> tets_to_array(const std::vector<Tet>& tets) {
   return cells_to_array(tets);
+}
+
+py::array_t<std::int64_t> mesh_tets_to_array(const TetMesh& mesh) {
+  if (!is_second_order(mesh)) return cells_to_array(mesh.tets);
+  std::vector<std::array<int, 10>> cells(mesh.tets.size());
+  for (std::size_t t = 0; t < cells.size(); ++t) {
+    const elements::ElementNodes nodes = elements::tet_nodes(mesh, t, elements::kVtkTetEdges);
+    for (int k = 0; k < 10; ++k) cells[t][k] = nodes[k];
+  }
+  return cells_to_array(cells);
 }
 
 py::array_t<std::int64_t> triangles_to_array(const std::vector<Triangle>& triangles) {

@@ -31,6 +31,9 @@ std::vector<Tet> tets_from_array(const py::handle& object, const char* name,
 // float64 (N, 3), int64 (N, 4) and (N, 3) copies.
 py::array_t<double> points_to_array(const std::vector<Point3>& points);
 py::array_t<std::int64_t> tets_to_array(const std::vector<Tet>& tets);
+// The mesh's tets: int64 (T, 4), or (T, 10) for a second-order mesh, its
+// edge nodes in VTK's (and meshio's "tetra10") order: 01, 12, 02, 03, 13, 23.
+py::array_t<std::int64_t> mesh_tets_to_array(const TetMesh& mesh);
 py::array_t<std::int64_t> triangles_to_array(const std::vector<Triangle>& triangles);
 // int64 (count,): the markers, or 1 for each of `count` when there are none.
 py::array_t<std::int64_t> markers_to_array(const std::vector<int>& markers, std::size_t count);

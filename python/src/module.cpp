@@ -87,7 +87,7 @@ py::tuple mesh_tuple(const Released& r, const py::module_& module) {
     for (const std::string& failure : r.result.certificate_failures) what += "; " + failure;
     raise_with_report(module.attr("CertificateError"), what, r.report);
   }
-  return py::make_tuple(points_to_array(r.result.mesh.points), tets_to_array(r.result.mesh.tets),
+  return py::make_tuple(points_to_array(r.result.mesh.points), mesh_tets_to_array(r.result.mesh),
                         r.report);
 }
 
@@ -163,6 +163,8 @@ options: the fields of tetfront::Options by name, and partial=True to get the
 mesh built so far instead of ConvergenceError.
 Returns (points float64 (P, 3), tets int64 (T, 4), report dict); the input
 points come first, bit-exact; the report has the keys of `--report` JSON.
+element_order=2 (`--order 2`) gives 10-node tets, int64 (T, 10): corners,
+then edge nodes in VTK's order (meshio's "tetra10"), after the other points.
 Raises ValueError for malformed arrays, InputError (a ValueError) for an
 invalid surface, ConvergenceError and CertificateError (RuntimeErrors with a
 .report). The GIL is released while meshing.)";

@@ -82,6 +82,11 @@ bool set_option(Options& o, const std::string& key, const py::handle& v) {
     if (!(o.time_limit >= 0)) throw py::value_error("time_limit must be >= 0 (seconds; 0: none)");
   }
   else if (key == "threads") o.threads = to_count(key, v);
+  else if (key == "element_order") {
+    o.element_order = to_count(key, v);
+    if (o.element_order != 1 && o.element_order != 2)
+      throw py::value_error("element_order must be 1 or 2");
+  }
   else if (key == "max_restarts") o.max_restarts = to_count(key, v);
   else if (key == "fallback_rounds") o.fallback_rounds = to_count(key, v);
   else if (key == "steiner_fills_per_round") o.steiner_fills_per_round = to_count(key, v);
@@ -108,7 +113,7 @@ bool set_option(Options& o, const std::string& key, const py::handle& v) {
 }  // namespace
 
 const char* mesh_keyword_names() {
-  return "orient, certify, progress, optimize, optimize_passes, optimize_min_gain, size_mode, "
+  return "orient, certify, progress, optimize, optimize_passes, optimize_min_gain, element_order, size_mode, "
          "gradation, time_limit, threads, max_restarts, "
          "fallback_rounds, steiner_fills_per_round, steiner_fill_max_faces, "
          "max_passes_per_level, last_level_stall_passes, "

@@ -204,3 +204,21 @@ def test_optimize_improves_another_mesh_and_keeps_its_boundary(cube):
     bad[3, [0, 1]] = bad[3, [1, 0]]
     with pytest.raises(tetfront.InputError, match="not a valid tet mesh to optimise: 1 inverted"):
         tetfront.optimize(generated[0], bad)
+
+
+def test_order_2_gives_ten_node_tets_in_meshio_order(cube, cube_mesh, tmp_path):
+    lin_points, lin_tets, _ = cube_mesh
+    points, tets, report = tetfront.mesh(*cube, element_order=2)
+    assert tets.shape == (len(lin_tets), 10)
+    assert np.array_equal(tets[:, :4], lin_tets)  # the same linear mesh, its corners first
+    assert np.array_equal(points[:len(lin_points)], lin_points)
+    assert report["edge_nodes"] == len(points) - len(lin_points) == report["edges"]
+    assert report["vertices"] == len(lin_points)
+    # VTK's (meshio's tetra10) order: edges 01, 12, 02, 03, 13, 23, at their midpoints.
+    for k, (i, j) in enumerate([(0, 1), (1, 2), (0, 2), (0, 3), (1, 3), (2, 3)]):
+        assert np.array_equal(points[tets[:, 4 + k]], 0.5 * (points[tets[:, i]] + points[tets[:, j]]))
+    path = tmp_path / "p2.vtu"
+    meshio.write(path, meshio.Mesh(points, [("tetra10", tets)]))
+    assert np.array_equal(meshio.read(path).cells_dict["tetra10"], tets)
+    with pytest.raises(ValueError, match="element_order must be 1 or 2"):
+        tetfront.mesh(*cube, element_order=3)
