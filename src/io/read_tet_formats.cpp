@@ -41,6 +41,9 @@ class ByteCursor {
     skip_blanks(true);
     return pos_ == bytes_.size();
   }
+  int line_number() const { return line_; }
+  // At the end, without skipping anything.
+  bool at_end_of_text() const { return pos_ == bytes_.size(); }
 
   // The next token; within the current line only when `same_line`.
   std::string_view token(const char* expected, bool same_line = false) {
@@ -152,7 +155,19 @@ class ByteCursor {
 
 struct VtkHeader {
   bool binary = false;
+  int major_version = 0;  // 5 and on: CELLS as OFFSETS and CONNECTIVITY arrays
 };
+
+// The major version of "# vtk DataFile Version X.Y" (0 when it is not there).
+int vtk_major_version(std::string_view magic) {
+  const std::string_view key = "Version ";
+  const std::size_t at = magic.find(key);
+  if (at == std::string_view::npos) return 0;
+  int major = 0;
+  const char* begin = magic.data() + at + key.size();
+  std::from_chars(begin, magic.data() + magic.size(), major);
+  return major;
+}
 
 VtkHeader read_vtk_header(ByteCursor& in) {
   const std::string_view magic = in.line("the '# vtk DataFile' line");
@@ -160,6 +175,7 @@ VtkHeader read_vtk_header(ByteCursor& in) {
   in.line("a title line");
   const std::string_view format = in.token("ASCII or BINARY");
   VtkHeader header;
+  header.major_version = vtk_major_version(magic);
   if (format == "BINARY") header.binary = true;
   else if (format != "ASCII") in.fail("expected ASCII or BINARY, found '" + printable(format) + "'");
   in.skip_rest_of_line();
@@ -205,11 +221,70 @@ void read_vtk_points(ByteCursor& in, const VtkHeader& h, TetMesh& mesh) {
   }
 }
 
-// CELLS n size: n cells, each "k i1 .. ik", size integers in all.
-std::vector<std::vector<long long>> read_vtk_cells(ByteCursor& in, const VtkHeader& h, std::size_t points) {
-  const auto count = static_cast<std::size_t>(in.integer("a cell count", 0, INT_MAX, true));
-  const auto total = static_cast<std::size_t>(in.integer("a cell list size", 0, INT_MAX, true));
+std::vector<std::vector<long long>> split_vtk_cells(ByteCursor& in, std::vector<long long> list,
+                                                    std::size_t count, std::size_t total,
+                                                    std::size_t points);
+
+// VTK 5: after "CELLS offsets connectivity", the array `name` ("OFFSETS" or
+// "CONNECTIVITY") of `count` vtktypeint64 or vtktypeint32 values.
+std::vector<long long> read_vtk5_array(ByteCursor& in, const VtkHeader& h, const char* name,
+                                       std::size_t count) {
+  const std::string_view keyword = in.token(name);
+  if (keyword != name) in.fail(std::string("expected ") + name + ", found '" + printable(keyword) + "'");
+  const std::string_view type = in.token("an array type", true);
+  int size = 0;
+  if (type == "vtktypeint64") size = 8;
+  else if (type == "vtktypeint32") size = 4;
+  else in.fail(std::string(name) + " type " + printable(type) + " is not supported (vtktypeint64, vtktypeint32 are)");
   in.skip_rest_of_line();
+  std::vector<long long> values;
+  values.reserve(in.capped(count, h.binary ? size : 2));
+  if (h.binary) {
+    in.end_binary_block();
+    in.big_endian(count, size, name, [&](std::uint64_t v) {
+      values.push_back(size == 8 ? static_cast<long long>(v) : static_cast<std::int32_t>(v));
+    });
+    in.end_binary_block();
+  } else {
+    for (std::size_t i = 0; i < count; ++i) values.push_back(in.integer("an array entry", 0, LLONG_MAX));
+  }
+  return values;
+}
+
+// VTK 5: the cells between consecutive offsets, which must start at 0,
+// not decrease, and end at the connectivity's size.
+std::vector<long long> vtk5_as_counted_list(ByteCursor& in, int offsets_line,
+                                            const std::vector<long long>& offsets,
+                                            const std::vector<long long>& connectivity) {
+  const auto size = static_cast<long long>(connectivity.size());
+  if (offsets.empty() || offsets.front() != 0 || offsets.back() != size)
+    in.fail_at(offsets_line, "OFFSETS must run from 0 to the CONNECTIVITY's size " + std::to_string(size));
+  std::vector<long long> list;
+  list.reserve(offsets.size() + connectivity.size());
+  for (std::size_t c = 0; c + 1 < offsets.size(); ++c) {
+    if (offsets[c + 1] < offsets[c] || offsets[c + 1] > size)
+      in.fail_at(offsets_line, "OFFSETS decrease at cell " + std::to_string(c));
+    list.push_back(offsets[c + 1] - offsets[c]);
+    list.insert(list.end(), connectivity.begin() + offsets[c], connectivity.begin() + offsets[c + 1]);
+  }
+  return list;
+}
+
+// CELLS n size: n cells, each "k i1 .. ik", size integers in all. VTK 5:
+// CELLS n+1 size, then OFFSETS (n+1 values) and CONNECTIVITY (size values).
+std::vector<std::vector<long long>> read_vtk_cells(ByteCursor& in, const VtkHeader& h, std::size_t points) {
+  auto count = static_cast<std::size_t>(in.integer("a cell count", 0, INT_MAX, true));
+  auto total = static_cast<std::size_t>(in.integer("a cell list size", 0, INT_MAX, true));
+  in.skip_rest_of_line();
+  if (h.major_version >= 5) {
+    const std::vector<long long> offsets = read_vtk5_array(in, h, "OFFSETS", count);
+    const int offsets_line = in.line_number() - (h.binary ? 1 : 0);  // where their values are
+    const std::vector<long long> connectivity = read_vtk5_array(in, h, "CONNECTIVITY", total);
+    std::vector<long long> list = vtk5_as_counted_list(in, offsets_line, offsets, connectivity);
+    count = count > 0 ? count - 1 : 0;
+    total = list.size();
+    return split_vtk_cells(in, std::move(list), count, total, points);
+  }
   std::vector<long long> list;
   list.reserve(in.capped(total, h.binary ? 4 : 2));
   if (h.binary) {
@@ -219,6 +294,13 @@ std::vector<std::vector<long long>> read_vtk_cells(ByteCursor& in, const VtkHead
   } else {
     for (std::size_t i = 0; i < total; ++i) list.push_back(in.integer("a cell entry", 0, INT_MAX));
   }
+  return split_vtk_cells(in, std::move(list), count, total, points);
+}
+
+// The `count` cells of a counted list ("k i1 .. ik" each, `total` integers).
+std::vector<std::vector<long long>> split_vtk_cells(ByteCursor& in, std::vector<long long> list,
+                                                    std::size_t count, std::size_t total,
+                                                    std::size_t points) {
   std::vector<std::vector<long long>> cells;
   cells.reserve(std::min(count, list.size()));
   std::size_t at = 0;
@@ -318,7 +400,12 @@ TetMesh parse_vtk_legacy(std::string_view bytes, const std::string& name) {
                   " vertices is not supported (tets and triangles, linear or quadratic, points, lines are)");
       }
       have_types = true;
-    } else if (keyword == "FIELD" || keyword == "METADATA") {
+    } else if (keyword == "METADATA") {  // VTK 5's array information: up to a blank line
+      in.skip_rest_of_line();
+      in.line("the end of METADATA's line");
+      while (!in.at_end_of_text() && !in.line("a METADATA line").empty()) {
+      }
+    } else if (keyword == "FIELD") {
       in.fail(printable(keyword) + " before CELL_TYPES is not supported");
     } else {
       in.fail("unexpected keyword '" + printable(keyword) + "'");

@@ -13,7 +13,9 @@
 
 namespace tetfront::io {
 
-// VTK legacy, format versions 1.0 to 4.2 (CELLS with per-cell counts).
+// VTK legacy, format versions 1.0 to 4.2 (CELLS with per-cell counts) and
+// 5.x (CELLS as OFFSETS and CONNECTIVITY arrays, vtktypeint64 or 32;
+// METADATA blocks skipped).
 // POINTS float or double; cells VTK_TETRA (10), VTK_TRIANGLE (5, taken as
 // the boundary), their second-order forms (24 and 22, all or none), and
 // vertices and lines (1-4 and 21, skipped). Sections after CELL_TYPES (point

@@ -8,7 +8,8 @@ Gmsh surface meshes of the cube with physical groups (tests/io/
 read_surface_test.cpp reads their markers): seeds/surface_msh/box_*.msh.
 And the second-order (10-node) form of the cube's mesh (gmsh -order 2):
 seeds/gmsh/tiny*_p2*.msh, seeds/vtk/tiny_p2.vtk, seeds/vtu/tiny_p2.vtu and
-seeds/tetgen/tiny_p2_with_face (TetGen's -o2 layout).
+seeds/tetgen/tiny_p2_with_face (TetGen's -o2 layout). And the linear cube as
+VTK 5.1 legacy (OFFSETS and CONNECTIVITY), ASCII and binary: seeds/vtk/tiny_v51_*.vtk.
 
   /usr/bin/python3 tests/fuzz/make_seeds.py
 """
@@ -139,8 +140,17 @@ def second_order_seeds():
     (SEEDS / "tetgen" / "tiny_p2_with_face").write_bytes(tetgen_p2_text(mesh.points, tets, triangles))
 
 
+def vtk51_seeds():
+    mesh = meshio.read(SEEDS / "gmsh" / "tiny41_binary.msh")
+    cells = [("tetra", mesh.cells_dict["tetra"]), ("triangle", mesh.cells_dict["triangle"])]
+    for binary, name in ((False, "ascii"), (True, "binary")):
+        meshio.write(SEEDS / "vtk" / ("tiny_v51_%s.vtk" % name), meshio.Mesh(mesh.points, cells),
+                     binary=binary)
+
+
 if __name__ == "__main__":
     gmsh_seeds()
     vtu_seeds()
     marked_surface_seeds()
     second_order_seeds()
+    vtk51_seeds()

@@ -49,6 +49,38 @@ TEST_CASE("VTK binary (Gmsh's) reads the same mesh as its ASCII twin") {
   CHECK(!ascii.tets.empty());
 }
 
+TEST_CASE("VTK 5.1 legacy (OFFSETS and CONNECTIVITY) reads as the older layout") {
+  // meshio's 5.1 writes of the Gmsh cube of the .msh seeds.
+  const TetMesh msh = io::parse_gmsh(seed("gmsh/tiny41_binary.msh"), "c.msh");
+  for (const char* file : {"vtk/tiny_v51_ascii.vtk", "vtk/tiny_v51_binary.vtk"}) {
+    CAPTURE(file);
+    const TetMesh vtk = io::parse_vtk_legacy(seed(file), "c.vtk");
+    CHECK(vtk.points == msh.points);
+    CHECK(vtk.tets == msh.tets);
+    CHECK(vtk.boundary == msh.boundary);
+  }
+  const std::string v51 =
+      "# vtk DataFile Version 5.1\nt\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 4 double\n"
+      "0 0 0 1 0 0 0 1 0 0 0 1\nMETADATA\nINFORMATION 1\nNAME L2_NORM_RANGE LOCATION vtkDataArray\n"
+      "DATA 2 0 1\n\nCELLS 3 7\nOFFSETS vtktypeint64\n0 4 7\nCONNECTIVITY vtktypeint64\n"
+      "0 1 2 3 0 2 1\nCELL_TYPES 2\n10\n5\n";
+  const TetMesh t = io::parse_vtk_legacy(v51, "t.vtk");
+  CHECK(t.tets == std::vector<Tet>{{0, 1, 2, 3}});
+  CHECK(t.boundary == std::vector<Triangle>{{0, 2, 1}});
+  std::string bad = v51;
+  bad.replace(bad.find("0 4 7"), 5, "0 5 7");  // a tet of 5 and a triangle of 2 points
+  CHECK_THROWS_WITH(io::parse_vtk_legacy(bad, "b.vtk"), Catch::StartsWith("b.vtk:") &&
+                                                           Catch::Contains("is not supported"));
+  bad = v51;
+  bad.replace(bad.find("0 4 7"), 5, "0 4 6");
+  CHECK_THROWS_WITH(io::parse_vtk_legacy(bad, "b.vtk"),
+                    "b.vtk:14: error: OFFSETS must run from 0 to the CONNECTIVITY's size 7");
+  bad = v51;
+  bad.replace(bad.find("vtktypeint64\n0 4"), 12, "vtktypefloat");
+  CHECK_THROWS_WITH(io::parse_vtk_legacy(bad, "b.vtk"),
+                    Catch::Contains("OFFSETS type vtktypefloat is not supported"));
+}
+
 TEST_CASE("Gmsh's second-order cube reads the same from every format") {
   // Gmsh's -order 2 of the linear seeds' cube; meshio wrote the .vtu, and
   // make_seeds.py the TetGen files in tetgen -o2's layout.
@@ -89,7 +121,8 @@ const std::pair<const char*, const char*> kSeeds[] = {
     {"vtu", "vtu/tiny_base64.vtu"},         {"vtu", "vtu/tiny_appended_raw.vtu"},
     {"vtu", "vtu/tiny_appended_base64.vtu"}, {"msh", "gmsh/tiny41_p2.msh"},
     {"msh", "gmsh/tiny22_p2_binary.msh"},   {"vtk", "vtk/tiny_p2.vtk"},
-    {"vtu", "vtu/tiny_p2.vtu"}};
+    {"vtu", "vtu/tiny_p2.vtu"},             {"vtk", "vtk/tiny_v51_ascii.vtk"},
+    {"vtk", "vtk/tiny_v51_binary.vtk"}};
 
 // Parses `bytes` as `format`; an InputError must name the file and say error.
 void parse_or_reject(const std::string& format, const std::string& bytes) {
