@@ -6,16 +6,13 @@
 #include <unordered_map>
 
 #include "check/mesh_checks.h"
+#include "elements/second_order.h"
 
 namespace tetfront::check {
 namespace {
 
-constexpr int kTriangleEdges[3][2] = {{0, 1}, {1, 2}, {2, 0}};
-
-std::uint64_t edge_key(int a, int b) {
-  if (a > b) std::swap(a, b);
-  return (std::uint64_t(std::uint32_t(a)) << 32) | std::uint32_t(b);
-}
+using elements::edge_key;
+using elements::kTriangleEdges;
 
 std::string element_name(long long k) {  // tet k, or boundary triangle -1 - k
   return k >= 0 ? "tet " + std::to_string(k) : "boundary triangle " + std::to_string(-1 - k);

@@ -7,16 +7,9 @@
 #include "tetfront/tetfront.h"
 
 namespace tetfront {
-namespace {
 
-std::uint64_t edge_key(int a, int b) {
-  if (a > b) std::swap(a, b);
-  return (std::uint64_t(std::uint32_t(a)) << 32) | std::uint32_t(b);
-}
-
-constexpr int kTriangleEdges[3][2] = {{0, 1}, {1, 2}, {2, 0}};
-
-}  // namespace
+using elements::edge_key;
+using elements::kTriangleEdges;
 
 TetMesh make_second_order(const TetMesh& linear) {
   if (is_second_order(linear)) throw std::invalid_argument("the mesh is already second-order");
@@ -105,46 +98,6 @@ std::string finish_second_order(TetMesh& mesh) {
     mesh.boundary_edge_nodes.push_back(nodes);
   }
   return "";
-}
-
-namespace {
-
-// Element k: tet k, or boundary triangle -1 - k.
-std::string element_name(long long k) {
-  return k >= 0 ? "tet " + std::to_string(k) : "boundary triangle " + std::to_string(-1 - k);
-}
-
-}  // namespace
-
-std::string first_edge_node_conflict(const TetMesh& mesh) {
-  struct Seen {
-    int node;
-    long long element;
-  };
-  std::unordered_map<std::uint64_t, Seen> seen;
-  seen.reserve(2 * mesh.tets.size() + mesh.boundary.size());
-  const auto visit = [&](int a, int b, int node, long long element) -> std::string {
-    const auto [it, added] = seen.emplace(edge_key(a, b), Seen{node, element});
-    if (added || it->second.node == node) return {};
-    return element_name(it->second.element) + " gives edge (" + std::to_string(std::min(a, b)) +
-           ", " + std::to_string(std::max(a, b)) + ") node " + std::to_string(it->second.node) +
-           ", " + element_name(element) + " node " + std::to_string(node);
-  };
-  for (std::size_t t = 0; t < mesh.tets.size() && t < mesh.tet_edge_nodes.size(); ++t)
-    for (int e = 0; e < 6; ++e) {
-      const std::string conflict = visit(mesh.tets[t][kTetEdges[e][0]],
-                                         mesh.tets[t][kTetEdges[e][1]],
-                                         mesh.tet_edge_nodes[t][e], (long long)t);
-      if (!conflict.empty()) return conflict;
-    }
-  for (std::size_t i = 0; i < mesh.boundary.size() && i < mesh.boundary_edge_nodes.size(); ++i)
-    for (int e = 0; e < 3; ++e) {
-      const std::string conflict = visit(mesh.boundary[i][kTriangleEdges[e][0]],
-                                         mesh.boundary[i][kTriangleEdges[e][1]],
-                                         mesh.boundary_edge_nodes[i][e], -1 - (long long)i);
-      if (!conflict.empty()) return conflict;
-    }
-  return {};
 }
 
 }  // namespace elements

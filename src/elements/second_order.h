@@ -5,11 +5,22 @@
 // edges 01, 12, 20 in every format here, as TetMesh::boundary_edge_nodes.
 #pragma once
 #include <array>
+#include <cstdint>
 #include <string>
+#include <utility>
 
 #include "tetfront/mesh.h"
 
 namespace tetfront::elements {
+
+// A triangle's edges, in the order of TetMesh::boundary_edge_nodes.
+inline constexpr int kTriangleEdges[3][2] = {{0, 1}, {1, 2}, {2, 0}};
+
+// An edge (a, b) as one key, whichever way round.
+inline std::uint64_t edge_key(int a, int b) {
+  if (a > b) std::swap(a, b);
+  return (std::uint64_t(std::uint32_t(a)) << 32) | std::uint32_t(b);
+}
 
 // Gmsh's 11 (10-node tetrahedron): 01, 12, 02, 03, 23, 13.
 inline constexpr int kGmshTetEdges[6] = {0, 3, 1, 2, 5, 4};
@@ -40,10 +51,5 @@ const char* mixed_triangle_order(const TetMesh& mesh, bool second_order);
 // edge that no tet has.
 std::string finish_second_order(TetMesh& mesh);
 
-// Edge nodes given per element by a reader (file order already mapped to
-// TetMesh's): the first element around an edge that names a different node
-// than another is reported, as "tet T gives edge (a, b) node N, tet U node M"
-// (empty when they agree). Boundary triangles must agree with the tets.
-std::string first_edge_node_conflict(const TetMesh& mesh);
 
 }  // namespace tetfront::elements

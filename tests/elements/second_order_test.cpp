@@ -75,7 +75,7 @@ TEST_CASE("make_second_order puts one node at the midpoint of each edge", "[seco
   // Every edge node is shared: the first tet's edge 01 (0, 1) is the
   // boundary triangle {0, 3, 1}'s edge 20 (1, 0).
   CHECK(p2.boundary_edge_nodes[1][2] == p2.tet_edge_nodes[0][0]);
-  CHECK(tetfront::elements::first_edge_node_conflict(p2).empty());
+  CHECK(tetfront::check_tet_mesh(p2, nullptr).valid());
   CHECK_THROWS_AS(tetfront::make_second_order(p2), std::invalid_argument);
   // Deterministic: the same nodes in the same order.
   const TetMesh again = tetfront::make_second_order(linear);
