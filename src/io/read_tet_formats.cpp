@@ -42,6 +42,14 @@ class ByteCursor {
     return pos_ == bytes_.size();
   }
   int line_number() const { return line_; }
+  // The next token (across lines), left unread; empty at the end.
+  std::string_view peek() {
+    const std::size_t pos = pos_;
+    const int line = line_;
+    const std::string_view t = at_end() ? std::string_view() : token("a token");
+    pos_ = pos, line_ = line;
+    return t;
+  }
   // At the end, without skipping anything.
   bool at_end_of_text() const { return pos_ == bytes_.size(); }
 
@@ -337,6 +345,113 @@ std::vector<long long> read_vtk_types(ByteCursor& in, const VtkHeader& h, std::s
   return types;
 }
 
+// The size in bytes of a VTK legacy data type, 0 for one not read here.
+int vtk_type_size(std::string_view type) {
+  if (type == "unsigned_char" || type == "char" || type == "vtktypeint8" || type == "vtktypeuint8") return 1;
+  if (type == "unsigned_short" || type == "short" || type == "vtktypeint16" || type == "vtktypeuint16") return 2;
+  if (type == "unsigned_int" || type == "int" || type == "float" || type == "vtktypeint32" ||
+      type == "vtktypeuint32")
+    return 4;
+  if (type == "unsigned_long" || type == "long" || type == "double" || type == "vtktypeint64" ||
+      type == "vtktypeuint64")
+    return 8;
+  return 0;
+}
+
+// One big-endian binary value of `type` (vtk_type_size `size`) as a double.
+double vtk_binary_value(std::uint64_t bits, std::string_view type, int size) {
+  if (type == "float" || type == "double") return bits_to_real(bits, size);
+  const bool is_unsigned = type.find("unsigned") == 0 || type.find("uint") != std::string_view::npos;
+  if (is_unsigned) return double(bits);
+  const int shift = 64 - 8 * size;  // sign-extend
+  return double(static_cast<std::int64_t>(bits << shift) >> shift);
+}
+
+// `count` values of `type`: as text, or big-endian binary.
+std::vector<double> read_vtk_values(ByteCursor& in, const VtkHeader& h, std::string_view type,
+                                    std::size_t count, const char* what) {
+  const int size = vtk_type_size(type);
+  std::vector<double> values;
+  values.reserve(in.capped(count, h.binary ? std::max(size, 1) : 2));
+  if (h.binary) {
+    in.end_binary_block();
+    in.big_endian(count, size, what, [&](std::uint64_t v) { values.push_back(vtk_binary_value(v, type, size)); });
+    in.end_binary_block();
+  } else {
+    for (std::size_t i = 0; i < count; ++i) values.push_back(in.real(what));
+  }
+  return values;
+}
+
+// Cell data after CELL_TYPES: the per-cell marker of the array named
+// boundary_marker (tetfront's) or gmsh:physical (meshio's for Gmsh's
+// physical groups), from SCALARS or FIELD arrays. Reading stops, the rest
+// ignored, at POINT_DATA, at other attributes (VECTORS, ...), or at a data
+// type not read here. Empty when there is no such array.
+std::vector<int> read_vtk_cell_markers(ByteCursor& in, const VtkHeader& h, std::size_t cells) {
+  std::vector<int> best;
+  int best_rank = 0;  // 2: boundary_marker, 1: gmsh:physical
+  const auto keep = [&](std::string_view name, const std::vector<double>& values, int line) {
+    const int rank = name == "boundary_marker" ? 2 : name == "gmsh:physical" ? 1 : 0;
+    if (rank <= best_rank) return;
+    std::vector<int> markers;
+    for (std::size_t c = 0; c < values.size(); ++c) {
+      if (!(values[c] == std::floor(values[c]) && std::abs(values[c]) <= INT_MAX))
+        in.fail_at(line, std::string(name) + " of cell " + std::to_string(c) + " is not an integer marker");
+      markers.push_back(int(values[c]));
+    }
+    best = std::move(markers), best_rank = rank;
+  };
+  bool in_cell_data = false;
+  while (!in.at_end()) {
+    const std::string_view keyword = in.peek();
+    if (keyword == "CELL_DATA") {
+      in.token("CELL_DATA");
+      if (in.integer("a cell data count", 0, INT_MAX, true) != static_cast<long long>(cells))
+        in.fail("CELL_DATA's count is not the number of cells, " + std::to_string(cells));
+      in_cell_data = true;
+    } else if (in_cell_data && keyword == "SCALARS") {
+      in.token("SCALARS");
+      const std::string_view name = in.token("an array name", true);
+      const std::string_view type = in.token("a data type", true);
+      if (vtk_type_size(type) == 0) break;
+      in.skip_rest_of_line();  // the component count: one is the default, and what markers use
+      if (in.peek() == "LOOKUP_TABLE") {
+        in.token("LOOKUP_TABLE");
+        in.skip_rest_of_line();
+      }
+      const int line = in.line_number() + 1;
+      keep(name, read_vtk_values(in, h, type, cells, "a cell value"), line);
+    } else if (in_cell_data && keyword == "FIELD") {
+      in.token("FIELD");
+      in.token("a field name", true);
+      const long long arrays = in.integer("an array count", 0, INT_MAX, true);
+      in.skip_rest_of_line();
+      for (long long a = 0; a < arrays; ++a) {
+        const std::string_view name = in.token("an array name");
+        const long long components = in.integer("a component count", 1, INT_MAX, true);
+        const long long tuples = in.integer("a tuple count", 0, INT_MAX, true);
+        const std::string_view type = in.token("a data type", true);
+        if (vtk_type_size(type) == 0) return best;
+        in.skip_rest_of_line();
+        const int line = in.line_number() + 1;
+        const std::vector<double> values =
+            read_vtk_values(in, h, type, std::size_t(components * tuples), "a field value");
+        if (components == 1 && tuples == static_cast<long long>(cells)) keep(name, values, line);
+      }
+    } else if (keyword == "METADATA") {
+      in.token("METADATA");
+      in.skip_rest_of_line();
+      in.line("the end of METADATA's line");
+      while (!in.at_end_of_text() && !in.line("a METADATA line").empty()) {
+      }
+    } else {
+      break;  // POINT_DATA, VECTORS, ...: nothing a marker needs
+    }
+  }
+  return best;
+}
+
 // TetGen .face: "count markers", then "number a b c [d e f] [marker]" per
 // face, d e f the edge nodes of a second-order mesh's faces (-o2), which
 // TetGen writes in the .face too. The .face's triangles and, when it has
@@ -375,6 +490,7 @@ TetMesh parse_vtk_legacy(std::string_view bytes, const std::string& name) {
   bool have_points = false;
   std::vector<std::vector<long long>> cells;
   bool have_cells = false, have_types = false;
+  std::vector<std::size_t> triangle_cells;  // the cells that are triangles, in order
   while (!in.at_end() && !have_types) {
     const std::string_view keyword = in.token("a section keyword");
     if (keyword == "POINTS") {
@@ -394,6 +510,7 @@ TetMesh parse_vtk_legacy(std::string_view bytes, const std::string& name) {
         const char* mixed = nullptr;
         const VtkCellKind kind = add_vtk_cell(mesh, types[c], v.data(), std::int64_t(v.size()), mixed);
         if (mixed) in.fail("cell " + std::to_string(c) + ": " + mixed);
+        if (kind == VtkCellKind::triangle) triangle_cells.push_back(c);
         if (kind == VtkCellKind::other && !is_vtk_point_or_line(types[c]))
           in.fail("cell " + std::to_string(c) + " of type " + std::to_string(types[c]) + " with " +
                   std::to_string(v.size()) +
@@ -413,6 +530,9 @@ TetMesh parse_vtk_legacy(std::string_view bytes, const std::string& name) {
   }
   if (!have_points) in.fail("no POINTS section");
   if (!have_types) in.fail(have_cells ? "no CELL_TYPES section" : "no CELLS section");
+  const std::vector<int> markers = read_vtk_cell_markers(in, header, cells.size());
+  if (!markers.empty() && triangle_cells.size() == mesh.boundary.size())
+    for (const std::size_t c : triangle_cells) mesh.boundary_markers.push_back(markers[c]);
   complete_boundary(mesh, name);
   return mesh;
 }

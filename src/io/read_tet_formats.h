@@ -18,8 +18,9 @@ namespace tetfront::io {
 // METADATA blocks skipped).
 // POINTS float or double; cells VTK_TETRA (10), VTK_TRIANGLE (5, taken as
 // the boundary), their second-order forms (24 and 22, all or none), and
-// vertices and lines (1-4 and 21, skipped). Sections after CELL_TYPES (point
-// and cell data) are ignored.
+// vertices and lines (1-4 and 21, skipped). After CELL_TYPES, the cell data
+// array boundary_marker (else gmsh:physical, meshio's) gives the triangles'
+// boundary_markers; other cell data and the point data are ignored.
 TetMesh parse_vtk_legacy(std::string_view bytes, const std::string& name);
 
 // TetGen: `node` is the .node text and `ele` the .ele text. Indices start at

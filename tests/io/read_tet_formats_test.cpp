@@ -49,6 +49,39 @@ TEST_CASE("VTK binary (Gmsh's) reads the same mesh as its ASCII twin") {
   CHECK(!ascii.tets.empty());
 }
 
+TEST_CASE("VTK legacy cell data: the triangles' boundary_marker or gmsh:physical") {
+  const std::string head =
+      "# vtk DataFile Version 4.2\nt\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 4 double\n"
+      "0 0 0 1 0 0 0 1 0 0 0 1\nCELLS 5 21\n4 0 1 2 3\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n"
+      "CELL_TYPES 5\n10\n5\n5\n5\n5\n";
+  SECTION("SCALARS boundary_marker, as tetfront writes it") {
+    const TetMesh m = io::parse_vtk_legacy(
+        head + "CELL_DATA 5\nSCALARS boundary_marker int 1\nLOOKUP_TABLE default\n0\n7\n7\n9\n9\n",
+        "m.vtk");
+    CHECK(m.boundary_markers == std::vector<int>{7, 7, 9, 9});
+  }
+  SECTION("meshio's FIELD arrays of a Gmsh file: gmsh:physical; point data after is ignored") {
+    const TetMesh m = io::parse_vtk_legacy(
+        head + "CELL_DATA 5\nFIELD FieldData 2\ngmsh:geometrical 1 5 int\n1 2 3 4 5\n"
+               "gmsh:physical 1 5 int\n2 7 7 9 9\nPOINT_DATA 4\nSCALARS p float\n"
+               "LOOKUP_TABLE default\n0 0 0 0\n",
+        "f.vtk");
+    CHECK(m.boundary_markers == std::vector<int>{7, 7, 9, 9});
+  }
+  SECTION("no markers without such an array; a fractional marker names its line") {
+    CHECK(io::parse_vtk_legacy(head + "CELL_DATA 5\nSCALARS q double 1\nLOOKUP_TABLE default\n"
+                                      "0 1 2 3 4\n",
+                               "q.vtk")
+              .boundary_markers.empty());
+    CHECK_THROWS_WITH(io::parse_vtk_legacy(head + "CELL_DATA 5\nSCALARS boundary_marker float\n"
+                                                  "LOOKUP_TABLE default\n0 1 2.5 3 4\n",
+                                           "b.vtk"),
+                      "b.vtk:22: error: boundary_marker of cell 2 is not an integer marker");
+    CHECK_THROWS_WITH(io::parse_vtk_legacy(head + "CELL_DATA 4\n", "c.vtk"),
+                      Catch::Contains("CELL_DATA's count is not the number of cells, 5"));
+  }
+}
+
 TEST_CASE("VTK 5.1 legacy (OFFSETS and CONNECTIVITY) reads as the older layout") {
   // meshio's 5.1 writes of the Gmsh cube of the .msh seeds.
   const TetMesh msh = io::parse_gmsh(seed("gmsh/tiny41_binary.msh"), "c.msh");

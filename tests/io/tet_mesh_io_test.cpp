@@ -533,7 +533,9 @@ TEST_CASE("boundary markers are written and read back in every format that has t
     const std::string vtk = slurp(dir.file("v.vtk"));
     CHECK(vtk.find("CELL_DATA 18\nSCALARS boundary_marker int 1\nLOOKUP_TABLE default\n"
                    "0\n0\n0\n0\n0\n0\n4\n1\n2\n4\n") != std::string::npos);
-    CHECK(io::read_checkable_mesh(dir.file("v.vtk")).boundary == m.boundary);
+    const TetMesh back = io::read_checkable_mesh(dir.file("v.vtk"));
+    CHECK(back.boundary == m.boundary);
+    CHECK(back.boundary_markers == m.boundary_markers);  // the triangles' cell data
   }
   SECTION("without markers the files are as before: marker 1, one boundary entity") {
     m.boundary_markers.clear();
