@@ -27,7 +27,7 @@ const int kOutputFailed = 6;
 // (at `order`: Medit's has no second-order tets).
 void require_written_format(const std::string& what, const std::string& path, int order) {
   if (!io::is_written_mesh_extension(path))
-    throw UsageError(what + " " + path + ": use .mesh, .msh, .vtu, .vtk, .node or .ele");
+    throw UsageError(what + " " + path + ": use .mesh, .msh, .vtu, .vtk, .node, .ele or .inp");
   if (order == 2 && io::is_medit_path(path))
     throw UsageError(what + " " + path + " with --order 2: " + io::kMeditSecondOrder);
 }

@@ -49,6 +49,11 @@ void write_gmsh(const TetMesh& mesh, const std::string& path);
 void write_vtu(const TetMesh& mesh, const std::string& path);
 void write_vtk_legacy(const TetMesh& mesh, const std::string& path);
 void write_tetgen(const TetMesh& mesh, const std::string& path);  // PATH.node/.ele/.face
+// .inp (Abaqus, CalculiX; write_abaqus.cpp): *NODE, the tets as *ELEMENT
+// TYPE=C3D4 (C3D10 second-order) in ELSET domain, and per boundary marker M
+// an *NSET and an element-face *SURFACE, both named boundary_M ("boundary"
+// when every marker is 1).
+void write_abaqus(const TetMesh& mesh, const std::string& path);
 
 // Readers. Malformed input throws InputError "FILE:LINE: error: ..." (one
 // line). Tets are taken as they are (not reoriented). When the file has no
@@ -71,6 +76,11 @@ TetMesh read_tet_mesh(const std::string& path);  // by extension
 TetMesh read_medit(const std::string& path);
 TetMesh read_gmsh(const std::string& path);
 TetMesh read_vtu(const std::string& path);
+
+// For writers: refuses (std::runtime_error "PATH: cannot write: ...") a mesh
+// that would make an unreadable file: non-finite coordinates, indices out of
+// range, per-element lists (markers, stages, edge nodes) of the wrong length.
+void check_writable(const TetMesh& mesh, const std::string& path);
 
 // For readers: a mesh without triangles gets the tet faces used once as its
 // boundary (outward for positively oriented tets), and a second-order one
