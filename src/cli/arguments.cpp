@@ -28,7 +28,7 @@ const char* const kUsage =
     "                                        (default), rho or eta\n"
     "SURFACE: .off .obj .stl .ply, or (mesh only) the triangles of a .mesh .msh .vtu .vtk\n"
     "MESH: .mesh (Medit) .msh (Gmsh 4.1) .vtu (VTK) .vtk (VTK legacy)\n"
-    "      .node/.ele (TetGen: writes .node, .ele and .face), .inp (Abaqus, written only)\n"
+    "      .node/.ele (TetGen: writes .node, .ele and .face), .inp (Abaqus, CalculiX)\n"
     "      --order 2: 10-node tets, written and read in all of these but .mesh\n"
     "exit codes: 0 ok, 2 usage, 3 invalid input, 4 not converged,\n"
     "            5 certificate failed, 6 output not written;\n"

@@ -614,6 +614,7 @@ bool is_checkable_mesh(const std::string& path) { return is_written_mesh_extensi
 TetMesh read_checkable_mesh(const std::string& path) {
   const std::string ext = lower_extension(path);
   if (ext == ".vtk") return parse_vtk_legacy(read_bytes(path), path);
+  if (ext == ".inp") return parse_abaqus(read_bytes(path), path);
   if (ext == ".node" || ext == ".ele") {
     const std::string node = sibling_path(path, ".node", ".NODE");
     const std::string ele = sibling_path(path, ".ele", ".ELE");

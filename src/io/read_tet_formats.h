@@ -34,6 +34,14 @@ TetMesh parse_tetgen(std::string_view node, const std::string& node_name, std::s
                      const std::string& ele_name, std::string_view face = {},
                      const std::string& face_name = "");
 
+// Abaqus / CalculiX .inp (read_abaqus.cpp): *NODE (ids may be sparse) and
+// *ELEMENT blocks of tets, C3D4 or C3D10 in any variant (C3D4H, C3D10M,
+// ...), and triangles (S3, CPS3, M3D3, STRI65, ...: 3 or 6 nodes), taken as
+// the boundary; other element types and keywords are skipped with their data
+// lines, and *INCLUDE is refused. Keywords in any case, "**" comments, data
+// lines continued after a trailing comma.
+TetMesh parse_abaqus(std::string_view text, const std::string& name);
+
 // True for the extensions `tetfront check` reads as a tet mesh: .mesh .msh
 // .vtu (tet_mesh_io.h), .vtk, .node and .ele (any letter case).
 bool is_checkable_mesh(const std::string& path);

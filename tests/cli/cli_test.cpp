@@ -84,7 +84,7 @@ TEST_CASE("cli: usage errors exit 2", "[cli]") {
       {{"mesh", kCube, "-o"}, "-o needs a value"},
       {{"mesh", "-o", mesh}, "no SURFACE given"},
       {{"mesh", kCube, "-o", mesh, "-s", "-1"}, "-s needs a positive number"},
-      {{"mesh", kCube, "-o", out.file("x.txt")}, "use .mesh, .msh, .vtu, .vtk, .node or .ele"},
+      {{"mesh", kCube, "-o", out.file("x.txt")}, "use .mesh, .msh, .vtu, .vtk, .node, .ele or .inp"},
       {{"mesh", kCube, "-o", mesh, "--optimize-passes", "two"}, "--optimize-passes needs a whole"},
       {{"mesh", kCube, "-o", mesh, "--optimize-passes", "-1"}, "--optimize-passes needs a whole"},
       {{"mesh", kCube, "-o", mesh, "--optimize-passes"}, "--optimize-passes needs a value"},

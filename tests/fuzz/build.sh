@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets with Debian's clang and ASan+UBSan (not part
 # of the default gcc build):  tests/fuzz/build.sh [OUT_DIR]   (default build-fuzz)
-#   fuzz_medit fuzz_gmsh fuzz_vtu fuzz_vtk fuzz_tetgen  tet-mesh readers + check (fuzz_reader.cpp)
+#   fuzz_medit fuzz_gmsh fuzz_vtu fuzz_vtk fuzz_inp fuzz_tetgen  tet-mesh readers + check (fuzz_reader.cpp)
 #   fuzz_off fuzz_obj fuzz_stl fuzz_ply  surface reader + validation (fuzz_surface.cpp)
 #   fuzz_surface_mesh _msh _vtu _vtk      the triangles of a mesh file as a surface (the same)
 #   fuzz_optimize                         a valid Medit mesh through optimize_tet_mesh (fuzz_optimize.cpp)
@@ -19,7 +19,7 @@ sources=("$root"/src/io/tet_mesh_io.cpp "$root"/src/io/read_tet_formats.cpp
          "$root"/src/io/read_surface.cpp "$root"/src/io/validate_surface.cpp
          "$root"/src/io/surface_api.cpp
          "$root"/src/quality/tet_metrics.cpp "$root"/src/predicates/*.cpp "$root"/src/check/*.cpp
-         "$root"/src/elements/*.cpp)
+         "$root"/src/io/read_abaqus.cpp "$root"/src/elements/*.cpp)
 # One object set, shared by every target.
 objects=()
 for s in "${sources[@]}"; do
@@ -27,7 +27,7 @@ for s in "${sources[@]}"; do
   "$cxx" "${flags[@]/-fsanitize=fuzzer,/-fsanitize=fuzzer-no-link,}" -c "$s" -o "$o"
   objects+=("$o")
 done
-for format in medit gmsh vtu vtk tetgen; do
+for format in medit gmsh vtu vtk inp tetgen; do
   "$cxx" "${flags[@]}" -DTETFRONT_FUZZ_FORMAT="\"$format\"" "$root/tests/fuzz/fuzz_reader.cpp" \
     "${objects[@]}" -lgmp -lmpfr -o "$out/fuzz_$format"
 done

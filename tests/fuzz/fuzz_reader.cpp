@@ -1,5 +1,5 @@
 // libFuzzer target for one tet-mesh reader, chosen at compile time by
-// TETFRONT_FUZZ_FORMAT (medit, gmsh, vtu, vtk, tetgen). A malformed input
+// TETFRONT_FUZZ_FORMAT (medit, gmsh, vtu, vtk, inp, tetgen). A malformed input
 // must throw InputError; anything else (a crash, a sanitizer report, another
 // exception) is a finding. What parses is then checked, so the checker also
 // meets arbitrary meshes.
@@ -23,6 +23,7 @@ tetfront::TetMesh parse(std::string_view bytes) {
   if (format == "gmsh") return parse_gmsh(bytes, name);
   if (format == "vtu") return parse_vtu(bytes, name);
   if (format == "vtk") return parse_vtk_legacy(bytes, name);
+  if (format == "inp") return parse_abaqus(bytes, name);
   // tetgen: the .node text, a NUL byte, the .ele text, and optionally a
   // second NUL byte and the .face text.
   const std::size_t split = std::min(bytes.find('\0'), bytes.size());

@@ -10,6 +10,7 @@ And the second-order (10-node) form of the cube's mesh (gmsh -order 2):
 seeds/gmsh/tiny*_p2*.msh, seeds/vtk/tiny_p2.vtk, seeds/vtu/tiny_p2.vtu and
 seeds/tetgen/tiny_p2_with_face (TetGen's -o2 layout). And the linear cube as
 VTK 5.1 legacy (OFFSETS and CONNECTIVITY), ASCII and binary: seeds/vtk/tiny_v51_*.vtk.
+And Gmsh's Abaqus .inp of the cube, linear and second-order: seeds/inp/tiny*.inp.
 
   /usr/bin/python3 tests/fuzz/make_seeds.py
 """
@@ -148,9 +149,21 @@ def vtk51_seeds():
                      binary=binary)
 
 
+def abaqus_seeds():
+    (SEEDS / "inp").mkdir(exist_ok=True)
+    gmsh.initialize()
+    gmsh.option.setNumber("General.Terminal", 0)
+    gmsh.open(str(SEEDS / "gmsh" / "tiny41_binary.msh"))
+    gmsh.write(str(SEEDS / "inp" / "tiny.inp"))
+    gmsh.model.mesh.setOrder(2)
+    gmsh.write(str(SEEDS / "inp" / "tiny_p2.inp"))
+    gmsh.finalize()
+
+
 if __name__ == "__main__":
     gmsh_seeds()
     vtu_seeds()
     marked_surface_seeds()
     second_order_seeds()
     vtk51_seeds()
+    abaqus_seeds()

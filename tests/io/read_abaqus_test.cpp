@@ -1,0 +1,104 @@
+// The Abaqus / CalculiX .inp reader: what write_abaqus writes, Gmsh's
+// exports (seeds made by tests/fuzz/make_seeds.py), and malformed files.
+#include <catch2/catch.hpp>
+
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "io/read_tet_formats.h"
+#include "io/tet_mesh_io.h"
+#include "test_support.h"
+#include "tetfront/check.h"
+#include "tetfront/tetfront.h"
+
+namespace io = tetfront::io;
+using tetfront::Tet;
+using tetfront::TetMesh;
+using tetfront::Triangle;
+using namespace tetfront_test;
+
+namespace {
+
+std::string seed(const std::string& file) {
+  return read_text(std::string(TETFRONT_DATA_DIR) + "/../tests/fuzz/seeds/" + file);
+}
+
+std::string error_of(const std::string& text) {
+  try {
+    io::parse_abaqus(text, "e.inp");
+  } catch (const tetfront::InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST_CASE("what tetfront writes reads back: nodes bit-exact, tets, edge nodes", "[io][abaqus]") {
+  TempDir dir, scratch("s");
+  REQUIRE(run_cli({"mesh", data_path("cube_h5.off"), "-o", dir.file("c.msh"), "-q"}, scratch)
+              .exit_code == 0);
+  const TetMesh linear = io::read_tet_mesh(dir.file("c.msh"));
+  for (const TetMesh& m : {linear, tetfront::make_second_order(linear)}) {
+    io::write_tet_mesh(m, dir.file("c.inp"));
+    const TetMesh back = io::read_checkable_mesh(dir.file("c.inp"));
+    REQUIRE(back.points.size() == m.points.size());
+    CHECK(std::memcmp(back.points.data(), m.points.data(), m.points.size() * sizeof m.points[0]) == 0);
+    CHECK(back.tets == m.tets);
+    CHECK(back.tet_edge_nodes == m.tet_edge_nodes);
+    CHECK(back.boundary.size() == m.boundary.size());  // rebuilt: the .inp has surfaces, no triangles
+    CHECK(tetfront::check_tet_mesh(back, nullptr).valid());
+  }
+}
+
+TEST_CASE("Gmsh's .inp, linear and second-order, reads as its .msh", "[io][abaqus][gmsh]") {
+  const TetMesh msh = io::parse_gmsh(seed("gmsh/tiny41_binary.msh"), "t.msh");
+  const TetMesh inp = io::parse_abaqus(seed("inp/tiny.inp"), "t.inp");
+  CHECK(inp.tets == msh.tets);  // Gmsh numbers nodes 1..N in both
+  CHECK(inp.boundary.size() == msh.boundary.size());  // its CPS3 triangles; lines skipped
+  REQUIRE(inp.points.size() == msh.points.size());
+  for (std::size_t i = 0; i < inp.points.size(); ++i)
+    for (int k = 0; k < 3; ++k) CHECK(inp.points[i][k] == Approx(msh.points[i][k]).margin(1e-15));
+  const TetMesh p2 = io::parse_abaqus(seed("inp/tiny_p2.inp"), "p.inp");
+  CHECK(p2.tets.size() == msh.tets.size());
+  CHECK(p2.tet_edge_nodes.size() == p2.tets.size());
+  const tetfront::CheckReport report = tetfront::check_tet_mesh(p2, nullptr);
+  CHECK(report.valid());
+  for (const tetfront::Figure& f : report.figures)
+    if (f.key == "edge_node_max_offset") CHECK(f.value < 1e-12);  // C3D10's order read right
+}
+
+TEST_CASE("keywords in any case, comments, sparse ids, continued lines, skipped blocks",
+          "[io][abaqus]") {
+  const std::string text =
+      "** a comment\n*Heading\n title line\n*node, nset=all\n10, 0, 0, 0\n20, 1., 0, 0\n"
+      "30, 0, 1, 0\n40, 0, 0, +1e0\n*Element, Type=T3D2, Elset=edges\n1, 10, 20\n"
+      "*ELEMENT, TYPE=C3D4H, ELSET=v\n7, 10, 20,\n 30, 40\n*element, type=S3\n1, 10, 30, 20\n"
+      "*NSET, NSET=n\n10, 20\n*Material, name=M\n*Elastic\n1., 0.3\n";
+  const TetMesh m = io::parse_abaqus(text, "s.inp");
+  CHECK(m.points.size() == 4);
+  CHECK(m.points[3][2] == 1.0);
+  CHECK(m.tets == std::vector<Tet>{{0, 1, 2, 3}});
+  CHECK(m.boundary == std::vector<Triangle>{{0, 2, 1}});
+}
+
+TEST_CASE("malformed .inp files name the line", "[io][abaqus][errors]") {
+  const std::string nodes = "*NODE\n1, 0, 0, 0\n2, 1, 0, 0\n3, 0, 1, 0\n4, 0, 0, 1\n";
+  CHECK(error_of(nodes + "*ELEMENT, TYPE=C3D4\n1, 1, 2, 3, 9\n") == "e.inp:7: error: unknown node 9");
+  CHECK(error_of(nodes + "*ELEMENT, TYPE=C3D4\n1, 1, 2, 3\n") ==
+        "e.inp:7: error: an element of 4 nodes has 3");
+  CHECK(error_of(nodes + "*ELEMENT\n1, 1, 2, 3, 4\n") == "e.inp:6: error: *ELEMENT without TYPE=");
+  CHECK(error_of("*INCLUDE, INPUT=mesh.inp\n") ==
+        "e.inp:1: error: *INCLUDE is not read: give the included file's contents in one file");
+  CHECK(error_of("*NODE\n1, 0, 0, 0\n1, 1, 0, 0\n") == "e.inp:3: error: node 1 is defined twice");
+  CHECK(error_of("1, 0, 0, 0\n") == "e.inp:1: error: data outside a keyword block");
+  CHECK(error_of("*NODE\n1, 0, x, 0\n") ==
+        "e.inp:2: error: expected a coordinate (a number), found 'x'");
+  CHECK(error_of(nodes + "*ELEMENT, TYPE=C3D4\n1, 1, 2,\n") ==
+        "e.inp:7: error: a data line ends with a comma and nothing follows");
+  CHECK(error_of("*HEADING\nx\n") == "e.inp:2: error: no *NODE block");
+  CHECK(error_of(nodes + "*ELEMENT, TYPE=C3D10\n1, 1, 2, 3, 4, 1, 2, 3, 4, 1, 2\n"
+                         "*ELEMENT, TYPE=C3D4\n2, 1, 2, 3, 4\n") ==
+        "e.inp:9: error: a 4-node tet after 10-node ones");
+}
