@@ -132,7 +132,8 @@ int run_optimize(const std::vector<std::string>& raw) {
   if (added > 0)  // (a file without triangles has its boundary rebuilt by the reader)
     report.insert(report.find('\n') + 1,
                   "boundary: " + std::to_string(added) +
-                      " faces of one tet that the file's triangles lack were added (marker 0)\n");
+                      " faces of one tet that the file's triangles lack were added" +
+                      (given.boundary_markers.empty() ? "" : " (marker 0)") + "\n");
   std::fputs(report.c_str(), stdout);
   try {
     if (!args.report_json.empty())
