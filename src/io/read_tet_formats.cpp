@@ -50,6 +50,11 @@ class ByteCursor {
     pos_ = pos, line_ = line;
     return t;
   }
+  // Nothing but blanks before the end of the line.
+  bool at_end_of_line() {
+    skip_blanks(false);
+    return pos_ == bytes_.size() || bytes_[pos_] == '\n';
+  }
   // At the end, without skipping anything.
   bool at_end_of_text() const { return pos_ == bytes_.size(); }
 
@@ -271,7 +276,7 @@ std::vector<long long> vtk5_as_counted_list(ByteCursor& in, int offsets_line,
   list.reserve(offsets.size() + connectivity.size());
   for (std::size_t c = 0; c + 1 < offsets.size(); ++c) {
     if (offsets[c + 1] < offsets[c] || offsets[c + 1] > size)
-      in.fail_at(offsets_line, "OFFSETS decrease at cell " + std::to_string(c));
+      in.fail_at(offsets_line, "OFFSETS decrease, or pass the CONNECTIVITY's size, at cell " + std::to_string(c));
     list.push_back(offsets[c + 1] - offsets[c]);
     list.insert(list.end(), connectivity.begin() + offsets[c], connectivity.begin() + offsets[c + 1]);
   }
@@ -345,6 +350,14 @@ std::vector<long long> read_vtk_types(ByteCursor& in, const VtkHeader& h, std::s
   return types;
 }
 
+// After a METADATA keyword: VTK 5's array information, up to a blank line.
+void skip_vtk_metadata(ByteCursor& in) {
+  in.skip_rest_of_line();
+  in.line("the end of METADATA's line");
+  while (!in.at_end_of_text() && !in.line("a METADATA line").empty()) {
+  }
+}
+
 // The size in bytes of a VTK legacy data type, 0 for one not read here.
 int vtk_type_size(std::string_view type) {
   if (type == "unsigned_char" || type == "char" || type == "vtktypeint8" || type == "vtktypeuint8") return 1;
@@ -415,13 +428,17 @@ std::vector<int> read_vtk_cell_markers(ByteCursor& in, const VtkHeader& h, std::
       const std::string_view name = in.token("an array name", true);
       const std::string_view type = in.token("a data type", true);
       if (vtk_type_size(type) == 0) break;
-      in.skip_rest_of_line();  // the component count: one is the default, and what markers use
+      const long long components =
+          in.at_end_of_line() ? 1 : in.integer("a component count", 1, 4, true);  // 1 by default
+      in.skip_rest_of_line();
       if (in.peek() == "LOOKUP_TABLE") {
         in.token("LOOKUP_TABLE");
         in.skip_rest_of_line();
       }
       const int line = in.line_number() + 1;
-      keep(name, read_vtk_values(in, h, type, cells, "a cell value"), line);
+      const std::vector<double> values =
+          read_vtk_values(in, h, type, cells * std::size_t(components), "a cell value");
+      if (components == 1) keep(name, values, line);
     } else if (in_cell_data && keyword == "FIELD") {
       in.token("FIELD");
       in.token("a field name", true);
@@ -441,10 +458,7 @@ std::vector<int> read_vtk_cell_markers(ByteCursor& in, const VtkHeader& h, std::
       }
     } else if (keyword == "METADATA") {
       in.token("METADATA");
-      in.skip_rest_of_line();
-      in.line("the end of METADATA's line");
-      while (!in.at_end_of_text() && !in.line("a METADATA line").empty()) {
-      }
+      skip_vtk_metadata(in);
     } else {
       break;  // POINT_DATA, VECTORS, ...: nothing a marker needs
     }
@@ -517,11 +531,8 @@ TetMesh parse_vtk_legacy(std::string_view bytes, const std::string& name) {
                   " vertices is not supported (tets and triangles, linear or quadratic, points, lines are)");
       }
       have_types = true;
-    } else if (keyword == "METADATA") {  // VTK 5's array information: up to a blank line
-      in.skip_rest_of_line();
-      in.line("the end of METADATA's line");
-      while (!in.at_end_of_text() && !in.line("a METADATA line").empty()) {
-      }
+    } else if (keyword == "METADATA") {
+      skip_vtk_metadata(in);
     } else if (keyword == "FIELD") {
       in.fail(printable(keyword) + " before CELL_TYPES is not supported");
     } else {

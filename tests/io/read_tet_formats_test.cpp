@@ -68,6 +68,14 @@ TEST_CASE("VTK legacy cell data: the triangles' boundary_marker or gmsh:physical
         "f.vtk");
     CHECK(m.boundary_markers == std::vector<int>{7, 7, 9, 9});
   }
+  SECTION("a 3-component array before the markers is read past") {
+    const TetMesh m = io::parse_vtk_legacy(
+        head + "CELL_DATA 5\nSCALARS v float 3\nLOOKUP_TABLE default\n"
+               "0 0 0 0 0 0 0 0 0 0 0 0 0 0 0\n"
+               "SCALARS boundary_marker int\nLOOKUP_TABLE default\n0 4 4 5 5\n",
+        "v.vtk");
+    CHECK(m.boundary_markers == std::vector<int>{4, 4, 5, 5});
+  }
   SECTION("no markers without such an array; a fractional marker names its line") {
     CHECK(io::parse_vtk_legacy(head + "CELL_DATA 5\nSCALARS q double 1\nLOOKUP_TABLE default\n"
                                       "0 1 2 3 4\n",
