@@ -22,7 +22,7 @@ constexpr int kFaceOpposite[4] = {3, 4, 2, 1};
 constexpr int kPerLine = 16;  // Abaqus reads at most 16 entries a data line
 
 // The name of marker m's sets: boundary_m, or "boundary" when every marker is 1.
-std::string set_name(const TetMesh& mesh, int m, bool plain) {
+std::string set_name(int m, bool plain) {
   if (plain) return "boundary";
   return m >= 0 ? "boundary_" + std::to_string(m) : "boundary_minus_" + std::to_string(-m);
 }
@@ -84,7 +84,7 @@ void write_boundary_sets(const TetMesh& mesh, const std::string& path, AtomicWri
     triangles_of[mesh.boundary_markers.empty() ? 1 : mesh.boundary_markers[i]].push_back(int(i));
   const bool plain = triangles_of.size() == 1 && triangles_of.begin()->first == 1;
   for (const auto& [marker, triangles] : triangles_of) {
-    const std::string name = set_name(mesh, marker, plain);
+    const std::string name = set_name(marker, plain);
     std::vector<int> nodes;
     for (int i : triangles) {
       const elements::ElementNodes n = elements::triangle_nodes(mesh, i);
