@@ -18,14 +18,16 @@ std::string element_name(long long k) {  // tet k, or boundary triangle -1 - k
   return k >= 0 ? "tet " + std::to_string(k) : "boundary triangle " + std::to_string(-1 - k);
 }
 
-// |m - (a + b) / 2| / |b - a|: 0 on a straight-sided element.
+// |m - (a + b) / 2| / |b - a|: 0 on a straight-sided element. In halves
+// and by hypot, so that huge coordinates do not overflow.
 double midpoint_offset(const Point3& a, const Point3& b, const Point3& m) {
-  double off = 0, len = 0;
+  double d[3], e[3];
   for (int k = 0; k < 3; ++k) {
-    const double d = m[k] - 0.5 * (a[k] + b[k]), e = b[k] - a[k];
-    off += d * d, len += e * e;
+    d[k] = m[k] - (0.5 * a[k] + 0.5 * b[k]);
+    e[k] = 0.5 * b[k] - 0.5 * a[k];  // half the edge
   }
-  return len > 0 ? std::sqrt(off / len) : 0.0;
+  const double half = std::hypot(e[0], e[1], e[2]);
+  return half > 0 ? 0.5 * std::hypot(d[0], d[1], d[2]) / half : 0.0;
 }
 
 class EdgeNodeCheck {

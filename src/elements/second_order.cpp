@@ -21,7 +21,10 @@ TetMesh make_second_order(const TetMesh& linear) {
     const auto [it, added] = node_of_edge.emplace(edge_key(a, b), int(mesh.points.size()));
     if (added) {
       const Point3 &p = linear.points[a], &q = linear.points[b];
-      mesh.points.push_back({0.5 * (p[0] + q[0]), 0.5 * (p[1] + q[1]), 0.5 * (p[2] + q[2])});
+      // Halves first: the same double as (p + q) / 2, but for coordinates
+      // whose sum would overflow.
+      mesh.points.push_back(
+          {0.5 * p[0] + 0.5 * q[0], 0.5 * p[1] + 0.5 * q[1], 0.5 * p[2] + 0.5 * q[2]});
     }
     return it->second;
   };

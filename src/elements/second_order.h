@@ -51,5 +51,4 @@ const char* mixed_triangle_order(const TetMesh& mesh, bool second_order);
 // edge that no tet has.
 std::string finish_second_order(TetMesh& mesh);
 
-
 }  // namespace tetfront::elements

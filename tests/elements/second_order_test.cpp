@@ -2,7 +2,9 @@
 // of every format that has them, and the checks of their edge nodes.
 #include "elements/second_order.h"
 
+#include <algorithm>
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <cstring>
 #include <set>
 #include <string>
@@ -81,6 +83,22 @@ TEST_CASE("make_second_order puts one node at the midpoint of each edge", "[seco
   const TetMesh again = tetfront::make_second_order(linear);
   CHECK(same_bits(again.points, p2.points));
   CHECK(again.tet_edge_nodes == p2.tet_edge_nodes);
+}
+
+TEST_CASE("edge nodes of huge coordinates are their midpoints, without overflow",
+          "[second_order]") {
+  TetMesh m;
+  m.points = {{0, 0, 0}, {1.5e308, 0, 0}, {0, 1.5e308, 0}, {-1.5e308, -1.5e308, 1.5e308}};
+  m.tets = {{0, 1, 2, 3}};
+  const TetMesh p2 = tetfront::make_second_order(m);
+  for (const auto& p : p2.points)
+    for (double x : p) CHECK(std::isfinite(x));
+  CHECK(p2.points[p2.tet_edge_nodes[0][3]][0] == 0.75e308);  // edge 12
+  const tetfront::CheckReport report = tetfront::check_tet_mesh(p2, nullptr);
+  const auto offset = std::find_if(report.figures.begin(), report.figures.end(),
+                                   [](const tetfront::Figure& f) { return f.key == "edge_node_max_offset"; });
+  REQUIRE(offset != report.figures.end());
+  CHECK(offset->value == 0.0);
 }
 
 TEST_CASE("a second-order mesh round-trips through .msh, .vtu, .vtk and TetGen's files",
