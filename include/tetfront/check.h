@@ -52,6 +52,8 @@ struct CheckReport {
   bool valid() const;
   // The class with `key`, or nullptr.
   const DefectClass* find(const std::string& key) const;
+  // The figure with `key`, or nullptr.
+  const Figure* find_figure(const std::string& key) const;
 };
 
 // Which tet-mesh checks to run (all by default).

@@ -59,4 +59,10 @@ const DefectClass* CheckReport::find(const std::string& key) const {
   return nullptr;
 }
 
+const Figure* CheckReport::find_figure(const std::string& key) const {
+  for (const Figure& f : figures)
+    if (f.key == key) return &f;
+  return nullptr;
+}
+
 }  // namespace tetfront

@@ -30,25 +30,28 @@ std::string set_name(int m, bool plain) {
 // Per boundary triangle, the tet that has it as a face and Abaqus's number
 // of that face. Throws when a triangle is no tet's face.
 std::vector<std::array<int, 2>> boundary_faces(const TetMesh& mesh, const std::string& path) {
-  std::map<std::array<int, 3>, std::array<int, 2>> face_of;
+  std::map<std::array<int, 3>, std::vector<int>> triangles_of;  // by vertex set
+  for (std::size_t i = 0; i < mesh.boundary.size(); ++i) {
+    std::array<int, 3> f = mesh.boundary[i];
+    std::sort(f.begin(), f.end());
+    triangles_of[f].push_back(int(i));
+  }
+  std::vector<std::array<int, 2>> faces(mesh.boundary.size(), {-1, 0});
   for (std::size_t t = 0; t < mesh.tets.size(); ++t)
     for (int k = 0; k < 4; ++k) {
       std::array<int, 3> f{};
       for (int i = 0, j = 0; i < 4; ++i)
         if (i != k) f[j++] = mesh.tets[t][i];
       std::sort(f.begin(), f.end());
-      face_of.emplace(f, std::array<int, 2>{int(t), kFaceOpposite[k]});
+      const auto it = triangles_of.find(f);
+      if (it == triangles_of.end()) continue;
+      for (int i : it->second)
+        if (faces[i][0] < 0) faces[i] = {int(t), kFaceOpposite[k]};
     }
-  std::vector<std::array<int, 2>> faces;
-  for (std::size_t i = 0; i < mesh.boundary.size(); ++i) {
-    std::array<int, 3> f = mesh.boundary[i];
-    std::sort(f.begin(), f.end());
-    const auto it = face_of.find(f);
-    if (it == face_of.end())
+  for (std::size_t i = 0; i < faces.size(); ++i)
+    if (faces[i][0] < 0)
       throw std::runtime_error(path + ": cannot write: boundary triangle " + std::to_string(i) +
                                " is no tet's face");
-    faces.push_back(it->second);
-  }
   return faces;
 }
 

@@ -23,12 +23,6 @@ CheckReport check(const TetMesh& mesh, bool all_pairs) {
   return check_tet_mesh(mesh, nullptr, options);
 }
 
-const Figure* figure(const CheckReport& r, const std::string& key) {
-  for (const Figure& f : r.figures)
-    if (f.key == key) return &f;
-  return nullptr;
-}
-
 // Same classes, counts and offenders; returns the number of pairs tested
 // with the boundary tets only and with all pairs.
 std::pair<double, double> require_same_defects(const TetMesh& mesh) {
@@ -42,7 +36,8 @@ std::pair<double, double> require_same_defects(const TetMesh& mesh) {
       CHECK(some.defects[i].first[k].indices == all.defects[i].first[k].indices);
   }
   CHECK(some.marked_tets == all.marked_tets);
-  return {figure(some, "contact_pairs_tested")->value, figure(all, "contact_pairs_tested")->value};
+  return {some.find_figure("contact_pairs_tested")->value,
+          all.find_figure("contact_pairs_tested")->value};
 }
 
 // Moves every vertex by up to `amount` in each coordinate.

@@ -95,9 +95,8 @@ TEST_CASE("edge nodes of huge coordinates are their midpoints, without overflow"
     for (double x : p) CHECK(std::isfinite(x));
   CHECK(p2.points[p2.tet_edge_nodes[0][3]][0] == 0.75e308);  // edge 12
   const tetfront::CheckReport report = tetfront::check_tet_mesh(p2, nullptr);
-  const auto offset = std::find_if(report.figures.begin(), report.figures.end(),
-                                   [](const tetfront::Figure& f) { return f.key == "edge_node_max_offset"; });
-  REQUIRE(offset != report.figures.end());
+  const tetfront::Figure* offset = report.find_figure("edge_node_max_offset");
+  REQUIRE(offset != nullptr);
   CHECK(offset->value == 0.0);
 }
 

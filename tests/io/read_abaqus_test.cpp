@@ -65,13 +65,9 @@ TEST_CASE("Gmsh's .inp, linear and second-order, reads as its .msh", "[io][abaqu
   CHECK(p2.tet_edge_nodes.size() == p2.tets.size());
   const tetfront::CheckReport report = tetfront::check_tet_mesh(p2, nullptr);
   CHECK(report.valid());
-  int figures = 0;
-  for (const tetfront::Figure& f : report.figures)
-    if (f.key == "edge_node_max_offset") {
-      CHECK(f.value < 1e-12);  // C3D10's order read right
-      ++figures;
-    }
-  CHECK(figures == 1);
+  const tetfront::Figure* offset = report.find_figure("edge_node_max_offset");
+  REQUIRE(offset != nullptr);
+  CHECK(offset->value < 1e-12);  // C3D10's order read right
 }
 
 TEST_CASE("keywords in any case, comments, sparse ids, continued lines, skipped blocks",

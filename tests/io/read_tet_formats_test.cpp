@@ -145,18 +145,12 @@ TEST_CASE("Gmsh's second-order cube reads the same from every format") {
     CHECK(m.boundary_edge_nodes.size() == m.boundary.size());
     const tetfront::CheckReport report = tetfront::check_tet_mesh(m, nullptr);
     CHECK(report.valid());
-    int figures = 0;
-    for (const tetfront::Figure& f : report.figures) {
-      if (f.key == "edge_nodes") {
-        CHECK(f.value == 158);
-        ++figures;
-      }
-      if (f.key == "edge_node_max_offset") {
-        CHECK(f.value < 1e-11);  // ASCII's 16 digits
-        ++figures;
-      }
-    }
-    CHECK(figures == 2);
+    const tetfront::Figure* nodes = report.find_figure("edge_nodes");
+    const tetfront::Figure* offset = report.find_figure("edge_node_max_offset");
+    REQUIRE(nodes != nullptr);
+    REQUIRE(offset != nullptr);
+    CHECK(nodes->value == 158);
+    CHECK(offset->value < 1e-11);  // ASCII's 16 digits
   }
 }
 
