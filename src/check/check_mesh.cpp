@@ -26,6 +26,7 @@ CheckReport check_tet_mesh(const TetMesh& mesh, const SurfaceMesh* surface,
   timed("vertices", [&] { check::check_vertices(state, log); });
   timed("edge nodes", [&] { check::check_edge_nodes(state, log); });
   timed("orientation", [&] { check::check_orientation(state, log); });
+  timed("jacobians", [&] { check::check_curved_jacobians(state, log); });
   std::vector<check::BoundaryFace> boundary;
   timed("faces", [&] { boundary = check::check_faces(state, log); });
   log.figure("boundary_faces", std::to_string(boundary.size()), static_cast<double>(boundary.size()));

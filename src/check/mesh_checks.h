@@ -53,6 +53,12 @@ void check_edge_nodes(const MeshState& state, DefectLog& log);
 // and live.
 void check_orientation(MeshState& state, DefectLog& log);
 
+// mesh_jacobian.cpp: for a second-order mesh, the tets of the convention
+// whose Jacobian is not of its sign everywhere (curved edges fold them), or
+// could not be proved so (numerics/p2_jacobian.h); figure: the tets that
+// needed subdividing. Nothing for a linear mesh.
+void check_curved_jacobians(const MeshState& state, DefectLog& log);
+
 // mesh_conformity.cpp: faces shared by more than two tets, interior faces
 // whose tets lie on the same side. Returns the boundary faces, in tet order.
 std::vector<BoundaryFace> check_faces(const MeshState& state, DefectLog& log);

@@ -84,6 +84,42 @@ TEST_CASE("TetGen's and Gmsh's second-order meshes are read and checked with the
   }
 }
 
+// The count in check's line "FAIL  N  <title>" (0 on an "ok" line).
+long long defect_count(const std::string& out, const std::string& title) {
+  const std::size_t at = out.find("  " + title);
+  if (at == std::string::npos) return -1;
+  const std::size_t line = out.rfind('\n', at) + 1;
+  return std::stoll(out.substr(line).substr(out.substr(line).find_first_of("0123456789")));
+}
+
+TEST_CASE("Gmsh's curved second-order tets: check finds the folded ones Gmsh's own analysis does") {
+  if (!installed("/usr/bin/python3 -c 'import gmsh'")) {
+    WARN("SKIPPED: python3-gmsh is not installed");
+    return;
+  }
+  TempDir dir("peer_curved");
+  const std::string script = std::string(TETFRONT_DATA_DIR) + "/../tests/check/gmsh_curved_shell.py";
+  const std::string title = "second-order tets whose Jacobian is not positive everywhere";
+  // A coarse shell folds many tets, a finer one a few, the finest none.
+  for (const char* size_inner : {"0.6 0.9", "0.5 0.7", "0.25 0.9"}) {
+    INFO("size, inner radius: " << size_inner);
+    const std::string msh = dir.file("shell.msh");
+    const std::string printed = dir.file("gmsh.txt");
+    REQUIRE(run_shell("/usr/bin/python3 " + shell_quoted(script) + " " + shell_quoted(msh) + " " +
+                      size_inner + " > " + shell_quoted(printed)) == 0);
+    const std::string gmsh_out = read_text(printed);
+    const std::size_t at = gmsh_out.find("gmsh_folded ");
+    REQUIRE(at != std::string::npos);
+    const long long gmsh_folded = std::stoll(gmsh_out.substr(at + 12));
+    const Run run = run_cli({"check", msh}, dir);
+    INFO(run.out);
+    CHECK(defect_count(run.out, title) == gmsh_folded);
+    CHECK(run.exit_code == (gmsh_folded > 0 ? 1 : 0));
+    // The corners alone are all positive: only the curved test sees the folds.
+    CHECK(defect_count(run.out, "inverted tets") == 0);
+  }
+}
+
 TEST_CASE("Gmsh meshes (Delaunay and HXT, one thread) keep the surface") {
   if (!installed("/usr/bin/python3 -c 'import gmsh'")) {
     WARN("SKIPPED: python3-gmsh is not installed");

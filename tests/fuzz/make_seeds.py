@@ -141,6 +141,25 @@ def second_order_seeds():
     (SEEDS / "tetgen" / "tiny_p2_with_face").write_bytes(tetgen_p2_text(mesh.points, tets, triangles))
 
 
+def curved_seeds():
+    """The tiny P2 mesh with curved edges: each edge node moved by a small
+    fixed offset, and one moved past its quarter point (a folded tet)."""
+    mesh = meshio.read(SEEDS / "gmsh" / "tiny41_p2_binary.msh")
+    points = mesh.points.copy()
+    tets = mesh.cells_dict["tetra10"]
+    edge_nodes = sorted(set(tets[:, 4:].ravel()))
+    span = points.max(axis=0) - points.min(axis=0)
+    for i, node in enumerate(edge_nodes):
+        points[node] += 0.03 * span * ((i % 3) - 1)
+    first = tets[0]
+    points[first[4]] = points[first[1]] + 0.1 * (points[first[0]] - points[first[1]])  # edge 01
+    cells = [("tetra10", tets), ("triangle6", mesh.cells_dict["triangle6"])]
+    meshio.write(SEEDS / "gmsh" / "tiny_p2_curved.msh", meshio.Mesh(points, cells),
+                 file_format="gmsh22", binary=False)
+    meshio.write(SEEDS / "vtu" / "tiny_p2_curved.vtu", meshio.Mesh(points, cells[:1]),
+                 binary=False)
+
+
 def vtk51_seeds():
     mesh = meshio.read(SEEDS / "gmsh" / "tiny41_binary.msh")
     cells = [("tetra", mesh.cells_dict["tetra"]), ("triangle", mesh.cells_dict["triangle"])]
@@ -165,5 +184,6 @@ if __name__ == "__main__":
     vtu_seeds()
     marked_surface_seeds()
     second_order_seeds()
+    curved_seeds()
     vtk51_seeds()
     abaqus_seeds()
