@@ -83,6 +83,22 @@ std::vector<Tet> tets_from_array(const py::handle& object, const char* name,
   return indices_from_array<4>(object, name, "tet", vertex_count);
 }
 
+void tets_or_p2_tets_from_array(const py::handle& object, const char* name, TetMesh& mesh) {
+  const py::array a = py::module_::import("numpy").attr("asarray")(object);
+  if (a.ndim() != 2 || a.shape(1) != 10) {
+    mesh.tets = tets_from_array(a, name, mesh.points.size());
+    return;
+  }
+  const auto rows = indices_from_array<10>(a, name, "tet", mesh.points.size());
+  mesh.tets.resize(rows.size());
+  mesh.tet_edge_nodes.resize(rows.size());
+  for (std::size_t t = 0; t < rows.size(); ++t)
+    for (int k = 0; k < 10; ++k) {
+      if (k < 4) mesh.tets[t][k] = rows[t][k];
+      else mesh.tet_edge_nodes[t][elements::kVtkTetEdges[k - 4]] = rows[t][k];
+    }
+}
+
 py::array_t<double> points_to_array(const std::vector<Point3>& points) {
   py::array_t<double> a({py::ssize_t(points.size()), py::ssize_t(3)});
   auto view = a.mutable_unchecked<2>();

@@ -27,6 +27,9 @@ std::vector<Triangle> triangles_from_array(const py::handle& object, const char*
                                            std::size_t vertex_count);
 std::vector<Tet> tets_from_array(const py::handle& object, const char* name,
                                  std::size_t vertex_count);
+// `tets` (T, 4), or (T, 10) 10-node tets in VTK's (meshio's "tetra10")
+// order, into mesh.tets and, for (T, 10), mesh.tet_edge_nodes.
+void tets_or_p2_tets_from_array(const py::handle& object, const char* name, TetMesh& mesh);
 
 // float64 (N, 3), int64 (N, 4) and (N, 3) copies.
 py::array_t<double> points_to_array(const std::vector<Point3>& points);

@@ -147,7 +147,10 @@ SurfaceMesh surface_from_pair(const py::handle& surface) {
 
 const char* const kCheckDoc = R"(Checks a tet mesh exactly, as `tetfront check --json`.
 
-points: float array (N, 3); tets: integer array (T, 4), taken as they are.
+points: float array (N, 3); tets: integer array (T, 4), taken as they are,
+or (T, 10) for 10-node tets in VTK's order (meshio's "tetra10": corners,
+then edges 01, 12, 02, 03, 13, 23): their edge nodes and, over each whole
+curved tet, the sign of the Jacobian are checked too.
 surface: None, or a (points, triangles) pair the mesh should fill (its
 vertices, triangles as the boundary faces, volume), as `--surface`.
 Returns the dict of `tetfront check --json` ("file" is "arrays"): "valid",
@@ -265,7 +268,9 @@ PYBIND11_MODULE(_tetfront, m) {
   m.def(
       "check",
       [](const py::object& points, const py::object& tets, const py::object& surface) {
-        const TetMesh mesh = tet_mesh_from_arrays(points, tets);
+        TetMesh mesh;
+        mesh.points = points_from_array(points, "points");
+        tets_or_p2_tets_from_array(tets, "tets", mesh);
         const bool with_surface = !surface.is_none();
         const SurfaceMesh boundary = with_surface ? surface_from_pair(surface) : SurfaceMesh();
         std::string json;

@@ -80,3 +80,31 @@ def test_a_surface_that_is_not_a_pair_raises_value_error(cube, cube_mesh):
         tetfront.check(*cube_mesh, surface=cube[0])
     with pytest.raises(ValueError, match="surface points"):
         tetfront.check(*cube_mesh, surface=(cube[0][:, :2], cube[1]))
+
+
+def test_ten_node_tets_are_checked_with_their_curved_jacobians(data_dir, cli):
+    """(T, 10) tets in meshio's tetra10 order: tetfront's own second-order
+    cube is valid; the curved fuzz seed (one edge node past its quarter
+    point, the others bent) gives the CLI's count of folded tets."""
+    points, tets, _ = tetfront.mesh(*read_off(data_dir / "cube_h5.off"), element_order=2)
+    assert tets.shape[1] == 10
+    report = tetfront.check(points, tets)
+    assert report["valid"], failing_classes(report)
+    assert report["figures"]["edge_nodes"] != "0"
+    assert report["jacobian_not_positive"]["count"] == 0
+    # Swapped edge nodes no longer sit on their edges: one tet folds or they
+    # are not shared, either way not valid.
+    swapped = tets.copy()
+    swapped[0, [4, 9]] = swapped[0, [9, 4]]
+    assert not tetfront.check(points, swapped)["valid"]
+
+    meshio = pytest.importorskip("meshio")
+    seed = data_dir.parent / "tests" / "fuzz" / "seeds" / "gmsh" / "tiny_p2_curved.msh"
+    curved = meshio.read(seed)
+    report = tetfront.check(curved.points, curved.cells_dict["tetra10"])
+    run = cli("check", seed, "--json")
+    assert run.returncode == 1, run.stdout + run.stderr
+    folded = json.loads(run.stdout)["jacobian_not_positive"]["count"]
+    assert folded > 0
+    assert report["jacobian_not_positive"]["count"] == folded
+    assert report["inverted_tets"]["count"] == 0
