@@ -142,22 +142,28 @@ def second_order_seeds():
 
 
 def curved_seeds():
-    """The tiny P2 mesh with curved edges: each edge node moved by a small
-    fixed offset, and one moved past its quarter point (a folded tet)."""
-    mesh = meshio.read(SEEDS / "gmsh" / "tiny41_p2_binary.msh")
-    points = mesh.points.copy()
-    tets = mesh.cells_dict["tetra10"]
-    edge_nodes = sorted(set(tets[:, 4:].ravel()))
-    span = points.max(axis=0) - points.min(axis=0)
-    for i, node in enumerate(edge_nodes):
-        points[node] += 0.03 * span * ((i % 3) - 1)
-    first = tets[0]
-    points[first[4]] = points[first[1]] + 0.1 * (points[first[0]] - points[first[1]])  # edge 01
-    cells = [("tetra10", tets), ("triangle6", mesh.cells_dict["triangle6"])]
-    meshio.write(SEEDS / "gmsh" / "tiny_p2_curved.msh", meshio.Mesh(points, cells),
-                 file_format="gmsh22", binary=False)
-    meshio.write(SEEDS / "vtu" / "tiny_p2_curved.vtu", meshio.Mesh(points, cells[:1]),
-                 binary=False)
+    """A unit cube of 6 second-order tets (fewer than fuzz_reader's 64, so
+    that it is checked) with curved edges: the diagonal's node moved past
+    its quarter point (6 folded tets), and a face diagonal's bent."""
+    points = [[v & 1, (v >> 1) & 1, v >> 2] for v in range(8)]
+    corners = [[0, 1, 3, 7], [0, 3, 2, 7], [0, 2, 6, 7], [0, 6, 4, 7], [0, 4, 5, 7], [0, 5, 1, 7]]
+    edge_node = {}
+
+    def node(a, b):
+        key = (min(a, b), max(a, b))
+        if key not in edge_node:
+            edge_node[key] = len(points)
+            points.append([(points[a][k] + points[b][k]) / 2 for k in range(3)])
+        return edge_node[key]
+
+    vtk_edges = [(0, 1), (1, 2), (0, 2), (0, 3), (1, 3), (2, 3)]  # tetra10's order
+    tets = [t + [node(t[a], t[b]) for a, b in vtk_edges] for t in corners]
+    points = np.array(points, dtype=float)
+    points[edge_node[(0, 7)]] = [0.9, 0.9, 0.9]  # nearer 7 than a quarter of the edge
+    points[edge_node[(0, 3)]] += [0.1, -0.1, 0.05]
+    mesh = meshio.Mesh(points, [("tetra10", np.array(tets))])
+    meshio.write(SEEDS / "gmsh" / "cube_p2_curved.msh", mesh, file_format="gmsh22", binary=False)
+    meshio.write(SEEDS / "vtu" / "cube_p2_curved.vtu", mesh, binary=False)
 
 
 def vtk51_seeds():

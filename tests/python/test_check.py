@@ -84,8 +84,8 @@ def test_a_surface_that_is_not_a_pair_raises_value_error(cube, cube_mesh):
 
 def test_ten_node_tets_are_checked_with_their_curved_jacobians(data_dir, cli):
     """(T, 10) tets in meshio's tetra10 order: tetfront's own second-order
-    cube is valid; the curved fuzz seed (one edge node past its quarter
-    point, the others bent) gives the CLI's count of folded tets."""
+    cube is valid; the curved fuzz seed (the cube's diagonal node past its
+    quarter point) gives the CLI's count of folded tets, 6."""
     points, tets, _ = tetfront.mesh(*read_off(data_dir / "cube_h5.off"), element_order=2)
     assert tets.shape[1] == 10
     report = tetfront.check(points, tets)
@@ -99,12 +99,12 @@ def test_ten_node_tets_are_checked_with_their_curved_jacobians(data_dir, cli):
     assert not tetfront.check(points, swapped)["valid"]
 
     meshio = pytest.importorskip("meshio")
-    seed = data_dir.parent / "tests" / "fuzz" / "seeds" / "gmsh" / "tiny_p2_curved.msh"
+    seed = data_dir.parent / "tests" / "fuzz" / "seeds" / "gmsh" / "cube_p2_curved.msh"
     curved = meshio.read(seed)
     report = tetfront.check(curved.points, curved.cells_dict["tetra10"])
     run = cli("check", seed, "--json")
     assert run.returncode == 1, run.stdout + run.stderr
     folded = json.loads(run.stdout)["jacobian_not_positive"]["count"]
-    assert folded > 0
+    assert folded == 6
     assert report["jacobian_not_positive"]["count"] == folded
     assert report["inverted_tets"]["count"] == 0
