@@ -1,6 +1,7 @@
 // The Jacobian of second-order tets over the whole element: curved edges
 // can fold a tet whose corners are positively oriented.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "check/mesh_checks.h"
@@ -77,6 +78,10 @@ void check_curved_jacobians(const MeshState& s, DefectLog& log) {
     log.mark_tet(t);
   }
   log.figure("jacobian_subdivided_tets", std::to_string(subdivided), double(subdivided));
+  // The contact and face tests that follow read the corners only.
+  log.figure("curved_faces_in_contact_tests",
+             "not followed: contacts are tested between the straight tets of the corners",
+             std::nan(""));
 }
 
 }  // namespace tetfront::check
