@@ -24,6 +24,7 @@
 
 #include "elements/second_order.h"
 #include "io/atomic_writer.h"
+#include "io/inflate.h"
 #include "io/text_encoding.h"
 #include "io/vtk_cells.h"
 #include "quality/tet_metrics.h"
@@ -1429,10 +1430,63 @@ std::uint64_t header_count(std::string_view header, const VtuBinary& b) {
   return count;
 }
 
+// The header words of a binary array, `count` of them from `at` in `bytes`.
+std::vector<std::uint64_t> header_words(std::string_view bytes, std::size_t at, std::size_t count,
+                                        const VtuBinary& b) {
+  std::vector<std::uint64_t> words;
+  const std::size_t size = static_cast<std::size_t>(b.header_size);
+  for (std::size_t i = 0; i < count; ++i) words.push_back(header_count(bytes.substr(at + i * size, size), b));
+  return words;
+}
+
+// Deflate turns a byte into no less than about 1/1032 of one.
+constexpr std::uint64_t kMaxDeflateRatio = 1032;
+
+// A vtkZLibDataCompressor array, its bytes `bytes` (decoded from base64, or
+// raw): the header [blocks, block size, last block's size (0: full), the
+// compressed size of each block], then each block's zlib stream. `more`
+// gets more of them when the data is base64 (it is given the total wanted).
+template <class More>
+std::string inflate_blocks(const Cursor& in, const ArraySource& s, const VtuBinary& b, More more) {
+  const std::size_t word = static_cast<std::size_t>(b.header_size);
+  std::string_view bytes = more(3 * word);
+  if (bytes.size() < 3 * word) in.fail_at(s.line, "compressed data header truncated");
+  const std::vector<std::uint64_t> head = header_words(bytes, 0, 3, b);
+  const std::uint64_t blocks = head[0], block_size = head[1], last_size = head[2];
+  if (blocks > in.text().size()) in.fail_at(s.line, "compressed data header claims more blocks than the file holds");
+  const std::size_t header = (3 + static_cast<std::size_t>(blocks)) * word;
+  bytes = more(header);
+  if (bytes.size() < header) in.fail_at(s.line, "compressed data header truncated");
+  const std::vector<std::uint64_t> sizes = header_words(bytes, 3 * word, std::size_t(blocks), b);
+  std::uint64_t total = 0;
+  for (const std::uint64_t c : sizes) {
+    total += c;
+    if (c > in.text().size() || total > in.text().size())
+      in.fail_at(s.line, "compressed blocks larger than the file");
+  }
+  bytes = more(header + static_cast<std::size_t>(total));
+  if (bytes.size() < header + total) in.fail_at(s.line, "compressed data truncated");
+  std::string out;
+  std::size_t at = header;
+  for (std::size_t k = 0; k < sizes.size(); ++k) {
+    const std::uint64_t size = k + 1 == sizes.size() && last_size != 0 ? last_size : block_size;
+    if (size > kMaxDeflateRatio * sizes[k] + 64)
+      in.fail_at(s.line, "compressed block " + std::to_string(k) + " claims " + std::to_string(size) +
+                             " bytes, more than its " + std::to_string(sizes[k]) + " can hold");
+    try {
+      out += zlib_inflate(bytes.substr(at, static_cast<std::size_t>(sizes[k])), static_cast<std::size_t>(size));
+    } catch (const InflateError& e) {
+      in.fail_at(s.line, "compressed block " + std::to_string(k) + ": " + e.what());
+    }
+    at += static_cast<std::size_t>(sizes[k]);
+  }
+  return out;
+}
+
 // A binary array's data: after a header that holds its byte count, raw
-// (appended raw) or base64 (inline, or appended base64).
+// (appended raw) or base64 (inline, or appended base64); compressed, the
+// blocks of inflate_blocks.
 std::string binary_block(const Cursor& in, const ArraySource& s, const VtuBinary& b) {
-  if (b.compressed) in.fail_at(s.line, "compressed binary data is not supported");
   const std::size_t header = static_cast<std::size_t>(b.header_size);
   std::string_view text = s.text;
   if (s.kind == ArraySource::Kind::appended) {
@@ -1440,6 +1494,7 @@ std::string binary_block(const Cursor& in, const ArraySource& s, const VtuBinary
     if (s.offset > in.text().size() - b.appended_begin) in.fail_at(s.line, "appended offset beyond the file");
     text = in.text().substr(b.appended_begin + s.offset);
     if (b.appended_raw) {
+      if (b.compressed) return inflate_blocks(in, s, b, [&](std::size_t) { return text; });
       if (text.size() < header) in.fail_at(s.line, "appended data truncated");
       const std::uint64_t count = header_count(text.substr(0, header), b);
       if (count > text.size() - header) in.fail_at(s.line, "appended data truncated");
@@ -1448,6 +1503,11 @@ std::string binary_block(const Cursor& in, const ArraySource& s, const VtuBinary
   }
   std::string bytes;
   std::size_t pos = 0;
+  if (b.compressed)
+    return inflate_blocks(in, s, b, [&](std::size_t want) {
+      decode_base64(in, s.line, text, pos, want, bytes);
+      return std::string_view(bytes);
+    });
   decode_base64(in, s.line, text, pos, header, bytes);
   if (bytes.size() < header) in.fail_at(s.line, "binary data truncated");
   const std::uint64_t count = header_count(std::string_view(bytes).substr(0, header), b);
@@ -1582,6 +1642,9 @@ void read_vtu_binary_layout(const Cursor& in, const XmlTag& tag, VtuBinary& b) {
   }
   const std::string* compressor = tag.attribute("compressor");
   b.compressed = compressor && !compressor->empty();
+  if (b.compressed && *compressor != "vtkZLibDataCompressor")
+    in.fail_at(tag.line, "compressor '" + printable(*compressor) +
+                             "' is not supported (vtkZLibDataCompressor is)");
 }
 
 // <AppendedData encoding="raw|base64">_DATA: the data runs to the end of

@@ -15,6 +15,7 @@ And Gmsh's Abaqus .inp of the cube, linear and second-order: seeds/inp/tiny*.inp
   /usr/bin/python3 tests/fuzz/make_seeds.py
 """
 import base64
+import zlib
 from pathlib import Path
 
 import gmsh
@@ -88,6 +89,57 @@ def appended_vtu(points, tets, encoding):
             '</Piece>\n</UnstructuredGrid>\n<AppendedData encoding="%s">\n_'
             % (len(points), len(tets), tags[0], "\n".join(tags[1:]), encoding))
     return text.encode() + b"".join(blocks) + b"\n</AppendedData>\n</VTKFile>\n"
+
+
+def zlib_array(raw, word, block_size, level):
+    """VTK's vtkZLibDataCompressor layout of `raw`: the header [blocks,
+    block size, last block's size, compressed sizes] in `word` ("<u4" or
+    "<u8"), and the blocks, each a zlib stream."""
+    pieces = [raw[i:i + block_size] for i in range(0, len(raw), block_size)] or [b""]
+    streams = [zlib.compress(p, level) for p in pieces]
+    last = len(pieces[-1]) if len(pieces[-1]) != block_size else 0
+    header = np.array([len(pieces), block_size, last] + [len(z) for z in streams], dtype=word)
+    return header.tobytes(), b"".join(streams)
+
+
+def zlib_vtu(points, tets, layout, word, block_size):
+    """A compressed .vtu: layout "inline" (base64 in each DataArray) or
+    "raw"/"base64" (<AppendedData>); the header and the data base64-encoded
+    apart, as VTK does. The connectivity is stored (level 0), the rest at
+    level 9, so that stored, fixed and dynamic blocks all occur."""
+    arrays = [("Points", "Float64", points.astype("<f8"), 3, 9),
+              ("connectivity", "Int64", tets.astype("<i8").ravel(), 1, 0),
+              ("offsets", "Int64", np.arange(4, 4 * len(tets) + 1, 4, dtype="<i8"), 1, 9),
+              ("types", "UInt8", np.full(len(tets), 10, dtype="u1"), 1, 9)]
+    tags, blocks, offset = [], [], 0
+    for name, vtk_type, data, components, level in arrays:
+        header, body = zlib_array(data.tobytes(), word, block_size, level)
+        block = header + body if layout == "raw" else base64.b64encode(header) + base64.b64encode(body)
+        if layout == "inline":
+            tags.append('<DataArray type="%s" Name="%s" NumberOfComponents="%d" format="binary">%s</DataArray>'
+                        % (vtk_type, name, components, block.decode()))
+        else:
+            tags.append('<DataArray type="%s" Name="%s" NumberOfComponents="%d" format="appended" offset="%d"/>'
+                        % (vtk_type, name, components, offset))
+            blocks.append(block)
+            offset += len(block)
+    text = ('<?xml version="1.0"?>\n<VTKFile type="UnstructuredGrid" version="1.0" '
+            'byte_order="LittleEndian" header_type="%s" compressor="vtkZLibDataCompressor">\n'
+            '<UnstructuredGrid>\n<Piece NumberOfPoints="%d" NumberOfCells="%d">\n<Points>\n%s\n'
+            '</Points>\n<Cells>\n%s\n</Cells>\n</Piece>\n</UnstructuredGrid>\n'
+            % ("UInt64" if word == "<u8" else "UInt32", len(points), len(tets), tags[0], "\n".join(tags[1:])))
+    if layout == "inline":
+        return (text + "</VTKFile>\n").encode()
+    return (text + '<AppendedData encoding="%s">\n_' % layout).encode() + b"".join(blocks) + \
+        b"\n</AppendedData>\n</VTKFile>\n"
+
+
+def compressed_vtu_seeds():
+    mesh = meshio.read(SEEDS / "gmsh" / "tiny41_binary.msh")
+    points, tets = mesh.points, mesh.cells_dict["tetra"]
+    meshio.write(SEEDS / "vtu" / "tiny_zlib_meshio.vtu", meshio.Mesh(points, [("tetra", tets)]))
+    for layout, word in (("inline", "<u8"), ("raw", "<u8"), ("base64", "<u4")):
+        (SEEDS / "vtu" / ("tiny_zlib_%s.vtu" % layout)).write_bytes(zlib_vtu(points, tets, layout, word, 500))
 
 
 def vtu_seeds():
@@ -191,5 +243,6 @@ if __name__ == "__main__":
     marked_surface_seeds()
     second_order_seeds()
     curved_seeds()
+    compressed_vtu_seeds()
     vtk51_seeds()
     abaqus_seeds()

@@ -558,3 +558,39 @@ TEST_CASE("boundary markers are written and read back in every format that has t
     CHECK(dir.entries().empty());
   }
 }
+
+TEST_CASE("compressed .vtu (vtkZLibDataCompressor) reads as the uncompressed", "[io][vtu]") {
+  // make_seeds.py's compressed_vtu_seeds: meshio's default write, and
+  // inline / appended raw / appended base64 arrays in blocks of 500 bytes
+  // (stored, fixed and dynamic deflate blocks), UInt32 and UInt64 headers.
+  const auto seed = [](const std::string& file) {
+    return read_text(std::string(TETFRONT_DATA_DIR) + "/../tests/fuzz/seeds/vtu/" + file);
+  };
+  const TetMesh plain = io::parse_vtu(seed("tiny_base64.vtu"), "plain.vtu");
+  REQUIRE(plain.tets.size() == 83);
+  for (const char* file : {"tiny_zlib_meshio.vtu", "tiny_zlib_inline.vtu", "tiny_zlib_raw.vtu",
+                           "tiny_zlib_base64.vtu"}) {
+    CAPTURE(file);
+    const TetMesh m = io::parse_vtu(seed(file), file);
+    CHECK(std::memcmp(m.points.data(), plain.points.data(), plain.points.size() * sizeof plain.points[0]) == 0);
+    CHECK(m.points.size() == plain.points.size());
+    CHECK(m.tets == plain.tets);
+  }
+  // A damaged block names the array's line and the block.
+  std::string bad = seed("tiny_zlib_inline.vtu");
+  const std::size_t data = bad.find("format=\"binary\">") + 16;
+  const std::size_t header = bad.find("==", data) + 2;  // the header's base64 ends in padding
+  bad[header + 20] = bad[header + 20] == 'A' ? 'B' : 'A';
+  check_error(error_of(io::parse_vtu, bad, "z.vtu"), "z.vtu:6: error: compressed block 0: ");
+  // Another compressor is refused on the VTKFile line.
+  std::string lz4 = seed("tiny_zlib_meshio.vtu");
+  lz4.replace(lz4.find("vtkZLibDataCompressor"), 21, "vtkLZ4DataCompressor");
+  CHECK_THROWS_WITH(io::parse_vtu(lz4, "l.vtu"),
+                    "l.vtu:2: error: compressor 'vtkLZ4DataCompressor' is not supported "
+                    "(vtkZLibDataCompressor is)");
+  // A header that claims a block far larger than deflate can make of it.
+  std::string bomb = seed("tiny_zlib_raw.vtu");
+  const std::size_t underscore = bomb.find('_', bomb.find("<AppendedData")) + 1;
+  bomb[underscore + 8 + 6] = '\x7f';  // block size, UInt64, little-endian: byte 6
+  check_error(error_of(io::parse_vtu, bomb, "bomb.vtu"), "bomb.vtu:6: error: compressed block 0 claims ");
+}
