@@ -111,8 +111,9 @@ struct Options {
   double optimize_min_gain = 1e-3;
 
   // 1: linear (4-node) tets. 2: the result is made second-order
-  // (make_second_order: 10-node tets, a node at each edge's midpoint) after
-  // the certificate, which is of its linear mesh.
+  // (make_second_order: 10-node tets, a node at each edge's midpoint) before
+  // the certificate, which checks its corners' linear mesh and proves every
+  // 10-node tet's Jacobian positive over the whole tet.
   int element_order = 1;
 
   // Safety bound on the passes of one quality level ("repeat while elements

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "kernel.h"
+#include "numerics/p2_jacobian.h"
 
 namespace tetfront::certify {
 namespace {
@@ -83,6 +84,19 @@ class Certifier {
     }
   }
 
+  // A second-order mesh: each tet's Jacobian positive over the whole tet
+  // (its edge nodes, rounded midpoints or not, keep it unfolded).
+  void check_jacobians() {
+    for (int t = 0; t < int(mesh_.tets.size()); ++t) {
+      std::array<numerics::Node, 10> x;
+      for (int v = 0; v < 4; ++v) x[v] = mesh_.points[mesh_.tets[t][v]];
+      for (int e = 0; e < 6; ++e) x[4 + e] = mesh_.points[mesh_.tet_edge_nodes[t][e]];
+      if (numerics::p2_jacobian_sign(x, 1).sign != numerics::JacobianSign::positive)
+        fail("second-order tet whose Jacobian is not proved positive everywhere",
+             "tet " + std::to_string(t));
+    }
+  }
+
   Certificate result() const {
     Certificate c;
     for (const auto& [what, count_example] : counts_) {
@@ -141,9 +155,19 @@ Certificate certify_mesh(const TetMesh& mesh, const std::vector<Triangle>& input
       if (v < 0 || v >= n)
         return {false, {"tet " + std::to_string(t) + " has vertex index " + std::to_string(v) +
                         " out of range"}};
+  if (is_second_order(mesh)) {
+    if (mesh.tet_edge_nodes.size() != mesh.tets.size())
+      return {false, {"a second-order mesh needs 6 edge nodes per tet"}};
+    for (std::size_t t = 0; t < mesh.tets.size(); ++t)
+      for (int v : mesh.tet_edge_nodes[t])
+        if (v < 0 || v >= n)
+          return {false, {"tet " + std::to_string(t) + " has edge node index " + std::to_string(v) +
+                          " out of range"}};
+  }
   Certifier c(mesh);
   c.check_orientation();
   c.check_boundary(c.check_faces(), input_triangles);
+  if (is_second_order(mesh)) c.check_jacobians();
   return c.result();
 }
 

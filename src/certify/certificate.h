@@ -2,7 +2,9 @@
 //  - every tet is positively oriented (exact orientation);
 //  - every interior face is shared by exactly two tets lying on opposite
 //    sides of it (exact);
-//  - the boundary faces are exactly the input triangles, oriented outward.
+//  - the boundary faces are exactly the input triangles, oriented outward;
+//  - for a second-order mesh, every tet's Jacobian is positive over the
+//    whole tet (numerics/p2_jacobian.h), so its edge nodes fold none.
 // Together these make the tets cover the enclosed volume exactly once: each
 // generic point is covered by as many positive tets as the boundary's winding
 // number around it.

@@ -318,9 +318,9 @@ MeshResult mesh_surface_with_clock(const SurfaceMesh& surface, const Options& op
   result.mesh.boundary_markers = surface.triangle_markers;
   // On the returned coordinates: a Steiner point scaled back to a
   // subnormal one would have rounded.
+  if (options.element_order == 2) result.mesh = make_second_order(result.mesh);
   if (result.converged && options.certify && result.status != Status::cancelled)
     certify_result(surface, result);
-  if (options.element_order == 2) result.mesh = make_second_order(result.mesh);
   result.seconds.total = seconds_since(start);
   return result;
 }
@@ -358,8 +358,8 @@ MeshResult optimize_tet_mesh(const TetMesh& mesh, const Options& options) {
   result.status = progress.cancelled() ? Status::cancelled : Status::ok;
   if (k != 0) stages::scale_back(result, boundary, k);
   result.mesh.boundary_markers = mesh.boundary_markers;
-  if (options.certify && result.status != Status::cancelled) certify_result(boundary, result);
   if (options.element_order == 2) result.mesh = make_second_order(result.mesh);
+  if (options.certify && result.status != Status::cancelled) certify_result(boundary, result);
   result.seconds.total = seconds();
   return result;
 }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "kernel.h"
+#include "tetfront/tetfront.h"
 
 using tetfront::Point3;
 using tetfront::Tet;
@@ -243,4 +244,28 @@ TEST_CASE("certificate: planted defects fail naming the defect", "[certify]") {
     CHECK_FALSE(c.ok);
     CHECK(has_line_starting(c, "input triangle that is not a boundary face: 12 "));
   }
+}
+
+TEST_CASE("certificate: a second-order mesh passes only with unfolded tets", "[certify]") {
+  const TetMesh linear = cube_six_tets();
+  const std::vector<Triangle> boundary = cube_boundary(linear);
+  TetMesh p2 = tetfront::make_second_order(linear);
+  CHECK(certify_mesh(p2, boundary).ok);
+  // The diagonal 0-7's node nearer 7 than a quarter of it folds all six tets
+  // at 7; their corners, and so the linear certificate, are as before.
+  int diagonal = -1;
+  for (std::size_t t = 0; t < p2.tets.size(); ++t)
+    for (int e = 0; e < 6; ++e) {
+      const int a = p2.tets[t][tetfront::kTetEdges[e][0]], b = p2.tets[t][tetfront::kTetEdges[e][1]];
+      if (std::min(a, b) == 0 && std::max(a, b) == 7) diagonal = p2.tet_edge_nodes[t][e];
+    }
+  REQUIRE(diagonal >= 8);
+  p2.points[diagonal] = {0.9, 0.9, 0.9};
+  const Certificate folded = certify_mesh(p2, boundary);
+  INFO(joined(folded));
+  CHECK_FALSE(folded.ok);
+  CHECK(folded.failures.size() == 1);
+  CHECK(has_line_starting(folded, "second-order tet whose Jacobian is not proved positive everywhere: 6"));
+  p2.tet_edge_nodes[2][1] = int(p2.points.size());
+  CHECK_THAT(joined(certify_mesh(p2, boundary)), Contains("tet 2 has edge node index"));
 }

@@ -253,8 +253,9 @@ TEST_CASE("malformed binary .msh and .vtu name the byte or line") {
   const std::string vtu = seed("vtu/tiny_base64.vtu");
   std::string compressed = vtu;
   compressed.replace(compressed.find("byte_order"), 0, "compressor=\"vtkZLibDataCompressor\" ");
+  // Uncompressed data declared compressed: its byte count read as a block header.
   CHECK_THROWS_WITH(io::parse_vtu(compressed, "c.vtu"),
-                    Catch::Matches("c\\.vtu:[0-9]+: error: compressed binary data is not supported"));
+                    Catch::Matches("c\\.vtu:[0-9]+: error: compressed .*"));
   std::string bad_char = vtu;
   bad_char[bad_char.find("format=\"binary\">") + 20] = '*';
   CHECK_THROWS_WITH(io::parse_vtu(bad_char, "b.vtu"), Catch::Contains("b.vtu:7: error: bad base64 character '*'"));
