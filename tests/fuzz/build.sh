@@ -4,6 +4,7 @@
 #   fuzz_medit fuzz_gmsh fuzz_vtu fuzz_vtk fuzz_inp fuzz_tetgen  tet-mesh readers + check (fuzz_reader.cpp)
 #   fuzz_off fuzz_obj fuzz_stl fuzz_ply  surface reader + validation (fuzz_surface.cpp)
 #   fuzz_surface_mesh _msh _vtu _vtk      the triangles of a mesh file as a surface (the same)
+#   fuzz_inflate                          the zlib decoder of compressed .vtu blocks (fuzz_inflate.cpp)
 #   fuzz_optimize                         a valid Medit mesh through optimize_tet_mesh (fuzz_optimize.cpp)
 # Run one at a time, niced, one job; see tests/fuzz/README.md, e.g.
 #   nice -n 19 OUT_DIR/fuzz_off -max_total_time=660 -timeout=10 -rss_limit_mb=2048 \
@@ -36,6 +37,8 @@ for format in off obj stl ply; do
   "$cxx" "${flags[@]}" -DTETFRONT_FUZZ_FORMAT="\"$format\"" "$root/tests/fuzz/fuzz_surface.cpp" \
     "${objects[@]}" -lgmp -lmpfr -o "$out/fuzz_$format"
 done
+# The decoder of compressed .vtu blocks alone.
+"$cxx" "${flags[@]}" "$root/tests/fuzz/fuzz_inflate.cpp" "$out/inflate.o" -o "$out/fuzz_inflate"
 # The mesh formats read as surfaces (their triangles), the same reader and validation.
 for format in mesh msh vtu vtk; do
   "$cxx" "${flags[@]}" -DTETFRONT_FUZZ_FORMAT="\"$format\"" "$root/tests/fuzz/fuzz_surface.cpp" \
