@@ -1,16 +1,24 @@
 // Abaqus / CalculiX input (.inp) as a tet mesh: *NODE and the *ELEMENT
 // blocks of tets (C3D4 or C3D10, any variant: H, M, T, ...) and triangles
-// (S3, CPS3, M3D3, ..., 3 or 6 nodes: the boundary). Other element types
-// and keywords are skipped with their data; *INCLUDE is refused.
+// (S3, CPS3, M3D3, ..., 3 or 6 nodes: the boundary). The boundary's markers
+// come from element sets (*ELEMENT's ELSET=, *ELSET) and element-face
+// surfaces (*SURFACE, TYPE=ELEMENT) that hold boundary triangles. Other
+// element types and keywords are skipped with their data; *INCLUDE is
+// refused.
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <charconv>
+#include <map>
+#include <optional>
+#include <set>
 #include <string>
 #include <string_view>
 #include <unordered_map>
 #include <vector>
 
 #include "elements/second_order.h"
+#include "io/abaqus_faces.h"
 #include "io/read_tet_formats.h"
 #include "io/tet_mesh_io.h"
 #include "io/text_encoding.h"
@@ -36,9 +44,11 @@ class InpLines {
  public:
   InpLines(std::string_view text, const std::string& name) : text_(text), name_(name) {}
 
-  [[noreturn]] void fail(const std::string& what) const {
-    throw InputError(name_ + ":" + std::to_string(line_) + ": error: " + what);
+  [[noreturn]] void fail(const std::string& what) const { fail_at(line_, what); }
+  [[noreturn]] void fail_at(int line, const std::string& what) const {
+    throw InputError(name_ + ":" + std::to_string(line) + ": error: " + what);
   }
+  int line() const { return line_; }
   // The next line that is not a comment ("**") nor blank; false at the end.
   bool next(std::string_view& line) {
     while (pos_ < text_.size()) {
@@ -54,6 +64,18 @@ class InpLines {
   void put_back(std::string_view line) {
     pos_ = std::size_t(line.data() - text_.data());
     --line_;
+  }
+  // A data line's fields, without continuation (set lines may end in a
+  // comma: Gmsh's do), empty ones dropped.
+  static std::vector<std::string_view> own_fields(std::string_view line) {
+    std::vector<std::string_view> out;
+    for (std::size_t start = 0; start <= line.size();) {
+      const std::size_t comma = std::min(line.find(',', start), line.size());
+      const std::string_view field = trimmed(line.substr(start, comma - start));
+      if (!field.empty()) out.push_back(field);
+      start = comma + 1;
+    }
+    return out;
   }
   // A data line's fields, with its continuation lines.
   std::vector<std::string_view> fields(std::string_view line) {
@@ -93,9 +115,11 @@ class InpLines {
   int line_ = 0;
 };
 
-// A keyword line's name ("*ELEMENT" -> "ELEMENT") and its TYPE= value.
+// A keyword line's name ("*ELEMENT" -> "ELEMENT") and the parameters read:
+// TYPE=, ELSET=, NAME= and GENERATE, upper-cased (Abaqus ignores case).
 struct Keyword {
-  std::string name, type;
+  std::string name, type, elset, set_name;
+  bool generate = false;
 };
 
 Keyword parse_keyword(std::string_view line) {
@@ -106,10 +130,13 @@ Keyword parse_keyword(std::string_view line) {
   for (std::size_t at = comma; at != std::string::npos;) {
     const std::size_t next = text.find(',', at + 1);
     const std::string_view param = trimmed(std::string_view(text).substr(at + 1, next - at - 1));
-    if (param.rfind("TYPE", 0) == 0) {
-      const std::size_t eq = param.find('=');
-      if (eq != std::string_view::npos) k.type = std::string(trimmed(param.substr(eq + 1)));
-    }
+    const std::size_t eq = param.find('=');
+    const std::string_view key = trimmed(param.substr(0, eq));
+    const std::string value = eq == std::string_view::npos ? "" : std::string(trimmed(param.substr(eq + 1)));
+    if (key == "TYPE") k.type = value;
+    else if (key == "ELSET") k.elset = value;
+    else if (key == "NAME") k.set_name = value;
+    else if (key == "GENERATE") k.generate = true;
     at = next;
   }
   return k;
@@ -126,11 +153,42 @@ int element_nodes(const std::string& type) {
   return 0;
 }
 
+// A set's marker: the number its name ends in ("PhysicalSurface7", Gmsh's
+// physical group; "Surface3", its entity; "boundary_7", tetfront's own;
+// "boundary_minus_2" is -2), or none (0 digits).
+std::optional<int> marker_in_name(const std::string& name) {
+  std::size_t digits = name.size();
+  while (digits > 0 && std::isdigit(static_cast<unsigned char>(name[digits - 1]))) --digits;
+  if (digits == name.size() || name.size() - digits > 9) return std::nullopt;
+  const int n = std::stoi(name.substr(digits));
+  const bool minus = name.size() >= 7 && name.compare(digits - std::min<std::size_t>(digits, 7),
+                                                      std::min<std::size_t>(digits, 7), "_MINUS_") == 0;
+  return minus ? -n : n;
+}
+
+// An element set or surface as read, resolved once every element is known.
+struct SetEntry {
+  long long element = 0;  // an element id, or 0 when `set` names a set instead
+  std::string set;
+  int face = 0;           // surfaces: the face number 1-4 (S1-S4)
+  int line = 0;
+  std::optional<int> index;  // known already: a member of its *ELEMENT block's ELSET=
+};
+
+// element_of's value for an id that two elements have (Abaqus forbids it;
+// it matters only where a set names that id).
+constexpr int kTwoElements = -1000000000 - 1;
+
 struct Reader {
   InpLines& in;
   TetMesh mesh;
   std::unordered_map<long long, int> index_of_node;
-  std::vector<std::pair<std::vector<long long>, int>> elements;  // node ids, line; resolved at the end
+  // Per element id: its tet (>= 0), boundary triangle (-2 - i) or -1 for an
+  // element of a type not read (a beam's, say).
+  std::unordered_map<long long, int> element_of;
+  // Element sets and surfaces by name, and the names in order of definition.
+  std::map<std::string, std::vector<SetEntry>> elsets, surfaces;
+  std::vector<std::pair<std::string, bool>> defined;  // (name, is a surface)
 
   void read_nodes() {
     std::string_view line;
@@ -145,17 +203,78 @@ struct Reader {
     }
   }
 
-  void read_elements(int nodes) {
+  void read_elements(int nodes, const std::string& elset) {
+    std::vector<SetEntry>* set = elset.empty() ? nullptr : &define(elsets, elset, false);
     std::string_view line;
     while (in.next(line)) {
       if (line.front() == '*') return in.put_back(line);
       const std::vector<std::string_view> f = in.fields(line);
+      const long long id = in.integer(f[0], "an element id");
+      const bool tet = nodes == 4 || nodes == 10;
+      const int index = nodes == 0 ? -1 : tet ? int(mesh.tets.size()) : -2 - int(mesh.boundary.size());
+      const auto [known, added] = element_of.emplace(id, index);
+      if (!added) known->second = kTwoElements;
+      if (set) set->push_back({id, "", 0, in.line(), index});
       if (nodes == 0) continue;  // an element type that is neither a tet nor a triangle
       if (int(f.size()) != 1 + nodes)
         in.fail("an element of " + std::to_string(nodes) + " nodes has " + std::to_string(f.size() - 1));
       std::vector<long long> ids;
       for (int k = 1; k <= nodes; ++k) ids.push_back(in.integer(f[k], "a node id"));
       add_element(ids);
+    }
+  }
+
+  std::vector<SetEntry>& define(std::map<std::string, std::vector<SetEntry>>& sets,
+                                const std::string& name, bool surface) {
+    if (name.empty()) in.fail(surface ? "*SURFACE without NAME=" : "*ELSET without ELSET=");
+    const auto [it, added] = sets.try_emplace(name);
+    if (added) defined.emplace_back(name, surface);
+    return it->second;
+  }
+
+  // *ELSET data: element ids or set names, or with GENERATE first, last,
+  // step triples.
+  void read_elset(const Keyword& k) {
+    std::vector<SetEntry>& set = define(elsets, k.elset, false);
+    std::string_view line;
+    while (in.next(line)) {
+      if (line.front() == '*') return in.put_back(line);
+      const std::vector<std::string_view> f = InpLines::own_fields(line);
+      if (k.generate) {
+        if (f.size() < 2 || f.size() > 3) in.fail("*ELSET, GENERATE needs first, last[, step]");
+        const long long first = in.integer(f[0], "an element id"), last = in.integer(f[1], "an element id");
+        const long long step = f.size() == 3 ? in.integer(f[2], "a step") : 1;
+        if (step <= 0 || last < first || (last - first) / step > 100000000)
+          in.fail("bad *ELSET, GENERATE range");
+        for (long long id = first; id <= last; id += step) set.push_back({id, "", 0, in.line()});
+        continue;
+      }
+      for (std::string_view field : f) {
+        if (std::isdigit(static_cast<unsigned char>(field[0])) || field[0] == '-')
+          set.push_back({in.integer(field, "an element id"), "", 0, in.line()});
+        else
+          set.push_back({0, upper(field), 0, in.line()});
+      }
+    }
+  }
+
+  // *SURFACE, TYPE=ELEMENT data: "element id or set name, Sn".
+  void read_surface(const Keyword& k) {
+    if (!k.type.empty() && k.type != "ELEMENT") return skip_data();  // TYPE=NODE and others
+    std::vector<SetEntry>& surface = define(surfaces, k.set_name, true);
+    std::string_view line;
+    while (in.next(line)) {
+      if (line.front() == '*') return in.put_back(line);
+      const std::vector<std::string_view> f = InpLines::own_fields(line);
+      const std::string label = f.size() == 2 ? upper(f[1]) : "";
+      if (label.size() != 2 || label[0] != 'S' || label[1] < '1' || label[1] > '4')
+        in.fail("a *SURFACE line needs an element (or element set) and a face S1-S4");
+      SetEntry e{0, "", label[1] - '0', in.line()};
+      if (std::isdigit(static_cast<unsigned char>(f[0][0])))
+        e.element = in.integer(f[0], "an element id");
+      else
+        e.set = upper(f[0]);
+      surface.push_back(e);
     }
   }
 
@@ -187,6 +306,94 @@ struct Reader {
     }
   }
 
+  // The elements (element_of's values) that set `name` holds, directly or
+  // through the sets it names (each set read once).
+  void elements_of_set(const std::string& name, int line, std::set<std::string>& seen,
+                       std::vector<std::pair<int, int>>& out) const {  // (index, line)
+    const auto it = elsets.find(name);
+    if (it == elsets.end()) in.fail_at(line, "unknown element set " + name);
+    if (!seen.insert(name).second) return;
+    for (const SetEntry& e : it->second) {
+      if (!e.set.empty()) elements_of_set(e.set, e.line, seen, out);
+      else out.emplace_back(element_index(e, name), e.line);
+    }
+  }
+
+  int element_index(const SetEntry& e, const std::string& set) const {
+    if (e.index) return *e.index;
+    const auto it = element_of.find(e.element);
+    if (it == element_of.end())
+      in.fail_at(e.line, "unknown element " + std::to_string(e.element) + " in set " + set);
+    if (it->second == kTwoElements)
+      in.fail_at(e.line, "element " + std::to_string(e.element) + " of set " + set +
+                             " is defined twice");
+    return it->second;
+  }
+
+  // The boundary triangles that surface `name` names by tet face.
+  std::vector<int> triangles_of_surface(const std::string& name,
+                                        const std::map<std::array<int, 3>, int>& triangle_at) const {
+    std::vector<int> out;
+    auto add = [&](int tet, int face, int line) {
+      if (tet < 0) in.fail_at(line, "a face of *SURFACE " + name + " is not on a tet");
+      const int opposite = kAbaqusCornerOpposite[face - 1];
+      std::array<int, 3> corners{};
+      for (int i = 0, j = 0; i < 4; ++i)
+        if (i != opposite) corners[j++] = mesh.tets[tet][i];
+      std::sort(corners.begin(), corners.end());
+      const auto it = triangle_at.find(corners);
+      if (it != triangle_at.end()) out.push_back(it->second);  // else an inner face: no marker
+    };
+    for (const SetEntry& e : surfaces.at(name)) {
+      if (e.set.empty()) {
+        add(element_index(e, name), e.face, e.line);
+        continue;
+      }
+      std::set<std::string> seen;
+      std::vector<std::pair<int, int>> members;
+      elements_of_set(e.set, e.line, seen, members);
+      for (const auto& member : members) add(member.first, e.face, e.line);
+    }
+    return out;
+  }
+
+  // Each boundary triangle's marker: that of the last set or surface in the
+  // file that holds it (0 if none does, when some do).
+  void assign_markers() {
+    std::map<std::array<int, 3>, int> triangle_at;
+    for (int i = 0; i < int(mesh.boundary.size()); ++i) {
+      std::array<int, 3> key = mesh.boundary[i];
+      std::sort(key.begin(), key.end());
+      triangle_at.emplace(key, i);
+    }
+    std::vector<std::vector<int>> held(defined.size());
+    int largest = 0;
+    for (std::size_t d = 0; d < defined.size(); ++d) {
+      const auto& [name, surface] = defined[d];
+      if (surface) {
+        held[d] = triangles_of_surface(name, triangle_at);
+      } else {
+        std::set<std::string> seen;
+        std::vector<std::pair<int, int>> members;
+        elements_of_set(name, 0, seen, members);
+        for (const auto& member : members)
+          if (member.first <= -2) held[d].push_back(-2 - member.first);  // a boundary triangle
+      }
+      if (!held[d].empty()) largest = std::max(largest, marker_in_name(name).value_or(0));
+    }
+    std::vector<int> markers(mesh.boundary.size(), 0);
+    bool any = false;
+    int next_unnumbered = largest + 1;  // sets named without a number, in file order
+    for (std::size_t d = 0; d < defined.size(); ++d) {
+      if (held[d].empty()) continue;
+      const std::optional<int> number = marker_in_name(defined[d].first);
+      const int marker = number ? *number : next_unnumbered++;
+      for (int i : held[d]) markers[i] = marker;
+      any = true;
+    }
+    if (any) mesh.boundary_markers = std::move(markers);
+  }
+
   void skip_data() {
     std::string_view line;
     while (in.next(line))
@@ -198,7 +405,7 @@ struct Reader {
 
 TetMesh parse_abaqus(std::string_view text, const std::string& name) {
   InpLines in(without_utf8_bom(text), name);
-  Reader r{in, {}, {}, {}};
+  Reader r{in, {}, {}, {}, {}, {}, {}};
   std::string_view line;
   bool any_node = false;
   while (in.next(line)) {
@@ -209,7 +416,11 @@ TetMesh parse_abaqus(std::string_view text, const std::string& name) {
       any_node = true;
     } else if (k.name == "ELEMENT") {
       if (k.type.empty()) in.fail("*ELEMENT without TYPE=");
-      r.read_elements(element_nodes(k.type));
+      r.read_elements(element_nodes(k.type), k.elset);
+    } else if (k.name == "ELSET") {
+      r.read_elset(k);
+    } else if (k.name == "SURFACE") {
+      r.read_surface(k);
     } else if (k.name == "INCLUDE") {
       in.fail("*INCLUDE is not read: give the included file's contents in one file");
     } else {
@@ -218,6 +429,7 @@ TetMesh parse_abaqus(std::string_view text, const std::string& name) {
   }
   if (!any_node) in.fail("no *NODE block");
   complete_boundary(r.mesh, name);
+  r.assign_markers();
   return std::move(r.mesh);
 }
 

@@ -10,15 +10,13 @@
 #include <vector>
 
 #include "elements/second_order.h"
+#include "io/abaqus_faces.h"
 #include "io/atomic_writer.h"
 #include "io/tet_mesh_io.h"
 
 namespace tetfront::io {
 namespace {
 
-// Abaqus's face of a C3D4 opposite corner k (0-based): S3 opposite node 1,
-// S4 opposite node 2, S2 opposite node 3, S1 opposite node 4.
-constexpr int kFaceOpposite[4] = {3, 4, 2, 1};
 constexpr int kPerLine = 16;  // Abaqus reads at most 16 entries a data line
 
 // The name of marker m's sets: boundary_m, or "boundary" when every marker is 1.
@@ -46,7 +44,7 @@ std::vector<std::array<int, 2>> boundary_faces(const TetMesh& mesh, const std::s
       const auto it = triangles_of.find(f);
       if (it == triangles_of.end()) continue;
       for (int i : it->second)
-        if (faces[i][0] < 0) faces[i] = {int(t), kFaceOpposite[k]};
+        if (faces[i][0] < 0) faces[i] = {int(t), kAbaqusFaceOpposite[k]};
     }
   for (std::size_t i = 0; i < faces.size(); ++i)
     if (faces[i][0] < 0)

@@ -2,7 +2,10 @@
 // exports (seeds made by tests/fuzz/make_seeds.py), and malformed files.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <array>
 #include <cstring>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -22,6 +25,10 @@ namespace {
 
 std::string seed(const std::string& file) {
   return read_text(std::string(TETFRONT_DATA_DIR) + "/../tests/fuzz/seeds/" + file);
+}
+
+std::string seed_path(const std::string& file) {
+  return std::string(TETFRONT_DATA_DIR) + "/../tests/fuzz/seeds/" + file;
 }
 
 std::string error_of(const std::string& text) {
@@ -102,4 +109,69 @@ TEST_CASE("malformed .inp files name the line", "[io][abaqus][errors]") {
   CHECK(error_of(nodes + "*ELEMENT, TYPE=C3D10\n1, 1, 2, 3, 4, 1, 2, 3, 4, 1, 2\n"
                          "*ELEMENT, TYPE=C3D4\n2, 1, 2, 3, 4\n") ==
         "e.inp:9: error: a 4-node tet after 10-node ones");
+}
+
+TEST_CASE("boundary markers: tetfront's surfaces, Gmsh's entity and physical sets",
+          "[io][abaqus][markers]") {
+  SECTION("what tetfront writes: a *SURFACE per marker, the triangles rebuilt from the tets") {
+    TempDir dir, scratch("s");
+    REQUIRE(run_cli({"mesh", seed_path("surface_msh/box_physicals_41.msh"), "-o", dir.file("b.msh"),
+                     "-q"},
+                    scratch)
+                .exit_code == 0);
+    TetMesh m = io::read_tet_mesh(dir.file("b.msh"));
+    REQUIRE(m.boundary_markers.size() == m.boundary.size());
+    m.boundary_markers[0] = -2;  // written as boundary_minus_2
+    io::write_tet_mesh(m, dir.file("b.inp"));
+    const TetMesh back = io::read_checkable_mesh(dir.file("b.inp"));
+    REQUIRE(back.boundary_markers.size() == back.boundary.size());
+    std::map<std::array<int, 3>, int> marker_of;
+    for (std::size_t i = 0; i < m.boundary.size(); ++i) {
+      std::array<int, 3> key = m.boundary[i];
+      std::sort(key.begin(), key.end());
+      marker_of[key] = m.boundary_markers[i];
+    }
+    for (std::size_t i = 0; i < back.boundary.size(); ++i) {
+      std::array<int, 3> key = back.boundary[i];
+      std::sort(key.begin(), key.end());
+      CHECK(back.boundary_markers[i] == marker_of.at(key));
+    }
+  }
+  // One tet, its four faces as triangles in two entities, one physical group.
+  const std::string head =
+      "*NODE\n1, 0, 0, 0\n2, 1, 0, 0\n3, 0, 1, 0\n4, 0, 0, 1\n"
+      "*ELEMENT, type=C3D4, ELSET=Volume1\n1, 1, 2, 3, 4\n"
+      "*ELEMENT, type=T3D2, ELSET=Line1\n9, 1, 2\n"
+      "*ELEMENT, type=CPS3, ELSET=Surface1\n2, 1, 3, 2\n3, 1, 2, 4\n"
+      "*ELEMENT, type=CPS3, ELSET=Surface2\n4, 2, 3, 4\n5, 1, 4, 3\n";
+  SECTION("entity sets alone give the entities' numbers") {
+    CHECK(io::parse_abaqus(head, "e.inp").boundary_markers == std::vector<int>{1, 1, 2, 2});
+  }
+  SECTION("a later set wins; a set named without a number comes after the largest") {
+    const TetMesh m = io::parse_abaqus(head + "*ELSET,ELSET=PhysicalSurface7\n2, 3, \n"
+                                              "*ELSET, ELSET=walls, GENERATE\n4, 5, 1\n"
+                                              "*ELSET, ELSET=PhysicalLine4\n9,\n",
+                                       "p.inp");
+    CHECK(m.boundary_markers == std::vector<int>{7, 7, 8, 8});
+  }
+  SECTION("a *SURFACE of an element set's faces, and sets naming sets") {
+    const TetMesh m = io::parse_abaqus(head + "*ELSET, ELSET=T\n1\n*ELSET, ELSET=U\nT\n"
+                                              "*SURFACE, NAME=load_3, TYPE=ELEMENT\nU, S1\n"
+                                              "*SURFACE, NAME=nodes_5, TYPE=NODE\n1, 1.0\n",
+                                       "s.inp");
+    CHECK(m.boundary_markers == std::vector<int>{3, 1, 2, 2});  // S1: nodes 1, 2, 3
+  }
+  SECTION("a set or surface naming what is not there names its line") {
+    CHECK(error_of(head + "*ELSET, ELSET=A\n2, 77\n") == "e.inp:17: error: unknown element 77 in set A");
+    CHECK(error_of(head + "*ELSET, ELSET=A\nB\n") == "e.inp:17: error: unknown element set B");
+    CHECK(error_of(head + "*ELSET\n2\n") == "e.inp:16: error: *ELSET without ELSET=");
+    CHECK(error_of(head + "*SURFACE, NAME=s\n1, S5\n") ==
+          "e.inp:17: error: a *SURFACE line needs an element (or element set) and a face S1-S4");
+    CHECK(error_of(head + "*SURFACE, NAME=s\n2, S1\n") ==
+          "e.inp:17: error: a face of *SURFACE S is not on a tet");
+    // Two elements with one id (Abaqus forbids it) matter where a set names the id.
+    CHECK(error_of(head + "*ELEMENT, type=T3D2\n2, 1, 2\n").empty());
+    CHECK(error_of(head + "*ELEMENT, type=T3D2\n2, 1, 2\n*ELSET, ELSET=A\n2\n") ==
+          "e.inp:19: error: element 2 of set A is defined twice");
+  }
 }
