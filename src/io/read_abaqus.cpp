@@ -173,6 +173,7 @@ struct SetEntry {
   int face = 0;           // surfaces: the face number 1-4 (S1-S4)
   int line = 0;
   std::optional<int> index;  // known already: a member of its *ELEMENT block's ELSET=
+  long long last = 0, step = 1;  // *ELSET, GENERATE: the ids element, element + step, ..., last
 };
 
 // element_of's value for an id that two elements have (Abaqus forbids it;
@@ -189,6 +190,12 @@ struct Reader {
   // Element sets and surfaces by name, and the names in order of definition.
   std::map<std::string, std::vector<SetEntry>> elsets, surfaces;
   std::vector<std::pair<std::string, bool>> defined;  // (name, is a surface)
+  // Resolved sets; a cap on their members in all (sets of sets of ... of
+  // the same elements could grow quadratically).
+  static constexpr std::size_t kMaxResolvedMembers = 50000000;
+  mutable std::map<std::string, std::vector<int>> memo_;
+  mutable std::set<std::string> resolving_;
+  mutable std::size_t members_resolved_ = 0;
 
   void read_nodes() {
     std::string_view line;
@@ -244,16 +251,17 @@ struct Reader {
         if (f.size() < 2 || f.size() > 3) in.fail("*ELSET, GENERATE needs first, last[, step]");
         const long long first = in.integer(f[0], "an element id"), last = in.integer(f[1], "an element id");
         const long long step = f.size() == 3 ? in.integer(f[2], "a step") : 1;
-        if (step <= 0 || last < first || (last - first) / step > 100000000)
-          in.fail("bad *ELSET, GENERATE range");
-        for (long long id = first; id <= last; id += step) set.push_back({id, "", 0, in.line()});
+        if (first < 0 || step <= 0 || last < first) in.fail("bad *ELSET, GENERATE range");
+        set.push_back({first, "", 0, in.line(), std::nullopt, last, step});  // expanded when resolved
         continue;
       }
       for (std::string_view field : f) {
-        if (std::isdigit(static_cast<unsigned char>(field[0])) || field[0] == '-')
-          set.push_back({in.integer(field, "an element id"), "", 0, in.line()});
-        else
+        if (std::isdigit(static_cast<unsigned char>(field[0])) || field[0] == '-') {
+          const long long id = in.integer(field, "an element id");
+          set.push_back({id, "", 0, in.line(), std::nullopt, id, 1});
+        } else {
           set.push_back({0, upper(field), 0, in.line()});
+        }
       }
     }
   }
@@ -271,7 +279,7 @@ struct Reader {
         in.fail("a *SURFACE line needs an element (or element set) and a face S1-S4");
       SetEntry e{0, "", label[1] - '0', in.line()};
       if (std::isdigit(static_cast<unsigned char>(f[0][0])))
-        e.element = in.integer(f[0], "an element id");
+        e.element = e.last = in.integer(f[0], "an element id");
       else
         e.set = upper(f[0]);
       surface.push_back(e);
@@ -307,26 +315,57 @@ struct Reader {
   }
 
   // The elements (element_of's values) that set `name` holds, directly or
-  // through the sets it names (each set read once).
-  void elements_of_set(const std::string& name, int line, std::set<std::string>& seen,
-                       std::vector<std::pair<int, int>>& out) const {  // (index, line)
-    const auto it = elsets.find(name);
-    if (it == elsets.end()) in.fail_at(line, "unknown element set " + name);
-    if (!seen.insert(name).second) return;
-    for (const SetEntry& e : it->second) {
-      if (!e.set.empty()) elements_of_set(e.set, e.line, seen, out);
-      else out.emplace_back(element_index(e, name), e.line);
+  // through the sets it names, each set resolved once (memo) without
+  // recursion; a set met again while it is being resolved adds nothing.
+  const std::vector<int>& elements_of_set(const std::string& name, int line) const {
+    std::vector<std::pair<std::string, int>> pending = {{name, line}};
+    while (!pending.empty()) {
+      const auto [set_name, at] = pending.back();
+      const auto it = elsets.find(set_name);
+      if (it == elsets.end()) in.fail_at(at, "unknown element set " + set_name);
+      if (memo_.count(set_name)) {
+        pending.pop_back();
+        continue;
+      }
+      // First the sets it names that are not resolved yet (nor under way).
+      bool ready = true;
+      if (resolving_.insert(set_name).second)
+        for (const SetEntry& e : it->second)
+          if (!e.set.empty() && !memo_.count(e.set) && !resolving_.count(e.set)) {
+            pending.emplace_back(e.set, e.line);
+            ready = false;
+          }
+      if (!ready) continue;
+      std::vector<int> members;
+      for (const SetEntry& e : it->second) add_members(e, set_name, members);
+      members_resolved_ += members.size();
+      if (members_resolved_ > kMaxResolvedMembers + 8 * element_of.size())
+        in.fail_at(at, "element sets nest too deeply to resolve (set " + set_name + ")");
+      memo_.emplace(set_name, std::move(members));
+      pending.pop_back();
     }
+    return memo_.at(name);
   }
 
-  int element_index(const SetEntry& e, const std::string& set) const {
-    if (e.index) return *e.index;
-    const auto it = element_of.find(e.element);
+  void add_members(const SetEntry& e, const std::string& set, std::vector<int>& out) const {
+    if (!e.set.empty()) {
+      const auto named = memo_.find(e.set);
+      if (named != memo_.end()) out.insert(out.end(), named->second.begin(), named->second.end());
+      return;  // else under way: a cycle adds nothing
+    }
+    if (e.index) return out.push_back(*e.index);
+    // A GENERATE range holds only defined elements: no longer than they are many.
+    if ((e.last - e.element) / e.step >= static_cast<long long>(element_of.size()))
+      in.fail_at(e.line, "*ELSET, GENERATE range of set " + set + " is longer than the elements defined");
+    for (long long id = e.element; id <= e.last; id += e.step) out.push_back(element_index(id, e.line, set));
+  }
+
+  int element_index(long long id, int line, const std::string& set) const {
+    const auto it = element_of.find(id);
     if (it == element_of.end())
-      in.fail_at(e.line, "unknown element " + std::to_string(e.element) + " in set " + set);
+      in.fail_at(line, "unknown element " + std::to_string(id) + " in set " + set);
     if (it->second == kTwoElements)
-      in.fail_at(e.line, "element " + std::to_string(e.element) + " of set " + set +
-                             " is defined twice");
+      in.fail_at(line, "element " + std::to_string(id) + " of set " + set + " is defined twice");
     return it->second;
   }
 
@@ -346,13 +385,10 @@ struct Reader {
     };
     for (const SetEntry& e : surfaces.at(name)) {
       if (e.set.empty()) {
-        add(element_index(e, name), e.face, e.line);
+        add(element_index(e.element, e.line, name), e.face, e.line);
         continue;
       }
-      std::set<std::string> seen;
-      std::vector<std::pair<int, int>> members;
-      elements_of_set(e.set, e.line, seen, members);
-      for (const auto& member : members) add(member.first, e.face, e.line);
+      for (int member : elements_of_set(e.set, e.line)) add(member, e.face, e.line);
     }
     return out;
   }
@@ -373,11 +409,8 @@ struct Reader {
       if (surface) {
         held[d] = triangles_of_surface(name, triangle_at);
       } else {
-        std::set<std::string> seen;
-        std::vector<std::pair<int, int>> members;
-        elements_of_set(name, 0, seen, members);
-        for (const auto& member : members)
-          if (member.first <= -2) held[d].push_back(-2 - member.first);  // a boundary triangle
+        for (int member : elements_of_set(name, 0))
+          if (member <= -2) held[d].push_back(-2 - member);  // a boundary triangle
       }
       if (!held[d].empty()) largest = std::max(largest, marker_in_name(name).value_or(0));
     }

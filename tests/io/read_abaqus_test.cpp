@@ -161,6 +161,12 @@ TEST_CASE("boundary markers: tetfront's surfaces, Gmsh's entity and physical set
                                        "s.inp");
     CHECK(m.boundary_markers == std::vector<int>{3, 1, 2, 2});  // S1: nodes 1, 2, 3
   }
+  SECTION("a long chain of sets naming sets") {
+    std::string chain = head + "*ELSET, ELSET=S0\n4, 5\n";
+    for (int i = 1; i <= 20000; ++i)
+      chain += "*ELSET, ELSET=S" + std::to_string(i) + "\nS" + std::to_string(i - 1) + "\n";
+    CHECK(io::parse_abaqus(chain, "c.inp").boundary_markers == std::vector<int>{1, 1, 20000, 20000});
+  }
   SECTION("a set or surface naming what is not there names its line") {
     CHECK(error_of(head + "*ELSET, ELSET=A\n2, 77\n") == "e.inp:17: error: unknown element 77 in set A");
     CHECK(error_of(head + "*ELSET, ELSET=A\nB\n") == "e.inp:17: error: unknown element set B");
@@ -169,6 +175,10 @@ TEST_CASE("boundary markers: tetfront's surfaces, Gmsh's entity and physical set
           "e.inp:17: error: a *SURFACE line needs an element (or element set) and a face S1-S4");
     CHECK(error_of(head + "*SURFACE, NAME=s\n2, S1\n") ==
           "e.inp:17: error: a face of *SURFACE S is not on a tet");
+    CHECK(error_of(head + "*ELSET, ELSET=A, GENERATE\n2, 5000000000\n") ==
+          "e.inp:17: error: *ELSET, GENERATE range of set A is longer than the elements defined");
+    CHECK(error_of(head + "*ELSET, ELSET=A, GENERATE\n5, 2\n") ==
+          "e.inp:17: error: bad *ELSET, GENERATE range");
     // Two elements with one id (Abaqus forbids it) matter where a set names the id.
     CHECK(error_of(head + "*ELEMENT, type=T3D2\n2, 1, 2\n").empty());
     CHECK(error_of(head + "*ELEMENT, type=T3D2\n2, 1, 2\n*ELSET, ELSET=A\n2\n") ==
