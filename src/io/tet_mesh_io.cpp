@@ -1439,13 +1439,13 @@ std::vector<std::uint64_t> header_words(std::string_view bytes, std::size_t at, 
   return words;
 }
 
-// Deflate turns a byte into no less than about 1/1032 of one.
+// Deflate makes at most about 1,032 bytes of one compressed byte.
 constexpr std::uint64_t kMaxDeflateRatio = 1032;
 
-// A vtkZLibDataCompressor array, its bytes `bytes` (decoded from base64, or
-// raw): the header [blocks, block size, last block's size (0: full), the
-// compressed size of each block], then each block's zlib stream. `more`
-// gets more of them when the data is base64 (it is given the total wanted).
+// A vtkZLibDataCompressor array: the header [blocks, block size, last
+// block's size (0: full), the compressed size of each block], then each
+// block's zlib stream. more(n) returns the array's bytes (raw, or decoded
+// from base64 so far) with at least n of them when the file holds them.
 template <class More>
 std::string inflate_blocks(const Cursor& in, const ArraySource& s, const VtuBinary& b, More more) {
   const std::size_t word = static_cast<std::size_t>(b.header_size);
