@@ -254,7 +254,9 @@ PYBIND11_MODULE(_tetfront, m) {
   m.def(
       "quality",
       [](const py::object& points, const py::object& tets) {
-        const TetMesh mesh = tet_mesh_from_arrays(points, tets);
+        TetMesh mesh;
+        mesh.points = points_from_array(points, "points");
+        tets_or_p2_tets_from_array(tets, "tets", mesh);
         std::string json;
         {
           py::gil_scoped_release release;
@@ -263,7 +265,8 @@ PYBIND11_MODULE(_tetfront, m) {
         return json_dict(json);
       },
       py::arg("points"), py::arg("tets"),
-      "The quality report of any tet mesh as a dict, the JSON of `tetfront quality --json`.");
+      "The quality report of any tet mesh as a dict, the JSON of `tetfront quality --json`;\n"
+      "tets (T, 4), or (T, 10) 10-node tets in meshio's tetra10 order (measured by their corners).");
 
   m.def(
       "check",

@@ -222,3 +222,16 @@ def test_order_2_gives_ten_node_tets_in_meshio_order(cube, cube_mesh, tmp_path):
     assert np.array_equal(meshio.read(path).cells_dict["tetra10"], tets)
     with pytest.raises(ValueError, match="element_order must be 1 or 2"):
         tetfront.mesh(*cube, element_order=3)
+
+
+def test_quality_of_ten_node_tets_is_their_corners(data_dir):
+    """quality() takes meshio's tetra10 too: the corners' figures, and the
+    edge nodes counted apart from the vertices."""
+    surface = read_off(data_dir / "cube_h5.off")
+    points, tets, _ = tetfront.mesh(*surface)
+    p2_points, p2_tets, _ = tetfront.mesh(*surface, element_order=2)
+    linear, quadratic = tetfront.quality(points, tets), tetfront.quality(p2_points, p2_tets)
+    assert quadratic["tets"] == linear["tets"]
+    assert quadratic["vertices"] == linear["vertices"]
+    assert quadratic["edge_nodes"] == len(p2_points) - len(points) > 0
+    assert quadratic["eta"] == linear["eta"]
