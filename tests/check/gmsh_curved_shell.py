@@ -1,6 +1,7 @@
 """A thick spherical shell (radii 1 and INNER) meshed by Gmsh at size SIZE,
 made second-order on its curved geometry (no high-order optimisation, so
-coarse sizes leave folded elements), written to OUT.msh. Prints Gmsh's own
+coarse sizes leave folded elements), written to OUT.msh, and beside it as
+.inp and .vtk. Prints Gmsh's own
 count of tets whose Jacobian's lower bound is not positive (the
 AnalyseMeshQuality plugin: Bezier bounds), as "gmsh_folded N of M".
 
@@ -26,6 +27,9 @@ def main(out, size, inner):
     gmsh.model.mesh.setOrder(2)
     gmsh.option.setNumber("Mesh.MshFileVersion", 4.1)
     gmsh.write(out)
+    stem = out[:-len(".msh")] if out.endswith(".msh") else out
+    gmsh.write(stem + ".inp")  # C3D10
+    gmsh.write(stem + ".vtk")  # VTK_QUADRATIC_TETRA
     gmsh.plugin.setNumber("AnalyseMeshQuality", "JacobianDeterminant", 1)
     gmsh.plugin.setNumber("AnalyseMeshQuality", "CreateView", 1)
     gmsh.plugin.setNumber("AnalyseMeshQuality", "DimensionOfElements", 3)

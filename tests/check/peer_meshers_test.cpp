@@ -111,12 +111,17 @@ TEST_CASE("Gmsh's curved second-order tets: check finds the folded ones Gmsh's o
     const std::size_t at = gmsh_out.find("gmsh_folded ");
     REQUIRE(at != std::string::npos);
     const long long gmsh_folded = std::stoll(gmsh_out.substr(at + 12));
-    const Run run = run_cli({"check", msh}, dir);
-    INFO(run.out);
-    CHECK(defect_count(run.out, title) == gmsh_folded);
-    CHECK(run.exit_code == (gmsh_folded > 0 ? 1 : 0));
-    // The corners alone are all positive: only the curved test sees the folds.
-    CHECK(defect_count(run.out, "inverted tets") == 0);
+    // The same tets as Gmsh writes them in .msh, .inp (C3D10) and .vtk: each
+    // format's node order read right for curved edges too.
+    for (const char* ext : {".msh", ".inp", ".vtk"}) {
+      INFO("format " << ext);
+      const Run run = run_cli({"check", dir.file(std::string("shell") + ext)}, dir);
+      INFO(run.out);
+      CHECK(defect_count(run.out, title) == gmsh_folded);
+      CHECK(run.exit_code == (gmsh_folded > 0 ? 1 : 0));
+      // The corners alone are all positive: only the curved test sees the folds.
+      CHECK(defect_count(run.out, "inverted tets") == 0);
+    }
   }
 }
 
