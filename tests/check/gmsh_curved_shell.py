@@ -1,9 +1,9 @@
 """A thick spherical shell (radii 1 and INNER) meshed by Gmsh at size SIZE,
 made second-order on its curved geometry (no high-order optimisation, so
-coarse sizes leave folded elements), written to OUT.msh, and beside it as
-.inp and .vtk. Prints Gmsh's own
-count of tets whose Jacobian's lower bound is not positive (the
-AnalyseMeshQuality plugin: Bezier bounds), as "gmsh_folded N of M".
+coarse sizes leave folded elements), written to OUT.msh and, beside it, as
+.inp and .vtk. Prints Gmsh's own count of tets whose Jacobian's lower bound
+is not positive (the AnalyseMeshQuality plugin: Bezier bounds), as
+"gmsh_folded N of M".
 
 usage: gmsh_curved_shell.py OUT.msh SIZE INNER
 """

@@ -84,13 +84,18 @@ TEST_CASE("TetGen's and Gmsh's second-order meshes are read and checked with the
   }
 }
 
-// The count in check's line "FAIL  N  <title>" (0 on an "ok" line).
+namespace {
+
+// The count in check's line "FAIL  N  <title>" (0 on an "ok" line), or -1
+// when no line has the title.
 long long defect_count(const std::string& out, const std::string& title) {
   const std::size_t at = out.find("  " + title);
   if (at == std::string::npos) return -1;
-  const std::size_t line = out.rfind('\n', at) + 1;
-  return std::stoll(out.substr(line).substr(out.substr(line).find_first_of("0123456789")));
+  const std::string line = out.substr(out.rfind('\n', at) + 1);
+  return std::stoll(line.substr(line.find_first_of("0123456789")));
 }
+
+}  // namespace
 
 TEST_CASE("Gmsh's curved second-order tets: check finds the folded ones Gmsh's own analysis does") {
   if (!installed("/usr/bin/python3 -c 'import gmsh'")) {
