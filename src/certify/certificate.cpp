@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <sstream>
 
+#include "elements/second_order.h"
 #include "kernel.h"
 #include "numerics/p2_jacobian.h"
 
@@ -88,10 +89,8 @@ class Certifier {
   // (its edge nodes, rounded midpoints or not, keep it unfolded).
   void check_jacobians() {
     for (int t = 0; t < int(mesh_.tets.size()); ++t) {
-      std::array<numerics::Node, 10> x;
-      for (int v = 0; v < 4; ++v) x[v] = mesh_.points[mesh_.tets[t][v]];
-      for (int e = 0; e < 6; ++e) x[4 + e] = mesh_.points[mesh_.tet_edge_nodes[t][e]];
-      if (numerics::p2_jacobian_sign(x, 1).sign != numerics::JacobianSign::positive)
+      if (numerics::p2_jacobian_sign(elements::tet_node_points(mesh_, t), 1).sign !=
+          numerics::JacobianSign::positive)
         fail("second-order tet whose Jacobian is not proved positive everywhere",
              "tet " + std::to_string(t));
     }

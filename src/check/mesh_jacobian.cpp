@@ -40,13 +40,10 @@ std::string folded_text(const MeshState& s, int t, const std::array<numerics::No
 // The tet's 10 nodes, when its edge nodes are in range and all finite.
 bool gather_nodes(const MeshState& s, int t, std::array<numerics::Node, 10>& x) {
   const int n = int(s.mesh.points.size());
-  std::array<int, 10> ids;
-  for (int v = 0; v < 4; ++v) ids[v] = s.mesh.tets[t][v];
-  for (int e = 0; e < 6; ++e) ids[4 + e] = s.mesh.tet_edge_nodes[t][e];
-  for (int i = 0; i < 10; ++i) {
+  const elements::ElementNodes ids = elements::tet_nodes(s.mesh, t, elements::kOwnTetEdges);
+  for (std::size_t i = 0; i < ids.size(); ++i)
     if (ids[i] < 0 || ids[i] >= n || !s.finite[ids[i]]) return false;
-    x[i] = s.mesh.points[ids[i]];
-  }
+  x = elements::tet_node_points(s.mesh, t);
   return true;
 }
 

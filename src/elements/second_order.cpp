@@ -53,6 +53,13 @@ ElementNodes tet_nodes(const TetMesh& mesh, std::size_t t, const int (&edge_orde
   return out;
 }
 
+std::array<Point3, 10> tet_node_points(const TetMesh& mesh, std::size_t t) {
+  const ElementNodes nodes = tet_nodes(mesh, t, kOwnTetEdges);
+  std::array<Point3, 10> points{};
+  for (std::size_t k = 0; k < nodes.size() && k < 10; ++k) points[k] = mesh.points[nodes[k]];
+  return points;
+}
+
 ElementNodes triangle_nodes(const TetMesh& mesh, std::size_t i) {
   ElementNodes out;
   for (int v : mesh.boundary[i]) out.v[out.n++] = v;

@@ -37,6 +37,11 @@ struct ElementNodes {
   int operator[](std::size_t k) const { return v[k]; }
 };
 ElementNodes tet_nodes(const TetMesh& mesh, std::size_t t, const int (&edge_order)[6]);
+// TetMesh::tet_edge_nodes' own order, kTetEdges'.
+inline constexpr int kOwnTetEdges[6] = {0, 1, 2, 3, 4, 5};
+// Second-order tet t's 10 nodes as points, corners then edge nodes in
+// kTetEdges' order (numerics/p2_jacobian.h's); its indices must be in range.
+std::array<Point3, 10> tet_node_points(const TetMesh& mesh, std::size_t t);
 ElementNodes triangle_nodes(const TetMesh& mesh, std::size_t i);
 
 // For readers, before adding a tet (or triangle) that is second-order or

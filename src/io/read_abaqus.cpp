@@ -166,14 +166,31 @@ std::optional<int> marker_in_name(const std::string& name) {
   return minus ? -n : n;
 }
 
-// An element set or surface as read, resolved once every element is known.
+// An element set or surface as read, resolved once every element is known:
+// the ids element, element + step, ..., last, or a set's name; for a
+// surface, with a face.
 struct SetEntry {
-  long long element = 0;  // an element id, or 0 when `set` names a set instead
+  long long element = 0, last = 0, step = 1;
   std::string set;
-  int face = 0;           // surfaces: the face number 1-4 (S1-S4)
+  int face = 0;  // surfaces: the face number 1-4 (S1-S4)
   int line = 0;
   std::optional<int> index;  // known already: a member of its *ELEMENT block's ELSET=
-  long long last = 0, step = 1;  // *ELSET, GENERATE: the ids element, element + step, ..., last
+
+  static SetEntry ids(long long first, long long last, long long step, int line) {
+    SetEntry e;
+    e.element = first, e.last = last, e.step = step, e.line = line;
+    return e;
+  }
+  static SetEntry named(std::string set, int line) {
+    SetEntry e;
+    e.set = std::move(set), e.line = line;
+    return e;
+  }
+  static SetEntry known(long long id, int index, int line) {
+    SetEntry e = ids(id, id, 1, line);
+    e.index = index;
+    return e;
+  }
 };
 
 // element_of's value for an id that two elements have (Abaqus forbids it;
@@ -181,6 +198,8 @@ struct SetEntry {
 constexpr int kTwoElements = -1000000000 - 1;
 
 struct Reader {
+  explicit Reader(InpLines& lines) : in(lines) {}
+
   InpLines& in;
   TetMesh mesh;
   std::unordered_map<long long, int> index_of_node;
@@ -221,7 +240,7 @@ struct Reader {
       const int index = nodes == 0 ? -1 : tet ? int(mesh.tets.size()) : -2 - int(mesh.boundary.size());
       const auto [known, added] = element_of.emplace(id, index);
       if (!added) known->second = kTwoElements;
-      if (set) set->push_back({id, "", 0, in.line(), index});
+      if (set) set->push_back(SetEntry::known(id, index, in.line()));
       if (nodes == 0) continue;  // an element type that is neither a tet nor a triangle
       if (int(f.size()) != 1 + nodes)
         in.fail("an element of " + std::to_string(nodes) + " nodes has " + std::to_string(f.size() - 1));
@@ -252,15 +271,15 @@ struct Reader {
         const long long first = in.integer(f[0], "an element id"), last = in.integer(f[1], "an element id");
         const long long step = f.size() == 3 ? in.integer(f[2], "a step") : 1;
         if (first < 0 || step <= 0 || last < first) in.fail("bad *ELSET, GENERATE range");
-        set.push_back({first, "", 0, in.line(), std::nullopt, last, step});  // expanded when resolved
+        set.push_back(SetEntry::ids(first, last, step, in.line()));  // expanded when resolved
         continue;
       }
       for (std::string_view field : f) {
         if (std::isdigit(static_cast<unsigned char>(field[0])) || field[0] == '-') {
           const long long id = in.integer(field, "an element id");
-          set.push_back({id, "", 0, in.line(), std::nullopt, id, 1});
+          set.push_back(SetEntry::ids(id, id, 1, in.line()));
         } else {
-          set.push_back({0, upper(field), 0, in.line()});
+          set.push_back(SetEntry::named(upper(field), in.line()));
         }
       }
     }
@@ -277,11 +296,12 @@ struct Reader {
       const std::string label = f.size() == 2 ? upper(f[1]) : "";
       if (label.size() != 2 || label[0] != 'S' || label[1] < '1' || label[1] > '4')
         in.fail("a *SURFACE line needs an element (or element set) and a face S1-S4");
-      SetEntry e{0, "", label[1] - '0', in.line()};
-      if (std::isdigit(static_cast<unsigned char>(f[0][0])))
-        e.element = e.last = in.integer(f[0], "an element id");
-      else
-        e.set = upper(f[0]);
+      SetEntry e = SetEntry::named(upper(f[0]), in.line());
+      if (std::isdigit(static_cast<unsigned char>(f[0][0]))) {
+        const long long id = in.integer(f[0], "an element id");
+        e = SetEntry::ids(id, id, 1, in.line());
+      }
+      e.face = label[1] - '0';
       surface.push_back(e);
     }
   }
@@ -438,7 +458,7 @@ struct Reader {
 
 TetMesh parse_abaqus(std::string_view text, const std::string& name) {
   InpLines in(without_utf8_bom(text), name);
-  Reader r{in, {}, {}, {}, {}, {}, {}};
+  Reader r(in);
   std::string_view line;
   bool any_node = false;
   while (in.next(line)) {

@@ -67,30 +67,6 @@ def marked_surface_seeds():
     gmsh.finalize()
 
 
-def appended_vtu(points, tets, encoding):
-    """A .vtu with every array in <AppendedData>, each a UInt64 byte count
-    then the data (each base64-encoded apart for encoding="base64")."""
-    arrays = [("Points", "Float64", points.astype("<f8"), 3),
-              ("connectivity", "Int64", tets.astype("<i8").ravel(), 1),
-              ("offsets", "Int64", np.arange(4, 4 * len(tets) + 1, 4, dtype="<i8"), 1),
-              ("types", "UInt8", np.full(len(tets), 10, dtype="u1"), 1)]
-    blocks, tags, offset = [], [], 0
-    for name, vtk_type, data, components in arrays:
-        raw = data.tobytes()
-        header = np.array([len(raw)], dtype="<u8").tobytes()
-        block = header + raw if encoding == "raw" else base64.b64encode(header) + base64.b64encode(raw)
-        tags.append('<DataArray type="%s" Name="%s" NumberOfComponents="%d" format="appended" offset="%d"/>'
-                    % (vtk_type, name, components, offset))
-        blocks.append(block)
-        offset += len(block)
-    text = ('<?xml version="1.0"?>\n<VTKFile type="UnstructuredGrid" version="1.0" '
-            'byte_order="LittleEndian" header_type="UInt64">\n<UnstructuredGrid>\n'
-            '<Piece NumberOfPoints="%d" NumberOfCells="%d">\n<Points>\n%s\n</Points>\n<Cells>\n%s\n</Cells>\n'
-            '</Piece>\n</UnstructuredGrid>\n<AppendedData encoding="%s">\n_'
-            % (len(points), len(tets), tags[0], "\n".join(tags[1:]), encoding))
-    return text.encode() + b"".join(blocks) + b"\n</AppendedData>\n</VTKFile>\n"
-
-
 def zlib_array(raw, word, block_size, level):
     """VTK's vtkZLibDataCompressor layout of `raw`: the header [blocks,
     block size, last block's size, compressed sizes] in `word` ("<u4" or
@@ -102,18 +78,20 @@ def zlib_array(raw, word, block_size, level):
     return header.tobytes(), b"".join(streams)
 
 
-def zlib_vtu(points, tets, layout, word, block_size):
-    """A compressed .vtu: layout "inline" (base64 in each DataArray) or
-    "raw"/"base64" (<AppendedData>); the header and the data base64-encoded
-    apart, as VTK does. The connectivity is stored (level 0), the rest at
-    level 9, so that stored, fixed and dynamic blocks all occur."""
+def tet_vtu(points, tets, layout, word, encode, compressor=""):
+    """A .vtu of tets: layout "inline" (base64 in each DataArray) or
+    "raw"/"base64" (<AppendedData>). encode(raw, level) gives an array's
+    header and data, base64-encoded apart (as VTK does) unless raw; headers
+    of `word` ("<u4" or "<u8"). The connectivity has zlib level 0 (stored),
+    the rest 9, so that a compressed file has stored, fixed and dynamic
+    blocks."""
     arrays = [("Points", "Float64", points.astype("<f8"), 3, 9),
               ("connectivity", "Int64", tets.astype("<i8").ravel(), 1, 0),
               ("offsets", "Int64", np.arange(4, 4 * len(tets) + 1, 4, dtype="<i8"), 1, 9),
               ("types", "UInt8", np.full(len(tets), 10, dtype="u1"), 1, 9)]
     tags, blocks, offset = [], [], 0
     for name, vtk_type, data, components, level in arrays:
-        header, body = zlib_array(data.tobytes(), word, block_size, level)
+        header, body = encode(data.tobytes(), level)
         block = header + body if layout == "raw" else base64.b64encode(header) + base64.b64encode(body)
         if layout == "inline":
             tags.append('<DataArray type="%s" Name="%s" NumberOfComponents="%d" format="binary">%s</DataArray>'
@@ -124,14 +102,28 @@ def zlib_vtu(points, tets, layout, word, block_size):
             blocks.append(block)
             offset += len(block)
     text = ('<?xml version="1.0"?>\n<VTKFile type="UnstructuredGrid" version="1.0" '
-            'byte_order="LittleEndian" header_type="%s" compressor="vtkZLibDataCompressor">\n'
+            'byte_order="LittleEndian" header_type="%s"%s>\n'
             '<UnstructuredGrid>\n<Piece NumberOfPoints="%d" NumberOfCells="%d">\n<Points>\n%s\n'
             '</Points>\n<Cells>\n%s\n</Cells>\n</Piece>\n</UnstructuredGrid>\n'
-            % ("UInt64" if word == "<u8" else "UInt32", len(points), len(tets), tags[0], "\n".join(tags[1:])))
+            % ("UInt64" if word == "<u8" else "UInt32",
+               ' compressor="%s"' % compressor if compressor else "",
+               len(points), len(tets), tags[0], "\n".join(tags[1:])))
     if layout == "inline":
         return (text + "</VTKFile>\n").encode()
     return (text + '<AppendedData encoding="%s">\n_' % layout).encode() + b"".join(blocks) + \
         b"\n</AppendedData>\n</VTKFile>\n"
+
+
+def appended_vtu(points, tets, encoding):
+    """Every array in <AppendedData>, each a UInt64 byte count then the data."""
+    return tet_vtu(points, tets, encoding, "<u8",
+                   lambda raw, level: (np.array([len(raw)], dtype="<u8").tobytes(), raw))
+
+
+def zlib_vtu(points, tets, layout, word, block_size):
+    """A compressed .vtu (vtkZLibDataCompressor), in blocks of block_size."""
+    return tet_vtu(points, tets, layout, word,
+                   lambda raw, level: zlib_array(raw, word, block_size, level), "vtkZLibDataCompressor")
 
 
 def compressed_vtu_seeds():
