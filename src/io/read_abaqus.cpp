@@ -3,13 +3,14 @@
 // (S3, CPS3, M3D3, ..., 3 or 6 nodes: the boundary). The boundary's markers
 // come from element sets (*ELEMENT's ELSET=, *ELSET) and element-face
 // surfaces (*SURFACE, TYPE=ELEMENT) that hold boundary triangles. Other
-// element types and keywords are skipped with their data; *INCLUDE is
-// refused.
+// element types and keywords are skipped with their data. *INCLUDE inserts
+// its file's lines.
 #include <algorithm>
 #include <array>
 #include <cctype>
 #include <charconv>
 #include <map>
+#include <memory>
 #include <optional>
 #include <set>
 #include <string>
@@ -38,32 +39,57 @@ std::string_view trimmed(std::string_view s) {
   return s;
 }
 
+// Where a line is: which file (0 the one read, then each *INCLUDE'd file in
+// the order met) and its line there.
+struct InpPlace {
+  int source = 0;
+  int line = 0;
+};
+
+// Included files nest at most this deep (a file that includes itself through
+// links it cannot be told apart from stops here).
+constexpr int kMaxIncludeDepth = 32;
+
 // The lines of the file with their numbers; a data line may continue on the
-// next when it ends with a comma.
+// next when it ends with a comma. An *INCLUDE line is replaced by the lines
+// of its file, as Abaqus does, so a block's data may come from one.
 class InpLines {
  public:
-  InpLines(std::string_view text, const std::string& name) : text_(text), name_(name) {}
-
-  [[noreturn]] void fail(const std::string& what) const { fail_at(line_, what); }
-  [[noreturn]] void fail_at(int line, const std::string& what) const {
-    throw InputError(name_ + ":" + std::to_string(line) + ": error: " + what);
+  InpLines(std::string_view text, const std::string& name, const AbaqusIncludeOpener& open)
+      : open_(open) {
+    sources_.push_back({name, ""});
+    frames_.push_back({text, 0, 0, 0});
   }
-  int line() const { return line_; }
+
+  [[noreturn]] void fail(const std::string& what) const { fail_at(place(), what); }
+  [[noreturn]] void fail_at(InpPlace at, const std::string& what) const {
+    const Source& s = sources_[std::size_t(at.source)];
+    throw InputError(s.name + ":" + std::to_string(at.line) + ": error: " + what + s.included_at);
+  }
+  InpPlace place() const { return {frames_.back().source, frames_.back().line}; }
   // The next line that is not a comment ("**") nor blank; false at the end.
   bool next(std::string_view& line) {
-    while (pos_ < text_.size()) {
-      const std::size_t end = std::min(text_.find('\n', pos_), text_.size());
-      line = trimmed(text_.substr(pos_, end - pos_));
-      pos_ = end + 1;
-      ++line_;
-      if (!line.empty() && line.rfind("**", 0) != 0) return true;
+    for (;;) {
+      Frame& f = frames_.back();
+      if (f.pos >= f.text.size()) {
+        if (frames_.size() == 1) return false;
+        frames_.pop_back();  // back in the including file, after its *INCLUDE line
+        continue;
+      }
+      const std::size_t end = std::min(f.text.find('\n', f.pos), f.text.size());
+      line = trimmed(f.text.substr(f.pos, end - f.pos));
+      f.pos = end + 1;
+      ++f.line;
+      if (line.empty() || line.rfind("**", 0) == 0) continue;
+      if (!is_include(line)) return true;
+      include(line);
     }
-    return false;
   }
-  // Leaves `line` to be read again by next().
+  // Leaves `line` (the last next() gave) to be read again by next().
   void put_back(std::string_view line) {
-    pos_ = std::size_t(line.data() - text_.data());
-    --line_;
+    Frame& f = frames_.back();
+    f.pos = std::size_t(line.data() - f.text.data());
+    --f.line;
   }
   // A data line's fields, without continuation (set lines may end in a
   // comma: Gmsh's do), empty ones dropped.
@@ -109,11 +135,69 @@ class InpLines {
   }
 
  private:
-  std::string_view text_;
-  const std::string& name_;
-  std::size_t pos_ = 0;
-  int line_ = 0;
+  struct Source {
+    std::string name;
+    std::string included_at;  // " (included at a.inp:3)", or empty for the file read
+  };
+  struct Frame {
+    std::string_view text;
+    std::size_t pos;
+    int line;
+    int source;
+  };
+
+  static bool is_include(std::string_view line);
+  void include(std::string_view line);
+
+  const AbaqusIncludeOpener& open_;
+  std::vector<Source> sources_;
+  std::vector<Frame> frames_;  // the file read, then the includes under way
+  std::vector<std::unique_ptr<std::string>> texts_;  // included files' bytes (frames view them)
 };
+
+// The file an *INCLUDE names: its INPUT= value, case kept, quotes taken off
+// (a quoted name may hold commas); empty without one.
+std::string include_input(std::string_view line) {
+  for (std::size_t at = line.find(','); at < line.size();) {
+    std::size_t end = at + 1;
+    for (bool quoted = false; end < line.size() && (quoted || line[end] != ','); ++end)
+      if (line[end] == '"') quoted = !quoted;
+    const std::string_view param = trimmed(line.substr(at + 1, end - at - 1));
+    const std::size_t eq = param.find('=');
+    if (eq != std::string_view::npos && upper(trimmed(param.substr(0, eq))) == "INPUT") {
+      std::string_view value = trimmed(param.substr(eq + 1));
+      if (value.size() >= 2 && value.front() == '"' && value.back() == '"')
+        value = value.substr(1, value.size() - 2);
+      return std::string(value);
+    }
+    at = end;
+  }
+  return "";
+}
+
+bool InpLines::is_include(std::string_view line) {
+  if (line.front() != '*' || line.rfind("**", 0) == 0) return false;
+  const std::string_view name = line.substr(1, std::min(line.find(','), line.size()) - 1);
+  return upper(trimmed(name)) == "INCLUDE";
+}
+
+void InpLines::include(std::string_view line) {
+  const std::string input = include_input(line);
+  if (input.empty()) fail("*INCLUDE without INPUT=");
+  if (!open_) fail("*INCLUDE is not read from text in memory: read the .inp from its file");
+  if (int(frames_.size()) > kMaxIncludeDepth)
+    fail("*INCLUDE files nest deeper than " + std::to_string(kMaxIncludeDepth));
+  const InpPlace at = place();
+  const std::string including = sources_[std::size_t(at.source)].name;
+  AbaqusInclude file = open_(input, including);
+  if (!file.error.empty()) fail("*INCLUDE, INPUT=" + input + ": " + file.error);
+  for (const Frame& f : frames_)
+    if (sources_[std::size_t(f.source)].name == file.name)
+      fail("*INCLUDE of " + file.name + " inside itself");
+  sources_.push_back({file.name, " (included at " + including + ":" + std::to_string(at.line) + ")"});
+  texts_.push_back(std::make_unique<std::string>(std::move(file.bytes)));
+  frames_.push_back({without_utf8_bom(*texts_.back()), 0, 0, int(sources_.size()) - 1});
+}
 
 // A keyword line's name ("*ELEMENT" -> "ELEMENT") and the parameters read:
 // TYPE=, ELSET=, NAME= and GENERATE, upper-cased (Abaqus ignores case).
@@ -173,20 +257,20 @@ struct SetEntry {
   long long element = 0, last = 0, step = 1;
   std::string set;
   int face = 0;  // surfaces: the face number 1-4 (S1-S4)
-  int line = 0;
+  InpPlace line;
   std::optional<int> index;  // known already: a member of its *ELEMENT block's ELSET=
 
-  static SetEntry ids(long long first, long long last, long long step, int line) {
+  static SetEntry ids(long long first, long long last, long long step, InpPlace line) {
     SetEntry e;
     e.element = first, e.last = last, e.step = step, e.line = line;
     return e;
   }
-  static SetEntry named(std::string set, int line) {
+  static SetEntry named(std::string set, InpPlace line) {
     SetEntry e;
     e.set = std::move(set), e.line = line;
     return e;
   }
-  static SetEntry known(long long id, int index, int line) {
+  static SetEntry known(long long id, int index, InpPlace line) {
     SetEntry e = ids(id, id, 1, line);
     e.index = index;
     return e;
@@ -240,7 +324,7 @@ struct Reader {
       const int index = nodes == 0 ? -1 : tet ? int(mesh.tets.size()) : -2 - int(mesh.boundary.size());
       const auto [known, added] = element_of.emplace(id, index);
       if (!added) known->second = kTwoElements;
-      if (set) set->push_back(SetEntry::known(id, index, in.line()));
+      if (set) set->push_back(SetEntry::known(id, index, in.place()));
       if (nodes == 0) continue;  // an element type that is neither a tet nor a triangle
       if (int(f.size()) != 1 + nodes)
         in.fail("an element of " + std::to_string(nodes) + " nodes has " + std::to_string(f.size() - 1));
@@ -271,15 +355,15 @@ struct Reader {
         const long long first = in.integer(f[0], "an element id"), last = in.integer(f[1], "an element id");
         const long long step = f.size() == 3 ? in.integer(f[2], "a step") : 1;
         if (first < 0 || step <= 0 || last < first) in.fail("bad *ELSET, GENERATE range");
-        set.push_back(SetEntry::ids(first, last, step, in.line()));  // expanded when resolved
+        set.push_back(SetEntry::ids(first, last, step, in.place()));  // expanded when resolved
         continue;
       }
       for (std::string_view field : f) {
         if (std::isdigit(static_cast<unsigned char>(field[0])) || field[0] == '-') {
           const long long id = in.integer(field, "an element id");
-          set.push_back(SetEntry::ids(id, id, 1, in.line()));
+          set.push_back(SetEntry::ids(id, id, 1, in.place()));
         } else {
-          set.push_back(SetEntry::named(upper(field), in.line()));
+          set.push_back(SetEntry::named(upper(field), in.place()));
         }
       }
     }
@@ -296,10 +380,10 @@ struct Reader {
       const std::string label = f.size() == 2 ? upper(f[1]) : "";
       if (label.size() != 2 || label[0] != 'S' || label[1] < '1' || label[1] > '4')
         in.fail("a *SURFACE line needs an element (or element set) and a face S1-S4");
-      SetEntry e = SetEntry::named(upper(f[0]), in.line());
+      SetEntry e = SetEntry::named(upper(f[0]), in.place());
       if (std::isdigit(static_cast<unsigned char>(f[0][0]))) {
         const long long id = in.integer(f[0], "an element id");
-        e = SetEntry::ids(id, id, 1, in.line());
+        e = SetEntry::ids(id, id, 1, in.place());
       }
       e.face = label[1] - '0';
       surface.push_back(e);
@@ -337,8 +421,8 @@ struct Reader {
   // The elements (element_of's values) that set `name` holds, directly or
   // through the sets it names, each set resolved once (memo) without
   // recursion; a set met again while it is being resolved adds nothing.
-  const std::vector<int>& elements_of_set(const std::string& name, int line) const {
-    std::vector<std::pair<std::string, int>> pending = {{name, line}};
+  const std::vector<int>& elements_of_set(const std::string& name, InpPlace line) const {
+    std::vector<std::pair<std::string, InpPlace>> pending = {{name, line}};
     while (!pending.empty()) {
       const auto [set_name, at] = pending.back();
       const auto it = elsets.find(set_name);
@@ -380,7 +464,7 @@ struct Reader {
     for (long long id = e.element; id <= e.last; id += e.step) out.push_back(element_index(id, e.line, set));
   }
 
-  int element_index(long long id, int line, const std::string& set) const {
+  int element_index(long long id, InpPlace line, const std::string& set) const {
     const auto it = element_of.find(id);
     if (it == element_of.end())
       in.fail_at(line, "unknown element " + std::to_string(id) + " in set " + set);
@@ -393,7 +477,7 @@ struct Reader {
   std::vector<int> triangles_of_surface(const std::string& name,
                                         const std::map<std::array<int, 3>, int>& triangle_at) const {
     std::vector<int> out;
-    auto add = [&](int tet, int face, int line) {
+    auto add = [&](int tet, int face, InpPlace line) {
       if (tet < 0) in.fail_at(line, "a face of *SURFACE " + name + " is not on a tet");
       const int opposite = kAbaqusCornerOpposite[face - 1];
       std::array<int, 3> corners{};
@@ -429,7 +513,7 @@ struct Reader {
       if (surface) {
         held[d] = triangles_of_surface(name, triangle_at);
       } else {
-        for (int member : elements_of_set(name, 0))
+        for (int member : elements_of_set(name, InpPlace{}))
           if (member <= -2) held[d].push_back(-2 - member);  // a boundary triangle
       }
       if (!held[d].empty()) largest = std::max(largest, marker_in_name(name).value_or(0));
@@ -456,8 +540,9 @@ struct Reader {
 
 }  // namespace
 
-TetMesh parse_abaqus(std::string_view text, const std::string& name) {
-  InpLines in(without_utf8_bom(text), name);
+TetMesh parse_abaqus(std::string_view text, const std::string& name,
+                     const AbaqusIncludeOpener& open_include) {
+  InpLines in(without_utf8_bom(text), name, open_include);
   Reader r(in);
   std::string_view line;
   bool any_node = false;
@@ -474,8 +559,6 @@ TetMesh parse_abaqus(std::string_view text, const std::string& name) {
       r.read_elset(k);
     } else if (k.name == "SURFACE") {
       r.read_surface(k);
-    } else if (k.name == "INCLUDE") {
-      in.fail("*INCLUDE is not read: give the included file's contents in one file");
     } else {
       r.skip_data();
     }

@@ -603,21 +603,46 @@ std::string lower_extension(const std::string& path) {
   return ext;
 }
 
-std::string read_bytes(const std::string& path) {
+// A file's bytes; false, with why (strerror), when it cannot be opened or read.
+bool read_all(const std::string& path, std::string& bytes, std::string& why) {
   FILE* file = std::fopen(path.c_str(), "rb");
-  if (!file) throw InputError(path + ": error: cannot open: " + std::strerror(errno));
-  std::string bytes;
+  if (!file) {
+    why = std::string("cannot open: ") + std::strerror(errno);
+    return false;
+  }
   char chunk[1 << 16];
   std::size_t got;
   while ((got = std::fread(chunk, 1, sizeof chunk, file)) > 0) bytes.append(chunk, got);
   const bool failed = std::ferror(file);
   const int error = errno;
   std::fclose(file);
-  if (failed) throw InputError(path + ": error: cannot read: " + std::strerror(error));
+  if (failed) why = std::string("cannot read: ") + std::strerror(error);
+  return !failed;
+}
+
+std::string read_bytes(const std::string& path) {
+  std::string bytes, why;
+  if (!read_all(path, bytes, why)) throw InputError(path + ": error: " + why);
   return bytes;
 }
 
 }  // namespace
+
+AbaqusInclude open_abaqus_include(const std::string& input, const std::string& including) {
+  namespace fs = std::filesystem;
+  const fs::path given(input);
+  fs::path path = given;
+  if (given.is_relative()) {
+    const fs::path beside = fs::path(including).parent_path() / given;
+    std::error_code ignored;  // an unreadable folder is told by the open below
+    if (fs::exists(beside, ignored) || !fs::exists(given, ignored)) path = beside;
+  }
+  AbaqusInclude file;
+  file.name = path.lexically_normal().string();
+  std::string why;
+  if (!read_all(file.name, file.bytes, why)) file.error = file.name + ": " + why;
+  return file;
+}
 
 // Every format the writers write is read back, and no other.
 bool is_checkable_mesh(const std::string& path) { return is_written_mesh_extension(path); }
@@ -625,7 +650,7 @@ bool is_checkable_mesh(const std::string& path) { return is_written_mesh_extensi
 TetMesh read_checkable_mesh(const std::string& path) {
   const std::string ext = lower_extension(path);
   if (ext == ".vtk") return parse_vtk_legacy(read_bytes(path), path);
-  if (ext == ".inp") return parse_abaqus(read_bytes(path), path);
+  if (ext == ".inp") return parse_abaqus(read_bytes(path), path, open_abaqus_include);
   if (ext == ".node" || ext == ".ele") {
     const std::string node = sibling_path(path, ".node", ".NODE");
     const std::string ele = sibling_path(path, ".ele", ".ELE");

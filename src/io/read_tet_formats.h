@@ -5,6 +5,7 @@
 // readers of tet_mesh_io.h, they take tets as they are and rebuild the
 // boundary as the faces used once when the file has no triangles.
 #pragma once
+#include <functional>
 #include <string>
 #include <string_view>
 
@@ -38,9 +39,26 @@ TetMesh parse_tetgen(std::string_view node, const std::string& node_name, std::s
 // *ELEMENT blocks of tets, C3D4 or C3D10 in any variant (C3D4H, C3D10M,
 // ...), and triangles (S3, CPS3, M3D3, STRI65, ...: 3 or 6 nodes), taken as
 // the boundary; other element types and keywords are skipped with their data
-// lines, and *INCLUDE is refused. Keywords in any case, "**" comments, data
-// lines continued after a trailing comma.
-TetMesh parse_abaqus(std::string_view text, const std::string& name);
+// lines. An *INCLUDE, INPUT=file line is replaced by that file's lines, as
+// Abaqus does (a block's data may come from it), fetched by `open_include`;
+// without one, *INCLUDE is an error. Keywords in any case, "**" comments,
+// data lines continued after a trailing comma. Errors in an included file
+// name it and the line that included it.
+struct AbaqusInclude {
+  std::string name;   // for messages, and to refuse a file that includes itself
+  std::string bytes;
+  std::string error;  // why it could not be read; empty when read
+};
+// (INPUT= as written, the name of the including file) -> the file.
+using AbaqusIncludeOpener =
+    std::function<AbaqusInclude(const std::string& input, const std::string& including)>;
+TetMesh parse_abaqus(std::string_view text, const std::string& name,
+                     const AbaqusIncludeOpener& open_include = {});
+
+// The opener read_checkable_mesh uses: INPUT= as given when absolute, else
+// beside the including file, else in the working directory (CalculiX's
+// rule, where a deck is run from its own folder).
+AbaqusInclude open_abaqus_include(const std::string& input, const std::string& including);
 
 // True for the extensions `tetfront check` reads as a tet mesh: .mesh .msh
 // .vtu (tet_mesh_io.h), .vtk, .node and .ele (any letter case).

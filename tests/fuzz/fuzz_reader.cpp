@@ -23,7 +23,14 @@ tetfront::TetMesh parse(std::string_view bytes) {
   if (format == "gmsh") return parse_gmsh(bytes, name);
   if (format == "vtu") return parse_vtu(bytes, name);
   if (format == "vtk") return parse_vtk_legacy(bytes, name);
-  if (format == "inp") return parse_abaqus(bytes, name);
+  if (format == "inp") {
+    // The .inp text, then after a NUL byte the text every *INCLUDE gets.
+    const std::size_t split = std::min(bytes.find('\0'), bytes.size());
+    const std::string included(bytes.substr(std::min(split + 1, bytes.size())));
+    return parse_abaqus(bytes.substr(0, split), name, [&](const std::string& input, const std::string&) {
+      return AbaqusInclude{input, included, input == "missing" ? "cannot open" : ""};
+    });
+  }
   // tetgen: the .node text, a NUL byte, the .ele text, and optionally a
   // second NUL byte and the .face text.
   const std::size_t split = std::min(bytes.find('\0'), bytes.size());

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <array>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <string>
 #include <vector>
@@ -29,6 +31,19 @@ std::string seed(const std::string& file) {
 
 std::string seed_path(const std::string& file) {
   return std::string(TETFRONT_DATA_DIR) + "/../tests/fuzz/seeds/" + file;
+}
+
+void write_file(const std::string& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+std::string read_error_of(const std::string& path) {
+  try {
+    io::read_checkable_mesh(path);
+  } catch (const tetfront::InputError& e) {
+    return e.what();
+  }
+  return "";
 }
 
 std::string error_of(const std::string& text) {
@@ -98,7 +113,8 @@ TEST_CASE("malformed .inp files name the line", "[io][abaqus][errors]") {
         "e.inp:7: error: an element of 4 nodes has 3");
   CHECK(error_of(nodes + "*ELEMENT\n1, 1, 2, 3, 4\n") == "e.inp:6: error: *ELEMENT without TYPE=");
   CHECK(error_of("*INCLUDE, INPUT=mesh.inp\n") ==
-        "e.inp:1: error: *INCLUDE is not read: give the included file's contents in one file");
+        "e.inp:1: error: *INCLUDE is not read from text in memory: read the .inp from its file");
+  CHECK(error_of("*INCLUDE, INP=mesh.inp\n") == "e.inp:1: error: *INCLUDE without INPUT=");
   CHECK(error_of("*NODE\n1, 0, 0, 0\n1, 1, 0, 0\n") == "e.inp:3: error: node 1 is defined twice");
   CHECK(error_of("1, 0, 0, 0\n") == "e.inp:1: error: data outside a keyword block");
   CHECK(error_of("*NODE\n1, 0, x, 0\n") ==
@@ -109,6 +125,55 @@ TEST_CASE("malformed .inp files name the line", "[io][abaqus][errors]") {
   CHECK(error_of(nodes + "*ELEMENT, TYPE=C3D10\n1, 1, 2, 3, 4, 1, 2, 3, 4, 1, 2\n"
                          "*ELEMENT, TYPE=C3D4\n2, 1, 2, 3, 4\n") ==
         "e.inp:9: error: a 4-node tet after 10-node ones");
+}
+
+TEST_CASE("*INCLUDE inserts its file's lines, nested, data of a block included",
+          "[io][abaqus][include]") {
+  TempDir dir;
+  std::filesystem::create_directory(dir.file("sub"));
+  // *NODE's data lines and a whole *ELEMENT block come from included files;
+  // elems.inp includes its tets beside itself, in sub/.
+  write_file(dir.file("main.inp"),
+             "*HEADING\n*NODE\n*INCLUDE, INPUT=sub/nodes.inp\n"
+             "*include,input=\"sub/elems.inp\"\n*ELSET, ELSET=Surface4\n2\n");
+  write_file(dir.file("sub/nodes.inp"), "1, 0, 0, 0\n2, 1, 0, 0\n3, 0, 1, 0\n4, 0, 0, 1\n");
+  write_file(dir.file("sub/elems.inp"), "*ELEMENT, TYPE=C3D4\n*INCLUDE, INPUT=tet.dat\n"
+                                        "*ELEMENT, TYPE=S3\n2, 1, 3, 2\n");
+  write_file(dir.file("sub/tet.dat"), "** the tet\n1, 1, 2, 3, 4\n");
+  const TetMesh m = io::read_checkable_mesh(dir.file("main.inp"));
+  CHECK(m.points.size() == 4);
+  CHECK(m.points[3][2] == 1.0);
+  CHECK(m.tets == std::vector<Tet>{{0, 1, 2, 3}});
+  CHECK(m.boundary == std::vector<Triangle>{{0, 2, 1}});
+  CHECK(m.boundary_markers == std::vector<int>{4});  // from main.inp's set of an included element
+
+  SECTION("an error in an included file names it and the line that included it") {
+    write_file(dir.file("sub/tet.dat"), "1, 1, 2, 3, 9\n");
+    CHECK(read_error_of(dir.file("main.inp")) ==
+          dir.file("sub/tet.dat") + ":1: error: unknown node 9 (included at " +
+              dir.file("sub/elems.inp") + ":2)");
+  }
+  SECTION("a missing file names the *INCLUDE line") {
+    std::filesystem::remove(dir.file("sub/tet.dat"));
+    CHECK(read_error_of(dir.file("main.inp")) ==
+          dir.file("sub/elems.inp") + ":2: error: *INCLUDE, INPUT=tet.dat: " + dir.file("sub/tet.dat") +
+              ": cannot open: No such file or directory (included at " + dir.file("main.inp") + ":4)");
+  }
+  SECTION("a file that includes itself, directly or not, is refused") {
+    write_file(dir.file("sub/tet.dat"), "*INCLUDE, INPUT=elems.inp\n");
+    CHECK(read_error_of(dir.file("main.inp")) ==
+          dir.file("sub/tet.dat") + ":1: error: *INCLUDE of " + dir.file("sub/elems.inp") +
+              " inside itself (included at " + dir.file("sub/elems.inp") + ":2)");
+  }
+  SECTION("includes nest at most 32 deep") {
+    for (int i = 0; i < 40; ++i)
+      write_file(dir.file("sub/d" + std::to_string(i) + ".inp"),
+                 "*INCLUDE, INPUT=d" + std::to_string(i + 1) + ".inp\n");
+    write_file(dir.file("sub/tet.dat"), "*INCLUDE, INPUT=d0.inp\n");
+    CHECK(read_error_of(dir.file("main.inp")) ==
+          dir.file("sub/d29.inp") + ":1: error: *INCLUDE files nest deeper than 32 (included at " +
+              dir.file("sub/d28.inp") + ":1)");
+  }
 }
 
 TEST_CASE("boundary markers: tetfront's surfaces, Gmsh's entity and physical sets",
