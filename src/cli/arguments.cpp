@@ -27,6 +27,7 @@ const char* const kUsage =
     "          --slice-measure M             colour of the sections: sigma_min\n"
     "                                        (default), rho or eta\n"
     "SURFACE: .off .obj .stl .ply, or (mesh only) the triangles of a .mesh .msh .vtu .vtk\n"
+    "         .inp\n"
     "MESH: .mesh (Medit) .msh (Gmsh 4.1) .vtu (VTK) .vtk (VTK legacy)\n"
     "      .node/.ele (TetGen: writes .node, .ele and .face), .inp (Abaqus, CalculiX)\n"
     "      --order 2: 10-node tets, written and read in all of these but .mesh\n"

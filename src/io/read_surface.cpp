@@ -894,9 +894,11 @@ std::string lowercase_extension(const std::string& path) {
   return ext;
 }
 
-// The mesh formats, read for their triangles: Gmsh's `-2` output, Medit's.
+// The mesh formats, read for their triangles: Gmsh's `-2` output, Medit's,
+// Abaqus / CalculiX triangle elements (S3, CPS3, ...).
 bool is_mesh_format(const std::string& format) {
-  return format == "mesh" || format == "msh" || format == "vtu" || format == "vtk";
+  return format == "mesh" || format == "msh" || format == "vtu" || format == "vtk" ||
+         format == "inp";
 }
 
 bool is_supported(const std::string& format) {
@@ -905,14 +907,17 @@ bool is_supported(const std::string& format) {
 }
 
 const char* const kSupportedFormats =
-    ".off, .obj, .stl, .ply, or the triangles of a .mesh, .msh, .vtu or .vtk";
+    ".off, .obj, .stl, .ply, or the triangles of a .mesh, .msh, .vtu, .vtk or .inp";
 
 // A surface given as a mesh file: its triangles and its vertices. A volume
-// mesh is refused, not reduced to some of its triangles.
-Soup soup_of_mesh(std::string_view bytes, const std::string& format, const std::string& name) {
+// mesh is refused, not reduced to some of its triangles. An .inp's
+// *INCLUDEs are fetched by `open_include` (none: refused).
+Soup soup_of_mesh(std::string_view bytes, const std::string& format, const std::string& name,
+                  const AbaqusIncludeOpener& open_include) {
   const TetMesh mesh = format == "mesh"  ? parse_medit(bytes, name)
                        : format == "msh" ? parse_gmsh(bytes, name)
                        : format == "vtu" ? parse_vtu(bytes, name)
+                       : format == "inp" ? parse_abaqus(bytes, name, open_include)
                                          : parse_vtk_legacy(bytes, name);
   if (!mesh.tets.empty())
     fail({name, 0}, "a volume mesh (" + str(mesh.tets.size()) +
@@ -939,24 +944,29 @@ std::string read_file_bytes(const std::string& path) {
   return bytes;
 }
 
-}  // namespace
-
-Soup parse_soup(std::string_view bytes, const std::string& format, const std::string& name) {
+Soup parse_soup_with(std::string_view bytes, const std::string& format, const std::string& name,
+                     const AbaqusIncludeOpener& open_include) {
   if (!is_supported(format))
     fail({name, 0}, "unsupported file format '." + format + "' (use " + kSupportedFormats + ")");
   if (bytes.empty()) fail({name, 0}, "empty file");
-  if (is_mesh_format(format)) return soup_of_mesh(bytes, format, name);
+  if (is_mesh_format(format)) return soup_of_mesh(bytes, format, name, open_include);
   if (format == "off") return read_off(without_utf8_bom(bytes), name);
   if (format == "obj") return read_obj(without_utf8_bom(bytes), name);
   if (format == "stl") return read_stl(bytes, name);
   return read_ply(without_utf8_bom(bytes), name);
 }
 
+}  // namespace
+
+Soup parse_soup(std::string_view bytes, const std::string& format, const std::string& name) {
+  return parse_soup_with(bytes, format, name, {});
+}
+
 Soup read_soup(const std::string& path) {
   const std::string format = lowercase_extension(path);
   if (!is_supported(format))
     fail({path, 0}, "unsupported file format '." + format + "' (use " + kSupportedFormats + ")");
-  return parse_soup(read_file_bytes(path), format, path);
+  return parse_soup_with(read_file_bytes(path), format, path, open_abaqus_include);
 }
 
 }  // namespace tetfront::io

@@ -42,8 +42,9 @@ struct Soup {
 // Reads the file at `path`; the format is chosen by its extension.
 Soup read_soup(const std::string& path);
 
-// Parses `bytes` as a file of `format` ("off", "obj", "stl" or "ply");
-// `name` prefixes the messages.
+// Parses `bytes` as a file of `format` ("off", "obj", "stl", "ply", or a
+// mesh format read for its triangles: "mesh", "msh", "vtu", "vtk", "inp",
+// whose *INCLUDEs are refused here); `name` prefixes the messages.
 Soup parse_soup(std::string_view bytes, const std::string& format,
                 const std::string& name);
 

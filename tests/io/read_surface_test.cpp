@@ -290,6 +290,31 @@ TEST_CASE("the triangles of a mesh file are a surface", "[io][read]") {
     CHECK(s.points == mesh.points);
     CHECK(s.triangles == kCubeTriangles);
   }
+  SECTION(".inp triangle elements (S3, CPS3), their sets the markers, *INCLUDE beside the file") {
+    std::ostringstream nodes, o;
+    nodes.precision(17);
+    for (std::size_t i = 0; i < mesh.points.size(); ++i)
+      nodes << i + 1 << ", " << mesh.points[i][0] << ", " << mesh.points[i][1] << ", "
+            << mesh.points[i][2] << "\n";
+    dir.write("nodes.inp", nodes.str());
+    o << "*HEADING\n*NODE\n*INCLUDE, INPUT=nodes.inp\n*ELEMENT, TYPE=T3D2, ELSET=Line1\n1, 1, 2\n";
+    for (std::size_t i = 0; i < kCubeTriangles.size(); ++i) {
+      if (i == 0 || i == 6) o << "*ELEMENT, TYPE=" << (i == 0 ? "S3, ELSET=Surface2" : "CPS3, ELSET=Surface5") << "\n";
+      const Triangle& t = kCubeTriangles[i];
+      o << 10 + i << ", " << t[0] + 1 << ", " << t[1] + 1 << ", " << t[2] + 1 << "\n";
+    }
+    const std::string path = dir.write("cube.inp", o.str());
+    const SurfaceMesh s = tetfront::read_surface(path);
+    CHECK(s.points == mesh.points);
+    CHECK(s.triangles == kCubeTriangles);
+    std::vector<int> markers(12, 2);
+    std::fill(markers.begin() + 6, markers.end(), 5);
+    CHECK(s.triangle_markers == markers);
+    // In memory there is no folder to look in.
+    CHECK_THROWS_WITH(tetfront::io::parse_soup(o.str(), "inp", "mem.inp"),
+                      "mem.inp:3: error: *INCLUDE is not read from text in memory: read the .inp "
+                      "from its file");
+  }
   SECTION("a volume mesh is refused, not reduced to its triangles") {
     mesh.tets = {{0, 1, 3, 4}};
     const std::string path = dir.write("volume.mesh", "");
