@@ -3,7 +3,7 @@
 # of the default gcc build):  tests/fuzz/build.sh [OUT_DIR]   (default build-fuzz)
 #   fuzz_medit fuzz_gmsh fuzz_vtu fuzz_vtk fuzz_inp fuzz_tetgen  tet-mesh readers + check (fuzz_reader.cpp)
 #   fuzz_off fuzz_obj fuzz_stl fuzz_ply  surface reader + validation (fuzz_surface.cpp)
-#   fuzz_surface_mesh _msh _vtu _vtk      the triangles of a mesh file as a surface (the same)
+#   fuzz_surface_mesh _msh _vtu _vtk _inp the triangles of a mesh file as a surface (the same)
 #   fuzz_inflate                          the zlib decoder of compressed .vtu blocks (fuzz_inflate.cpp)
 #   fuzz_optimize                         a valid Medit mesh through optimize_tet_mesh (fuzz_optimize.cpp)
 # Run one at a time, niced, one job; see tests/fuzz/README.md, e.g.
@@ -40,7 +40,7 @@ done
 # The decoder of compressed .vtu blocks alone.
 "$cxx" "${flags[@]}" "$root/tests/fuzz/fuzz_inflate.cpp" "$out/inflate.o" -o "$out/fuzz_inflate"
 # The mesh formats read as surfaces (their triangles), the same reader and validation.
-for format in mesh msh vtu vtk; do
+for format in mesh msh vtu vtk inp; do
   "$cxx" "${flags[@]}" -DTETFRONT_FUZZ_FORMAT="\"$format\"" "$root/tests/fuzz/fuzz_surface.cpp" \
     "${objects[@]}" -lgmp -lmpfr -o "$out/fuzz_surface_$format"
 done

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Makes the seeds of the surface fuzz targets, tests/fuzz/seeds/{off,obj,
-stl,ply} and, for the mesh files read as surfaces, seeds/surface_{mesh,msh,vtu,vtk}: a unit cube and a tetrahedron in each format's variants (valid),
+stl,ply} and, for the mesh files read as surfaces, seeds/surface_{mesh,msh,vtu,vtk,inp}: a unit cube and a tetrahedron in each format's variants (valid),
 and a few invalid surfaces (inward, open, non-manifold, self-intersecting,
 degenerate, truncated), so that the fuzzer starts on both sides of every
 check. Standard library only.
@@ -148,7 +148,20 @@ def vtu(points, faces):
     return ("\n".join(text) + "\n").encode()
 
 
-MESH_WRITERS = {"mesh": medit, "msh": msh41, "vtu": vtu, "vtk": vtk_legacy}
+def abaqus(points, faces):
+    """Triangle elements in two sets (markers 2 and 5), as Gmsh's -2 .inp."""
+    text = b"*HEADING\n*NODE\n" + b"".join(b"%d, %r, %r, %r\n" % ((i + 1,) + tuple(p))
+                                           for i, p in enumerate(points))
+    half = len(faces) // 2
+    for first, part, elements in ((0, b"S3, ELSET=Surface2", faces[:half]),
+                                  (half, b"CPS3, ELSET=Surface5", faces[half:])):
+        text += b"*ELEMENT, TYPE=" + part + b"\n"
+        text += b"".join(b"%d, %d, %d, %d\n" % ((first + i + 1,) + tuple(v + 1 for v in f))
+                         for i, f in enumerate(elements))
+    return text
+
+
+MESH_WRITERS = {"mesh": medit, "msh": msh41, "vtu": vtu, "vtk": vtk_legacy, "inp": abaqus}
 
 
 def write(fmt, name, data, folder=None):
