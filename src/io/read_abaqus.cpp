@@ -189,7 +189,7 @@ void InpLines::include(std::string_view line) {
     fail("*INCLUDE files nest deeper than " + std::to_string(kMaxIncludeDepth));
   const InpPlace at = place();
   const std::string including = sources_[std::size_t(at.source)].name;
-  AbaqusInclude file = open_(input, including);
+  SideFile file = open_(input, including);
   if (!file.error.empty()) fail("*INCLUDE, INPUT=" + input + ": " + file.error);
   for (const Frame& f : frames_)
     if (sources_[std::size_t(f.source)].name == file.name)

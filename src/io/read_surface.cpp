@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <unordered_map>
 
@@ -885,6 +886,166 @@ Soup read_ply(std::string_view bytes, const std::string& name) {
   return soup;
 }
 
+// ---------------------------------------------------- TetGen .poly/.smesh --
+
+// A count line: its first token, an integer in [0, INT_MAX]; the line's other
+// tokens are the caller's.
+long long plc_count(const LineReader& r, const char* what) {
+  long long n = 0;
+  if (!parse_integer(r.tokens()[0], n) || n < 0 || n > INT_MAX)
+    fail(r.where(), std::string("expected ") + what + ", got " + quoted(r.tokens()[0]));
+  return n;
+}
+
+// An optional small integer field (a flag or a count) of the current line.
+long long plc_field(const LineReader& r, std::size_t i, const char* what, long long lo,
+                    long long hi, long long otherwise = 0) {
+  const auto& t = r.tokens();
+  if (i >= t.size()) return otherwise;
+  long long v = 0;
+  if (!parse_integer(t[i], v) || v < lo || v > hi)
+    fail(r.where(), std::string("expected ") + what + " (" + str(lo) + " to " + str(hi) + "), got " +
+                        quoted(t[i]));
+  return v;
+}
+
+void plc_next(LineReader& r, const std::string& what) {
+  if (!r.next()) fail(r.where(), "unexpected end of file (truncated): expected " + what);
+}
+
+// TetGen's node list after its "count 3 [attributes [markers]]" line:
+// "number x y z [attributes] [marker]" per node, numbered from 0 or 1 on.
+// Returns the first number, the base of the facets' node numbers.
+long long read_plc_nodes(LineReader& r, long long count, Soup& soup) {
+  if (plc_field(r, 1, "the dimension", 0, INT_MAX, 3) != 3) fail(r.where(), "only dimension 3 is supported");
+  const long long extra = plc_field(r, 2, "an attribute count", 0, 1000) +
+                          plc_field(r, 3, "a boundary marker flag", 0, 1);
+  long long base = 0;
+  for (long long i = 0; i < count; ++i) {
+    plc_next(r, "node " + str(i) + " of " + str(count));
+    const auto& t = r.tokens();
+    if (t.size() < 4 || static_cast<long long>(t.size()) > 4 + extra)
+      fail(r.where(), "node line needs a number, x, y, z and " + str(extra) +
+                          " attributes and markers, has " + str(t.size()) + " values");
+    long long number = 0;
+    if (!parse_integer(t[0], number)) fail(r.where(), "bad node number " + quoted(t[0]));
+    if (i == 0 && number != 0 && number != 1)
+      fail(r.where(), "the first node is numbered " + str(number) + " (TetGen numbers from 0 or 1)");
+    if (i == 0) base = number;
+    if (number != base + i) fail(r.where(), "node number " + str(number) + ", expected " + str(base + i));
+    add_point(soup, {parse_coordinate(t[1], r.where()), parse_coordinate(t[2], r.where()),
+                     parse_coordinate(t[3], r.where())}, r.line());
+  }
+  return base;
+}
+
+// A polygon "n c1 ... cn" from t[first] on, as a face; only triangles make
+// a surface, so fewer corners (TetGen's embedded segments and points) are refused.
+void add_plc_polygon(const LineReader& r, std::size_t first, long long base, long long facet,
+                     Soup& soup) {
+  const auto& t = r.tokens();
+  long long n = 0;
+  if (!parse_integer(t[first], n) || n < 0)
+    fail(r.where(), "facet " + str(facet) + ": expected its corner count, got " + quoted(t[first]));
+  if (n < 3)
+    fail(r.where(), "facet " + str(facet) + " has a polygon of " + str(n) +
+                        " corners: embedded segments and points are not supported");
+  if (static_cast<long long>(t.size() - first - 1) < n)
+    fail(r.where(), "facet " + str(facet) + " declares " + str(n) + " corners but lists " +
+                        str(t.size() - first - 1));
+  SoupFace face;
+  face.line = r.line();
+  for (long long k = 0; k < n; ++k) {
+    long long v = 0;
+    if (!parse_integer(t[first + 1 + k], v))
+      fail(r.where(), "facet " + str(facet) + ": bad node number " + quoted(t[first + 1 + k]));
+    face.vertices.push_back(v - base);
+  }
+  soup.faces.push_back(std::move(face));
+}
+
+// Part 2: .smesh "n c1 ... cn [marker]" per facet; .poly "polygons [holes
+// [marker]]" then its polygons, one per line (facet holes are refused: a
+// facet of triangles has none).
+void read_plc_facets(LineReader& r, bool poly, long long base, Soup& soup) {
+  plc_next(r, "the facet count");
+  const long long count = plc_count(r, "the facet count");
+  const bool markers = plc_field(r, 1, "a boundary marker flag", 0, 1) == 1;
+  for (long long f = 0; f < count; ++f) {
+    plc_next(r, "facet " + str(f) + " of " + str(count));
+    const auto& t = r.tokens();
+    long long marker = 0;
+    if (!poly) {
+      add_plc_polygon(r, 0, base, f, soup);
+      const std::size_t listed = soup.faces.back().vertices.size() + 1;
+      if (t.size() > listed + (markers ? 1 : 0))
+        fail(r.where(), "facet " + str(f) + " has " + str(t.size() - listed) + " values after its corners");
+      marker = markers ? plc_field(r, listed, "a facet marker", INT_MIN, INT_MAX) : 0;
+      if (markers) soup.face_markers.push_back(static_cast<int>(marker));
+      continue;
+    }
+    const long long polygons = plc_field(r, 0, "a polygon count", 1, INT_MAX);
+    const long long holes = plc_field(r, 1, "a facet hole count", 0, INT_MAX);
+    marker = markers ? plc_field(r, 2, "a facet marker", INT_MIN, INT_MAX) : 0;
+    if (holes > 0)
+      fail(r.where(), "facet " + str(f) + " has " + str(holes) +
+                          " facet holes: only facets of triangles are supported");
+    for (long long k = 0; k < polygons; ++k) {
+      plc_next(r, "polygon " + str(k) + " of facet " + str(f));
+      add_plc_polygon(r, 0, base, f, soup);
+      if (markers) soup.face_markers.push_back(static_cast<int>(marker));
+    }
+  }
+}
+
+// Parts 3 and 4: the volume holes ("number x y z"), kept to be checked
+// against the volume, and the regions, refused (one region is meshed).
+// Both may be missing.
+void read_plc_holes_and_regions(LineReader& r, Soup& soup) {
+  if (!r.next()) return;
+  const long long holes = plc_count(r, "the hole count");
+  for (long long i = 0; i < holes; ++i) {
+    plc_next(r, "hole " + str(i) + " of " + str(holes));
+    const auto& t = r.tokens();
+    long long number = 0;
+    if (t.size() != 4 || !parse_integer(t[0], number) || number < INT_MIN || number > INT_MAX)
+      fail(r.where(), "a hole line is 'number x y z'");
+    soup.holes.push_back({{parse_coordinate(t[1], r.where()), parse_coordinate(t[2], r.where()),
+                           parse_coordinate(t[3], r.where())},
+                          static_cast<int>(number), r.line()});
+  }
+  if (!r.next()) return;
+  if (plc_count(r, "the region count") > 0)
+    fail(r.where(), "region attributes are not supported: tetfront meshes the whole volume as "
+                    "one region (remove the region list)");
+  if (r.next()) fail(r.where(), "data after the region list");
+}
+
+Soup read_tetgen_plc(std::string_view text, const std::string& name, bool poly,
+                     const std::function<SideFile()>& open_nodes) {
+  LineReader r(text, name, poly ? "POLY" : "SMESH", true);
+  if (!r.next()) fail(r.where(), "empty file (no data)");
+  Soup soup;
+  long long count = plc_count(r, "the node count");
+  long long base = 0;
+  if (count > 0) {
+    base = read_plc_nodes(r, count, soup);
+  } else {
+    if (!open_nodes) fail(r.where(), "the nodes are in a .node file: read the file itself");
+    const SideFile nodes = open_nodes();
+    if (!nodes.error.empty()) fail(r.where(), "the nodes are in a .node file: " + nodes.error);
+    LineReader n(nodes.bytes, nodes.name, "NODE", true);
+    if (!n.next()) fail(n.where(), "empty file (no data)");
+    count = plc_count(n, "the node count");
+    base = read_plc_nodes(n, count, soup);
+    if (n.next()) fail(n.where(), "data after the " + str(count) + " nodes");
+    soup.point_file = nodes.name;
+  }
+  read_plc_facets(r, poly, base, soup);
+  read_plc_holes_and_regions(r, soup);
+  return soup;
+}
+
 // ------------------------------------------------------------- the file --
 
 std::string lowercase_extension(const std::string& path) {
@@ -903,11 +1064,11 @@ bool is_mesh_format(const std::string& format) {
 
 bool is_supported(const std::string& format) {
   return format == "off" || format == "obj" || format == "stl" || format == "ply" ||
-         is_mesh_format(format);
+         format == "poly" || format == "smesh" || is_mesh_format(format);
 }
 
 const char* const kSupportedFormats =
-    ".off, .obj, .stl, .ply, or the triangles of a .mesh, .msh, .vtu, .vtk or .inp";
+    ".off, .obj, .stl, .ply, .poly, .smesh, or the triangles of a .mesh, .msh, .vtu, .vtk or .inp";
 
 // A surface given as a mesh file: its triangles and its vertices. A volume
 // mesh is refused, not reduced to some of its triangles. An .inp's
@@ -944,12 +1105,30 @@ std::string read_file_bytes(const std::string& path) {
   return bytes;
 }
 
+// The .node beside a .poly or .smesh: the same stem, its extension in the
+// same case.
+SideFile node_file_beside(const std::string& path) {
+  std::filesystem::path node(path);
+  const std::string ext = node.extension().string();
+  const bool upper = !ext.empty() && std::isupper(static_cast<unsigned char>(ext.back()));
+  return read_side_file(node.replace_extension(upper ? ".NODE" : ".node").string());
+}
+
+// `from_file`: `name` is the file's path, so the files it names (an .inp's
+// *INCLUDEs, a .poly's .node) are read beside it.
 Soup parse_soup_with(std::string_view bytes, const std::string& format, const std::string& name,
-                     const AbaqusIncludeOpener& open_include) {
+                     bool from_file) {
   if (!is_supported(format))
     fail({name, 0}, "unsupported file format '." + format + "' (use " + kSupportedFormats + ")");
   if (bytes.empty()) fail({name, 0}, "empty file");
-  if (is_mesh_format(format)) return soup_of_mesh(bytes, format, name, open_include);
+  if (is_mesh_format(format))
+    return soup_of_mesh(bytes, format, name,
+                        from_file ? AbaqusIncludeOpener(open_abaqus_include) : AbaqusIncludeOpener());
+  if (format == "poly" || format == "smesh") {
+    std::function<SideFile()> open_nodes;
+    if (from_file) open_nodes = [&name] { return node_file_beside(name); };
+    return read_tetgen_plc(without_utf8_bom(bytes), name, format == "poly", open_nodes);
+  }
   if (format == "off") return read_off(without_utf8_bom(bytes), name);
   if (format == "obj") return read_obj(without_utf8_bom(bytes), name);
   if (format == "stl") return read_stl(bytes, name);
@@ -959,14 +1138,14 @@ Soup parse_soup_with(std::string_view bytes, const std::string& format, const st
 }  // namespace
 
 Soup parse_soup(std::string_view bytes, const std::string& format, const std::string& name) {
-  return parse_soup_with(bytes, format, name, {});
+  return parse_soup_with(bytes, format, name, false);
 }
 
 Soup read_soup(const std::string& path) {
   const std::string format = lowercase_extension(path);
   if (!is_supported(format))
     fail({path, 0}, "unsupported file format '." + format + "' (use " + kSupportedFormats + ")");
-  return parse_soup_with(read_file_bytes(path), format, path, open_abaqus_include);
+  return parse_soup_with(read_file_bytes(path), format, path, true);
 }
 
 }  // namespace tetfront::io

@@ -1,5 +1,6 @@
-// Surface file readers: OFF, OBJ, STL (ASCII and binary) and PLY (ASCII,
-// binary little and big endian), chosen by the file extension (any case).
+// Surface file readers: OFF, OBJ, STL (ASCII and binary), PLY (ASCII,
+// binary little and big endian) and TetGen's .poly and .smesh (triangular
+// facets), chosen by the file extension (any case).
 //
 // They read a polygon soup and check only the file itself (syntax, header
 // counts, truncation); whether the soup is a valid surface is decided by
@@ -31,20 +32,31 @@ struct SoupFace {
   int line = 0;  // 1-based line in the file, 0 when unknown
 };
 
+// A point that a TetGen .poly or .smesh names as a hole: it must lie
+// outside the volume (validate_soup checks it, exactly).
+struct SoupHole {
+  Point3 point;
+  int number = 0;  // as the file numbers it
+  int line = 0;
+};
+
 // What a surface file holds, before any validity check; file order.
 struct Soup {
   std::vector<Point3> points;
   std::vector<int> point_lines;  // 1-based line of each point, 0 when unknown
+  std::string point_file;        // the file of point_lines when not the soup's own (a .node)
   std::vector<SoupFace> faces;
   std::vector<int> face_markers;  // per face (SurfaceMesh::triangle_markers), or empty
+  std::vector<SoupHole> holes;
 };
 
 // Reads the file at `path`; the format is chosen by its extension.
 Soup read_soup(const std::string& path);
 
-// Parses `bytes` as a file of `format` ("off", "obj", "stl", "ply", or a
-// mesh format read for its triangles: "mesh", "msh", "vtu", "vtk", "inp",
-// whose *INCLUDEs are refused here); `name` prefixes the messages.
+// Parses `bytes` as a file of `format` ("off", "obj", "stl", "ply", "poly",
+// "smesh", or a mesh format read for its triangles: "mesh", "msh", "vtu",
+// "vtk", "inp"); `name` prefixes the messages. Other files are not read
+// here: an .inp's *INCLUDEs and a .poly's separate .node are refused.
 Soup parse_soup(std::string_view bytes, const std::string& format,
                 const std::string& name);
 

@@ -628,7 +628,7 @@ std::string read_bytes(const std::string& path) {
 
 }  // namespace
 
-AbaqusInclude open_abaqus_include(const std::string& input, const std::string& including) {
+SideFile open_abaqus_include(const std::string& input, const std::string& including) {
   namespace fs = std::filesystem;
   const fs::path given(input);
   fs::path path = given;
@@ -637,8 +637,12 @@ AbaqusInclude open_abaqus_include(const std::string& input, const std::string& i
     std::error_code ignored;  // an unreadable folder is told by the open below
     if (fs::exists(beside, ignored) || !fs::exists(given, ignored)) path = beside;
   }
-  AbaqusInclude file;
-  file.name = path.lexically_normal().string();
+  return read_side_file(path.lexically_normal().string());
+}
+
+SideFile read_side_file(const std::string& path) {
+  SideFile file;
+  file.name = path;
   std::string why;
   if (!read_all(file.name, file.bytes, why)) file.error = file.name + ": " + why;
   return file;

@@ -44,21 +44,24 @@ TetMesh parse_tetgen(std::string_view node, const std::string& node_name, std::s
 // without one, *INCLUDE is an error. Keywords in any case, "**" comments,
 // data lines continued after a trailing comma. Errors in an included file
 // name it and the line that included it.
-struct AbaqusInclude {
-  std::string name;   // for messages, and to refuse a file that includes itself
+// A file read beside the one given: an .inp's *INCLUDE, a .poly's .node.
+struct SideFile {
+  std::string name;   // for messages (and to refuse a file that includes itself)
   std::string bytes;
   std::string error;  // why it could not be read; empty when read
 };
+// The file at `path`, or why it could not be read ("PATH: cannot open: ...").
+SideFile read_side_file(const std::string& path);
 // (INPUT= as written, the name of the including file) -> the file.
 using AbaqusIncludeOpener =
-    std::function<AbaqusInclude(const std::string& input, const std::string& including)>;
+    std::function<SideFile(const std::string& input, const std::string& including)>;
 TetMesh parse_abaqus(std::string_view text, const std::string& name,
                      const AbaqusIncludeOpener& open_include = {});
 
 // The opener read_checkable_mesh uses: INPUT= as given when absolute, else
 // beside the including file, else in the working directory (CalculiX's
 // rule, where a deck is run from its own folder).
-AbaqusInclude open_abaqus_include(const std::string& input, const std::string& including);
+SideFile open_abaqus_include(const std::string& input, const std::string& including);
 
 // True for the extensions `tetfront check` reads as a tet mesh: .mesh .msh
 // .vtu (tet_mesh_io.h), .vtk, .node and .ele (any letter case).

@@ -4,6 +4,7 @@
 
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Side_of_triangle_mesh.h>
 #include <CGAL/Surface_mesh.h>
 
 #include <algorithm>
@@ -34,7 +35,11 @@ struct Context {
     throw_input_error(name, soup.faces[f].line, what);
   }
   [[noreturn]] void at_vertex(std::size_t v, const std::string& what) const {
-    throw_input_error(name, v < soup.point_lines.size() ? soup.point_lines[v] : 0, what);
+    throw_input_error(soup.point_file.empty() ? name : soup.point_file,
+                      v < soup.point_lines.size() ? soup.point_lines[v] : 0, what);
+  }
+  [[noreturn]] void at_line(int line, const std::string& what) const {
+    throw_input_error(name, line, what);
   }
   [[noreturn]] void at_file(const std::string& what) const { throw_input_error(name, 0, what); }
 };
@@ -410,6 +415,23 @@ bool orient_outward(const Context& c, Mesh& mesh, bool orient) {
   return true;
 }
 
+// A hole point (TetGen's volume holes) must lie outside the volume: inside,
+// it would ask for a region to be left out that no closed surface bounds
+// off. Decided by CGAL's exact side-of-mesh test.
+void check_holes_outside(const Context& c, const Mesh& mesh) {
+  if (c.soup.holes.empty()) return;
+  const CGAL::Side_of_triangle_mesh<Mesh, Kernel> side(mesh);
+  for (const SoupHole& h : c.soup.holes) {
+    const CGAL::Bounded_side where = side(cgal_point(h.point));
+    if (where == CGAL::ON_UNBOUNDED_SIDE) continue;
+    c.at_line(h.line, "hole " + str(h.number) + " at " + coordinates(h.point) +
+                          (where == CGAL::ON_BOUNDARY ? " lies on the surface"
+                                                      : " lies inside the volume") +
+                          ": tetfront meshes all that the surface bounds (a cavity is a closed "
+                          "inner surface)");
+  }
+}
+
 // The triangles in file order and vertex order, reversed as `mesh` is.
 std::vector<Triangle> triangles_as_in(const Mesh& mesh, std::vector<Triangle> triangles) {
   for (std::size_t f = 0; f < triangles.size(); ++f) {
@@ -445,6 +467,7 @@ SurfaceMesh validate_soup(const Soup& soup, const std::string& name, bool orient
   Mesh mesh = build_mesh(c, triangles);
   check_no_self_intersections(c, mesh);
   if (orient_outward(c, mesh, orient)) triangles = triangles_as_in(mesh, std::move(triangles));
+  check_holes_outside(c, mesh);
   return SurfaceMesh{soup.points, std::move(triangles), soup.face_markers};
 }
 

@@ -2,7 +2,7 @@
 # Builds the libFuzzer targets with Debian's clang and ASan+UBSan (not part
 # of the default gcc build):  tests/fuzz/build.sh [OUT_DIR]   (default build-fuzz)
 #   fuzz_medit fuzz_gmsh fuzz_vtu fuzz_vtk fuzz_inp fuzz_tetgen  tet-mesh readers + check (fuzz_reader.cpp)
-#   fuzz_off fuzz_obj fuzz_stl fuzz_ply  surface reader + validation (fuzz_surface.cpp)
+#   fuzz_off fuzz_obj fuzz_stl fuzz_ply fuzz_poly fuzz_smesh  surface reader + validation (fuzz_surface.cpp)
 #   fuzz_surface_mesh _msh _vtu _vtk _inp the triangles of a mesh file as a surface (the same)
 #   fuzz_inflate                          the zlib decoder of compressed .vtu blocks (fuzz_inflate.cpp)
 #   fuzz_optimize                         a valid Medit mesh through optimize_tet_mesh (fuzz_optimize.cpp)
@@ -33,7 +33,7 @@ for format in medit gmsh vtu vtk inp tetgen; do
   "$cxx" "${flags[@]}" -DTETFRONT_FUZZ_FORMAT="\"$format\"" "$root/tests/fuzz/fuzz_reader.cpp" \
     "${objects[@]}" -lgmp -lmpfr -o "$out/fuzz_$format"
 done
-for format in off obj stl ply; do
+for format in off obj stl ply poly smesh; do
   "$cxx" "${flags[@]}" -DTETFRONT_FUZZ_FORMAT="\"$format\"" "$root/tests/fuzz/fuzz_surface.cpp" \
     "${objects[@]}" -lgmp -lmpfr -o "$out/fuzz_$format"
 done

@@ -28,7 +28,7 @@ tetfront::TetMesh parse(std::string_view bytes) {
     const std::size_t split = std::min(bytes.find('\0'), bytes.size());
     const std::string included(bytes.substr(std::min(split + 1, bytes.size())));
     return parse_abaqus(bytes.substr(0, split), name, [&](const std::string& input, const std::string&) {
-      return AbaqusInclude{input, included, input == "missing" ? "cannot open" : ""};
+      return SideFile{input, included, input == "missing" ? "cannot open" : ""};
     });
   }
   // tetgen: the .node text, a NUL byte, the .ele text, and optionally a

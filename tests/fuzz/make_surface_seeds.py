@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Makes the seeds of the surface fuzz targets, tests/fuzz/seeds/{off,obj,
-stl,ply} and, for the mesh files read as surfaces, seeds/surface_{mesh,msh,vtu,vtk,inp}: a unit cube and a tetrahedron in each format's variants (valid),
-and a few invalid surfaces (inward, open, non-manifold, self-intersecting,
+stl,ply,poly,smesh} and, for the mesh files read as surfaces,
+seeds/surface_{mesh,msh,vtu,vtk,inp}: a unit cube and a tetrahedron in each
+format's variants (valid), and a few invalid surfaces (inward, open, non-manifold, self-intersecting,
 degenerate, truncated), so that the fuzzer starts on both sides of every
 check. Standard library only.
 
@@ -164,6 +165,19 @@ def abaqus(points, faces):
 MESH_WRITERS = {"mesh": medit, "msh": msh41, "vtu": vtu, "vtk": vtk_legacy, "inp": abaqus}
 
 
+def tetgen_plc(points, faces, poly, tail=b"0\n"):
+    """TetGen's .poly or .smesh with its nodes (numbered from 1 in .poly, 0
+    in .smesh) and a facet marker per face, then `tail` (holes, regions)."""
+    first = 1 if poly else 0
+    text = b"%d 3 0 0\n" % len(points) + b"".join(
+        b"%d %r %r %r\n" % ((i + first,) + tuple(p)) for i, p in enumerate(points))
+    text += b"%d 1\n" % len(faces)
+    for i, f in enumerate(faces):
+        corners = b" ".join(b"%d" % (v + first) for v in f)
+        text += (b"1 0 %d\n3 %s\n" % (1 + i // 2, corners)) if poly else (b"3 %s %d\n" % (corners, 1 + i // 2))
+    return text + tail
+
+
 def write(fmt, name, data, folder=None):
     (SEEDS / (folder or fmt)).mkdir(parents=True, exist_ok=True)
     (SEEDS / (folder or fmt) / (name + "." + fmt)).write_bytes(data)
@@ -203,6 +217,13 @@ def main():
         for name in ("inward_cube", "open_cube", "intersecting_cubes"):
             write(fmt, name, writer(*bad[name]), folder)
     write("msh", "tet_22", msh22(TET_POINTS, TET_FACES), "surface_msh")
+    write("poly", "cube_hole_outside", tetgen_plc(CUBE_POINTS, CUBE_FACES, True, b"1\n1 2 2 2\n0\n"))
+    write("poly", "cube_hole_inside", tetgen_plc(CUBE_POINTS, CUBE_FACES, True, b"1\n1 0.5 0.5 0.5\n"))
+    write("poly", "tet", tetgen_plc(TET_POINTS, TET_FACES, True))
+    write("smesh", "cube", tetgen_plc(CUBE_POINTS, CUBE_FACES, False, b"0\n0\n"))
+    write("smesh", "tet_region", tetgen_plc(TET_POINTS, TET_FACES, False, b"0\n1\n1 0.1 0.1 0.1 1 0.5\n"))
+    for name in ("inward_cube", "open_cube"):
+        write("smesh", name, tetgen_plc(*bad[name], False))
 
 
 if __name__ == "__main__":

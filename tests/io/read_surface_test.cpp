@@ -723,6 +723,129 @@ std::pair<int, double> common_plane(const SurfaceMesh& s, const Triangle& t) {
 
 }  // namespace
 
+// TetGen's node list: "count 3 0 1", then "number x y z marker" from `first`.
+std::string tetgen_nodes(const std::vector<Point3>& points, int first) {
+  std::ostringstream o;
+  o.precision(17);
+  o << points.size() << " 3 0 1  # nodes\n";
+  for (std::size_t i = 0; i < points.size(); ++i)
+    o << first + int(i) << " " << points[i][0] << " " << points[i][1] << " " << points[i][2] << " 1\n";
+  return o.str();
+}
+
+// A .poly of the cube, one facet of one triangle per triangle, facet
+// marker 1 + i / 2, nodes numbered from 1; then `tail` (holes, regions).
+std::string cube_poly(const std::vector<Point3>& points, const std::string& tail) {
+  std::ostringstream o;
+  o << tetgen_nodes(points, 1) << kCubeTriangles.size() << " 1\n";
+  for (std::size_t i = 0; i < kCubeTriangles.size(); ++i) {
+    const Triangle& t = kCubeTriangles[i];
+    o << "1 0 " << 1 + i / 2 << "\n3 " << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << "\n";
+  }
+  return o.str() + tail;
+}
+
+TEST_CASE("TetGen .poly and .smesh: triangular facets, their markers, a .node beside",
+          "[io][read][tetgen]") {
+  TempDir dir;
+  const auto points = cube_points(kLo, kHi);
+  std::vector<int> markers;
+  for (int i = 0; i < 12; ++i) markers.push_back(1 + i / 2);
+
+  SECTION(".poly with its nodes, numbered from 1, and a hole outside") {
+    const SurfaceMesh s = tetfront::read_surface(dir.write("c.poly", cube_poly(points, "1\n1 2 2 2\n0\n")));
+    CHECK(s.points == points);  // bit-exact
+    CHECK(s.triangles == kCubeTriangles);
+    CHECK(s.triangle_markers == markers);
+  }
+  SECTION(".smesh with its nodes in the .node beside, numbered from 0") {
+    std::ostringstream o;
+    o << "0 3 0 0\n12 1\n";
+    for (std::size_t i = 0; i < 12; ++i)
+      o << "3 " << kCubeTriangles[i][0] << " " << kCubeTriangles[i][1] << " " << kCubeTriangles[i][2]
+        << " " << markers[i] << "  # facet\n";
+    o << "0\n0\n";
+    const std::string smesh = dir.write("c.smesh", o.str());
+    const std::string node = dir.write("c.node", tetgen_nodes(points, 0));
+    const SurfaceMesh s = tetfront::read_surface(smesh);
+    CHECK(s.points == points);
+    CHECK(s.triangles == kCubeTriangles);
+    CHECK(s.triangle_markers == markers);
+    // A vertex's defect names the .node and its line.
+    std::string nodes = tetgen_nodes(points, 0);
+    nodes.replace(nodes.find("\n3 ") + 3, 19, "nan");
+    dir.write("c.node", nodes);
+    CHECK_THROWS_WITH(tetfront::read_surface(smesh), node + ":5: error: NaN coordinate at vertex 3");
+    fs::remove(node);
+    CHECK_THROWS_WITH(tetfront::read_surface(smesh),
+                      smesh + ":1: error: the nodes are in a .node file: " + node +
+                          ": cannot open: No such file or directory");
+    CHECK_THROWS_WITH(tetfront::io::parse_soup(o.str(), "smesh", "mem.smesh"),
+                      "mem.smesh:1: error: the nodes are in a .node file: read the file itself");
+  }
+  SECTION("a hole point must lie outside the volume, exactly") {
+    const std::string inside = dir.write("in.poly", cube_poly(points, "1\n7 0.2 0.2 0.2\n"));
+    CHECK_THROWS_WITH(tetfront::read_surface(inside),
+                      inside + ":36: error: hole 7 at (0.20000000000000001, 0.20000000000000001, "
+                               "0.20000000000000001) lies inside the volume: tetfront meshes all "
+                               "that the surface bounds (a cavity is a closed inner surface)");
+    // On a face: x = kLo exactly.
+    const std::string on = dir.write("on.poly", cube_poly(points, "1\n1 0.1 0.2 0.2\n"));
+    CHECK_THROWS_WITH(tetfront::read_surface(on), Contains("lies on the surface"));
+    // Just outside that face, by one ulp.
+    std::ostringstream o;
+    o.precision(17);
+    o << "1\n1 " << std::nextafter(kLo, 0.0) << " 0.2 0.2\n";
+    CHECK(tetfront::read_surface(dir.write("off.poly", cube_poly(points, o.str()))).triangles.size() == 12);
+  }
+  SECTION("a hole in a cavity, the facets' orientation repaired by --orient") {
+    std::vector<Point3> both = points;
+    for (const Point3& p : cube_points(0.2, 0.3)) both.push_back(p);
+    std::ostringstream o;
+    o << tetgen_nodes(both, 0) << "24 0\n";
+    for (int shell = 0; shell < 2; ++shell)
+      for (const Triangle& t : kCubeTriangles)  // both shells facing out: the inner one is wrong
+        o << "1\n3 " << t[0] + 8 * shell << " " << t[1] + 8 * shell << " " << t[2] + 8 * shell << "\n";
+    const std::string cavity = o.str();
+    const std::string in_cavity = dir.write("cav.poly", cavity + "1\n1 0.25 0.25 0.25\n");
+    CHECK_THROWS_WITH(tetfront::read_surface(in_cavity), Contains("inward orientation"));
+    CHECK(tetfront::read_surface(in_cavity, true).triangles.size() == 24);
+    const std::string in_solid = dir.write("sol.poly", cavity + "1\n1 0.15 0.15 0.15\n");
+    CHECK_THROWS_WITH(tetfront::read_surface(in_solid, true), Contains("hole 1 at (0.14999999999999999"));
+  }
+  SECTION("what a surface cannot hold is refused, naming the line") {
+    const std::string nodes = "4 3\n1 0 0 0\n2 1 0 0\n3 1 1 0\n4 0 1 0\n";
+    auto error = [&](const std::string& text) {
+      try {
+        tetfront::io::parse_soup(text, "poly", "e.poly");
+      } catch (const InputError& e) {
+        return std::string(e.what());
+      }
+      return std::string();
+    };
+    CHECK(error(nodes + "1 0\n1 1\n3 1 2 3\n1 0.5 0.5 0\n") ==
+          "e.poly:7: error: facet 0 has 1 facet holes: only facets of triangles are supported");
+    CHECK(error(nodes + "1 0\n2\n3 1 2 3\n2 1 4\n") ==
+          "e.poly:9: error: facet 0 has a polygon of 2 corners: embedded segments and points are "
+          "not supported");
+    CHECK(error(nodes + "1 0\n1\n3 1 2 3\n0\n1\n1 0.5 0.5 0.5 1 0.1\n") ==
+          "e.poly:10: error: region attributes are not supported: tetfront meshes the whole "
+          "volume as one region (remove the region list)");
+    CHECK(error("2 3\n0 0 0 0\n5 1 0 0\n") == "e.poly:3: error: node number 5, expected 1");
+    CHECK(error("2 3\n2 0 0 0\n3 1 0 0\n") ==
+          "e.poly:2: error: the first node is numbered 2 (TetGen numbers from 0 or 1)");
+    CHECK(error(nodes + "2 0\n1\n3 1 2 3\n") ==
+          "e.poly:8: error: unexpected end of file (truncated): expected facet 1 of 2");
+    CHECK(error(nodes + "1 0\n1\n3 1 2 3\n0\n0\n9\n") == "e.poly:11: error: data after the region list");
+    // A polygon of four corners is read, and refused as any quad is.
+    CHECK_THROWS_WITH(tetfront::io::validate_soup(
+                          tetfront::io::parse_soup(nodes + "1 0\n1\n4 1 2 3 4\n", "poly", "q.poly"),
+                          "q.poly", false),
+                      "q.poly:8: error: non-triangular face (4 vertices) at face 0: only "
+                      "triangles are supported");
+  }
+}
+
 TEST_CASE("OBJ groups and STL solids number the triangles' markers", "[io][markers]") {
   TempDir dir;
   SECTION("one group, or none: no markers") {
