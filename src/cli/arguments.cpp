@@ -9,7 +9,7 @@ namespace tetfront::cli {
 const char* const kUsage =
     "usage:\n"
     "  tetfront mesh SURFACE -o MESH [-s H] [--uniform | --graded] [--gradation G]\n"
-    "                [--orient] [--no-certify]\n"
+    "                [--orient] [--triangulate] [--no-certify]\n"
     "                [--optimize-passes N] [--optimize-min-gain G] [--no-optimize]\n"
     "                [--time-limit SECONDS] [--threads N] [--order 1|2]\n"
     "                [--report FILE.json] [--partial FILE] [--quiet] [PICTURES]\n"
@@ -150,6 +150,7 @@ MeshArguments parse_mesh_arguments(const std::vector<std::string>& args) {
     if (a == "-o" || a == "--output") m.output = r.value_of(a);
     else if (a == "-s" || a == "--size") m.options.size = positive_number(a, r.value_of(a));
     else if (a == "--orient") m.options.orient = true;
+    else if (a == "--triangulate") m.triangulate = true;
     else if (a == "--no-optimize") m.options.optimize = false;
     else if (a == "--uniform") m.options.size_mode = SizeMode::uniform;
     else if (a == "--graded") m.options.size_mode = SizeMode::graded;

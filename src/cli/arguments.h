@@ -34,6 +34,7 @@ struct MeshArguments {
   std::string report_json;  // --report FILE.json
   std::string partial;      // --partial FILE
   bool quiet = false;       // --quiet
+  bool triangulate = false; // --triangulate: polygon faces split (io/triangulate_polygons.h)
   Options options;
   PictureArguments pictures;
 };

@@ -12,6 +12,7 @@
 #include "io/read_tet_formats.h"
 #include "io/tet_mesh_io.h"
 #include "io/validate_surface.h"
+#include "io/triangulate_polygons.h"
 #include "optimize/boundary_first.h"
 #include "plot/histogram_svg.h"
 #include "plot/slice_svg.h"
@@ -68,6 +69,13 @@ std::string orient_line(const io::Soup& soup, const SurfaceMesh& surface) {
          std::to_string(surface.triangles.size()) + " triangles reversed\n";
 }
 
+// The report's line on what --triangulate split.
+std::string triangulate_line(const io::PolygonSplit& split) {
+  return "triangulate: " + std::to_string(split.polygons) + " polygons split into " +
+         std::to_string(split.triangles) + " triangles (" + std::to_string(split.not_planar) +
+         " with corners off their plane)\n";
+}
+
 }  // namespace
 
 int run_mesh(const std::vector<std::string>& raw) {
@@ -76,12 +84,15 @@ int run_mesh(const std::vector<std::string>& raw) {
   if (!args.partial.empty())
     require_written_format("--partial", args.partial, args.options.element_order);
   // read_surface, with the soup kept to tell what --orient reversed.
-  const io::Soup soup = io::read_soup(args.surface);
+  io::Soup soup = io::read_soup(args.surface);
+  const io::PolygonSplit split =
+      args.triangulate ? io::triangulate_polygons(soup, args.surface) : io::PolygonSplit{};
   const SurfaceMesh surface = io::validate_soup(soup, args.surface, args.options.orient);
   const MeshResult result = mesh_surface(surface, args.options);
   const quality::QualityReport quality = quality::measure_quality(result.mesh);
   std::string report = format_mesh_report(args.surface, surface, result, quality);
   if (args.options.orient) report.insert(report.find('\n') + 1, orient_line(soup, surface));
+  if (args.triangulate) report.insert(report.find('\n') + 1, triangulate_line(split));
   std::fputs(report.c_str(), stdout);
   try {
     if (!args.report_json.empty())

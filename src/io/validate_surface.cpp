@@ -80,7 +80,7 @@ void check_triangles(const Context& c) {
     const std::size_t n = c.soup.faces[f].vertices.size();
     if (n != 3)
       c.at_face(f, "non-triangular face (" + str(n) + " vertices) at face " + str(f) +
-                       ": only triangles are supported");
+                       ": only triangles are supported (tetfront mesh --triangulate splits polygons)");
   }
 }
 

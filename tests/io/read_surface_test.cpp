@@ -837,12 +837,13 @@ TEST_CASE("TetGen .poly and .smesh: triangular facets, their markers, a .node be
     CHECK(error(nodes + "2 0\n1\n3 1 2 3\n") ==
           "e.poly:8: error: unexpected end of file (truncated): expected facet 1 of 2");
     CHECK(error(nodes + "1 0\n1\n3 1 2 3\n0\n0\n9\n") == "e.poly:11: error: data after the region list");
-    // A polygon of four corners is read, and refused as any quad is.
+    // A polygon of four corners is read, and refused as any quad is (or split, see
+    // tests/io/triangulate_polygons_test.cpp).
     CHECK_THROWS_WITH(tetfront::io::validate_soup(
                           tetfront::io::parse_soup(nodes + "1 0\n1\n4 1 2 3 4\n", "poly", "q.poly"),
                           "q.poly", false),
                       "q.poly:8: error: non-triangular face (4 vertices) at face 0: only "
-                      "triangles are supported");
+                      "triangles are supported (tetfront mesh --triangulate splits polygons)");
   }
 }
 
