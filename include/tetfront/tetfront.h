@@ -9,14 +9,17 @@
 
 namespace tetfront {
 
-// Reads a surface (.off, .obj, .stl ascii/binary, .ply, or the triangles of a
-// .mesh, .msh, .vtu or .vtk) and validates it: triangles only, no degenerate
-// triangle, closed, edge- and vertex-manifold, consistently oriented, no
-// duplicate faces, no unused or coincident vertices, outward (or reoriented
-// when `orient`), free of self-intersections (exact). Throws InputError
-// naming the first defect and where it is. The triangles keep the file's
-// order, and their markers (SurfaceMesh::triangle_markers) the file's groups.
-SurfaceMesh read_surface(const std::string& path, bool orient = false);
+// Reads a surface (.off, .obj, .stl ascii/binary, .ply, TetGen's .poly and
+// .smesh, or the triangles of a .mesh, .msh, .vtu, .vtk or .inp) and
+// validates it: triangles only (with `triangulate`, polygon faces are first
+// split into triangles of their corners, as `tetfront mesh --triangulate`
+// does), no degenerate triangle, closed, edge- and vertex-manifold,
+// consistently oriented, no duplicate faces, no unused or coincident
+// vertices, outward (or reoriented when `orient`), free of self-intersections
+// (exact), a .poly's hole points outside. Throws InputError naming the first
+// defect and where it is. The triangles keep the file's order, and their
+// markers (SurfaceMesh::triangle_markers) the file's groups.
+SurfaceMesh read_surface(const std::string& path, bool orient = false, bool triangulate = false);
 
 // Validates an in-memory surface as read_surface does; `name` prefixes the
 // messages. Returns the surface, reoriented if `orient` and it was

@@ -201,18 +201,23 @@ PYBIND11_MODULE(_tetfront, m) {
   m.def(
       "mesh_file",
       [m](const std::string& path, const py::object& size, const py::kwargs& kwargs) {
-        const MeshKeywords k = mesh_keywords(size, kwargs);
+        // triangulate is the reading's, not the mesher's: taken out of the options.
+        py::dict options(kwargs);
+        const bool triangulate =
+            options.contains("triangulate") && py::cast<bool>(options.attr("pop")("triangulate"));
+        const MeshKeywords k = mesh_keywords(size, py::kwargs(options));
         SurfaceMesh surface;
         {
           py::gil_scoped_release release;
-          surface = read_surface(path, k.options.orient);
+          surface = read_surface(path, k.options.orient, triangulate);
         }
         return mesh_surface_to_python(surface, path, k, m);
       },
       py::arg("path"), py::arg("size") = py::none(),
-      "Reads a surface (.off .obj .stl .ply, or the triangles of a .mesh .msh .vtu .vtk)\n"
-      "and meshes it as mesh() does; an unreadable or invalid file raises InputError with\n"
-      "the CLI's message.");
+      "Reads a surface (.off .obj .stl .ply .poly .smesh, or the triangles of a .mesh .msh\n"
+      ".vtu .vtk .inp) and meshes it as mesh() does; an unreadable or invalid file raises\n"
+      "InputError with the CLI's message. triangulate=True splits polygon faces as\n"
+      "`tetfront mesh --triangulate` does.");
 
   m.def(
       "optimize",
@@ -234,17 +239,17 @@ PYBIND11_MODULE(_tetfront, m) {
 
   m.def(
       "read_surface",
-      [](const std::string& path, bool orient) {
+      [](const std::string& path, bool orient, bool triangulate) {
         SurfaceMesh surface;
         {
           py::gil_scoped_release release;
-          surface = read_surface(path, orient);
+          surface = read_surface(path, orient, triangulate);
         }
         return py::make_tuple(points_to_array(surface.points),
                               triangles_to_array(surface.triangles),
                               markers_to_array(surface.triangle_markers, surface.triangles.size()));
       },
-      py::arg("path"), py::arg("orient") = false,
+      py::arg("path"), py::arg("orient") = false, py::arg("triangulate") = false,
       "Reads and validates a surface file as mesh_file() does and returns (points,\n"
       "triangles, markers): float64 (N, 3), int64 (M, 3), and int64 (M,), each triangle's\n"
       "boundary marker (its Medit reference, Gmsh physical group, OBJ group or STL solid;\n"

@@ -1,5 +1,6 @@
 // The public surface functions of tetfront.h: read, then validate.
 #include "io/read_surface.h"
+#include "io/triangulate_polygons.h"
 #include "io/validate_surface.h"
 #include "tetfront/tetfront.h"
 
@@ -19,8 +20,10 @@ io::Soup soup_of(const SurfaceMesh& surface) {
 
 }  // namespace
 
-SurfaceMesh read_surface(const std::string& path, bool orient) {
-  return io::validate_soup(io::read_soup(path), path, orient);
+SurfaceMesh read_surface(const std::string& path, bool orient, bool triangulate) {
+  io::Soup soup = io::read_soup(path);
+  if (triangulate) io::triangulate_polygons(soup, path);
+  return io::validate_soup(soup, path, orient);
 }
 
 SurfaceMesh validate_surface(const SurfaceMesh& surface, const std::string& name, bool orient) {

@@ -186,6 +186,20 @@ def test_read_surface_gives_the_triangles_and_their_markers(data_dir, cube, cube
         tetfront.read_surface(str(data_dir / "absent.off"))
 
 
+def test_triangulate_splits_polygon_faces(tmp_path):
+    quads = tmp_path / "quads.off"
+    quads.write_text("OFF\n8 6 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n"
+                     "4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n")
+    with pytest.raises(tetfront.InputError, match="--triangulate splits polygons"):
+        tetfront.read_surface(str(quads))
+    points, triangles, markers = tetfront.read_surface(str(quads), triangulate=True)
+    assert triangles.shape == (12, 3) and len(points) == 8
+    _, tets, report = tetfront.mesh_file(str(quads), triangulate=True)
+    assert len(tets) > 0 and report["certified"]
+    with pytest.raises(tetfront.InputError):
+        tetfront.mesh_file(str(quads))
+
+
 def test_optimize_improves_another_mesh_and_keeps_its_boundary(cube):
     generated = tetfront.mesh(*cube, optimize=False)
     points, tets, report = tetfront.optimize(generated[0], generated[1])
