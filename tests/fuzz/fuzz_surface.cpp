@@ -19,6 +19,7 @@
 #include <string_view>
 
 #include "io/read_surface.h"
+#include "io/triangulate_polygons.h"
 #include "io/validate_surface.h"
 #include "tetfront/tetfront.h"
 
@@ -88,6 +89,23 @@ void passes_without_orient(const tetfront::SurfaceMesh& surface) {
   }
 }
 
+// --triangulate splits polygons or names one it cannot split; a soup of
+// triangles it leaves as it is; what it makes is validated like any soup.
+void check_triangulated(const tetfront::io::Soup& soup) {
+  tetfront::io::Soup split = soup;
+  try {
+    const tetfront::io::PolygonSplit counts = tetfront::io::triangulate_polygons(split, kName);
+    if (counts.polygons == 0 && (split.faces.size() != soup.faces.size() ||
+                                 split.face_markers != soup.face_markers))
+      finding("--triangulate changed a soup without polygons");
+    if (counts.triangles < 2 * counts.polygons) finding("a polygon split into fewer than 2 triangles");
+  } catch (const tetfront::InputError& e) {
+    check_message(e);
+    return;
+  }
+  if (const Outcome o = validate(split, false); o.surface) check_markers(*o.surface);
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -99,6 +117,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     check_message(e);
     return 0;
   }
+  check_triangulated(soup);
   // --orient changes only what happens to an inconsistently oriented or an
   // inward surface: anything else gets the same verdict, and what it
   // reorients then passes without it.

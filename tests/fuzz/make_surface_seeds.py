@@ -174,7 +174,8 @@ def tetgen_plc(points, faces, poly, tail=b"0\n"):
     text += b"%d 1\n" % len(faces)
     for i, f in enumerate(faces):
         corners = b" ".join(b"%d" % (v + first) for v in f)
-        text += (b"1 0 %d\n3 %s\n" % (1 + i // 2, corners)) if poly else (b"3 %s %d\n" % (corners, 1 + i // 2))
+        n = len(f)
+        text += (b"1 0 %d\n%d %s\n" % (1 + i // 2, n, corners)) if poly else (b"%d %s %d\n" % (n, corners, 1 + i // 2))
     return text + tail
 
 
@@ -194,6 +195,13 @@ def main():
     write("obj", "cube", obj(CUBE_POINTS, CUBE_FACES))
     write("obj", "cube_slashes", obj(CUBE_POINTS, CUBE_FACES, "slashes"))
     write("obj", "tet_relative", obj(TET_POINTS, TET_FACES, "relative"))
+    # Polygons, for --triangulate: the cube's six quads; an L-shaped prism (concave hexagons).
+    quads = [(0, 3, 2, 1), (4, 5, 6, 7), (0, 1, 5, 4), (1, 2, 6, 5), (2, 3, 7, 6), (3, 0, 4, 7)]
+    write("obj", "quads_cube", obj(CUBE_POINTS, quads))
+    l_shape = [(0, 0), (2, 0), (2, 1), (1, 1), (1, 2), (0, 2)]
+    prism = [(x, y, z) for z in (0, 1) for (x, y) in l_shape]
+    sides = [(i, (i + 1) % 6, 6 + (i + 1) % 6, 6 + i) for i in range(6)]
+    write("obj", "l_prism", obj(prism, [tuple(reversed(range(6))), tuple(range(6, 12))] + sides))
     write("stl", "cube_ascii", stl_ascii(CUBE_POINTS, CUBE_FACES))
     write("stl", "tet_binary", stl_binary(TET_POINTS, TET_FACES))
     write("stl", "cube_binary_solid_header", stl_binary(CUBE_POINTS, CUBE_FACES, b"solid seed"))
@@ -220,6 +228,7 @@ def main():
     write("poly", "cube_hole_outside", tetgen_plc(CUBE_POINTS, CUBE_FACES, True, b"1\n1 2 2 2\n0\n"))
     write("poly", "cube_hole_inside", tetgen_plc(CUBE_POINTS, CUBE_FACES, True, b"1\n1 0.5 0.5 0.5\n"))
     write("poly", "tet", tetgen_plc(TET_POINTS, TET_FACES, True))
+    write("poly", "quads_cube", tetgen_plc(CUBE_POINTS, quads, True))
     write("smesh", "cube", tetgen_plc(CUBE_POINTS, CUBE_FACES, False, b"0\n0\n"))
     write("smesh", "tet_region", tetgen_plc(TET_POINTS, TET_FACES, False, b"0\n1\n1 0.1 0.1 0.1 1 0.5\n"))
     for name in ("inward_cube", "open_cube"):
