@@ -29,6 +29,7 @@ const std::string kFormat = TETFRONT_FUZZ_FORMAT;
 const std::string kName = "fuzz." + kFormat;
 const std::string kInward = kName + ": error: inward orientation:";
 const std::string kInconsistent = ": error: inconsistent orientation at face";
+const std::string kHole = ": error: hole ";
 
 [[noreturn]] void finding(const std::string& what) {
   std::fprintf(stderr, "fuzz_surface finding: %s\n", what.c_str());
@@ -142,8 +143,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;
   }
   // Every other check passed, so the shells are closed, consistently
-  // oriented and disjoint: orienting them cannot fail.
-  if (!oriented.surface) finding("--orient failed on an inward surface: " + oriented.error);
+  // oriented and disjoint: orienting them cannot fail. Only the check after
+  // it may: a .poly's hole point inside or on the oriented surface.
+  if (!oriented.surface) {
+    if (oriented.error.find(kHole) != std::string::npos) return 0;
+    finding("--orient failed on an inward surface: " + oriented.error);
+  }
   check_markers(*oriented.surface);
   passes_without_orient(*oriented.surface);
   return 0;

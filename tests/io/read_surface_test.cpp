@@ -798,6 +798,21 @@ TEST_CASE("TetGen .poly and .smesh: triangular facets, their markers, a .node be
     o << "1\n1 " << std::nextafter(kLo, 0.0) << " 0.2 0.2\n";
     CHECK(tetfront::read_surface(dir.write("off.poly", cube_poly(points, o.str()))).triangles.size() == 12);
   }
+  SECTION("an inward surface is named first; oriented, its hole on the surface then") {
+    // fuzz_poly's first finding (a false one of its oracle, which expected
+    // that an oriented surface always passes): the faces all reversed, hole 0
+    // at a corner.
+    std::ostringstream o;
+    o << tetgen_nodes(points, 0) << "12 0\n";
+    for (const Triangle& t : kCubeTriangles) o << "1\n3 " << t[0] << " " << t[2] << " " << t[1] << "\n";
+    o << "1\n0 0.1 0.1 0.1\n";
+    const std::string inward = dir.write("inward.poly", o.str());
+    CHECK_THROWS_WITH(tetfront::read_surface(inward), Contains("error: inward orientation"));
+    CHECK_THROWS_WITH(tetfront::read_surface(inward, true),
+                      inward + ":36: error: hole 0 at (0.10000000000000001, 0.10000000000000001, "
+                               "0.10000000000000001) lies on the surface: tetfront meshes all that "
+                               "the surface bounds (a cavity is a closed inner surface)");
+  }
   SECTION("a hole in a cavity, the facets' orientation repaired by --orient") {
     std::vector<Point3> both = points;
     for (const Point3& p : cube_points(0.2, 0.3)) both.push_back(p);
