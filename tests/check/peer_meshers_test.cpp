@@ -1,13 +1,20 @@
 // Acceptance 1: check --surface on meshes that TetGen, Gmsh and Netgen make from the
-// cube, sphere and torus of data/. Skips (and says so) where a mesher is
-// not installed.
+// cube, sphere and torus of data/; and TetGen's reading of a .poly and .smesh
+// against tetfront's. Skips (and says so) where a mesher is not installed.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <array>
 #include <cstdlib>
 #include <fstream>
+#include <map>
+#include <sstream>
 #include <string>
+#include <vector>
 
+#include "io/read_tet_formats.h"
 #include "test_support.h"
+#include "tetfront/tetfront.h"
 
 using namespace tetfront_test;
 
@@ -23,6 +30,41 @@ int run_shell(const std::string& command) {
 }
 
 const char* const kSurfaces[] = {"cube_h5", "sphere", "torus"};
+
+// The sphere of data/ as TetGen input: a .poly (nodes from 1, inline, a hole
+// outside) or a .smesh (nodes from 0, in the .node beside); facet markers 1-5.
+void write_plc(const tetfront::SurfaceMesh& s, const std::string& stem, bool poly) {
+  const int first = poly ? 1 : 0;
+  std::ostringstream nodes;
+  nodes.precision(17);
+  nodes << s.points.size() << " 3 0 0\n";
+  for (std::size_t i = 0; i < s.points.size(); ++i)
+    nodes << first + int(i) << " " << s.points[i][0] << " " << s.points[i][1] << " " << s.points[i][2] << "\n";
+  std::ofstream out(stem + (poly ? ".poly" : ".smesh"));
+  if (poly) out << nodes.str();
+  else out << "0 3 0 0\n", std::ofstream(stem + ".node") << nodes.str();
+  out << s.triangles.size() << " 1\n";
+  for (std::size_t i = 0; i < s.triangles.size(); ++i) {
+    const auto& t = s.triangles[i];
+    const std::string corners = "3 " + std::to_string(t[0] + first) + " " + std::to_string(t[1] + first) +
+                                " " + std::to_string(t[2] + first);
+    if (poly) out << "1 0 " << 1 + i % 5 << "\n" << corners << "\n";
+    else out << corners << " " << 1 + i % 5 << "\n";
+  }
+  out << (poly ? "1\n1 5 5 5\n" : "0\n") << "0\n";
+}
+
+// Boundary triangles (as vertex sets) and their markers.
+std::map<std::array<int, 3>, int> marked(const std::vector<tetfront::Triangle>& triangles,
+                                         const std::vector<int>& markers) {
+  std::map<std::array<int, 3>, int> out;
+  for (std::size_t i = 0; i < triangles.size(); ++i) {
+    std::array<int, 3> key = triangles[i];
+    std::sort(key.begin(), key.end());
+    out[key] = markers.at(i);
+  }
+  return out;
+}
 
 }  // namespace
 
@@ -50,6 +92,32 @@ TEST_CASE("TetGen meshes: -pYq keeps the surface, -pq loses input triangles") {
   CHECK(lost.out.find("FAIL") != std::string::npos);
   CHECK(lost.out.find("surface triangles that are not boundary faces") != std::string::npos);
   CHECK(lost.out.find("verdict: valid") == std::string::npos);
+}
+
+TEST_CASE("TetGen reads a .poly and a .smesh as tetfront does: nodes, facets, markers") {
+  if (!installed("command -v tetgen")) {
+    WARN("SKIPPED: tetgen is not installed");
+    return;
+  }
+  TempDir dir("peer_tetgen_plc");
+  const tetfront::SurfaceMesh sphere = tetfront::read_surface(data_path("sphere.off"));
+  for (const bool poly : {true, false}) {
+    const std::string stem = dir.file(poly ? "s_poly" : "s_smesh");
+    INFO(stem);
+    write_plc(sphere, stem, poly);
+    const std::string input = stem + (poly ? ".poly" : ".smesh");
+    const tetfront::SurfaceMesh ours = tetfront::read_surface(input);
+    CHECK(ours.points == sphere.points);
+    CHECK(ours.triangles == sphere.triangles);
+    // -Y: TetGen keeps the facets, so its boundary is the surface we read.
+    REQUIRE(run_shell("cd " + shell_quoted(dir.path.string()) + " && tetgen -pYQ " + shell_quoted(input) + " > /dev/null") == 0);
+    const Run kept = run_cli({"check", stem + ".1.ele", "--surface", input}, dir);
+    CHECK(kept.exit_code == 0);
+    const tetfront::TetMesh theirs = tetfront::io::read_checkable_mesh(stem + ".1.ele");
+    REQUIRE(theirs.boundary_markers.size() == theirs.boundary.size());
+    CHECK(marked(theirs.boundary, theirs.boundary_markers) ==
+          marked(ours.triangles, ours.triangle_markers));
+  }
 }
 
 TEST_CASE("TetGen's and Gmsh's second-order meshes are read and checked with their edge nodes") {
