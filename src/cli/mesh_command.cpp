@@ -11,8 +11,8 @@
 #include "io/read_surface.h"
 #include "io/read_tet_formats.h"
 #include "io/tet_mesh_io.h"
-#include "io/validate_surface.h"
 #include "io/triangulate_polygons.h"
+#include "io/validate_surface.h"
 #include "optimize/boundary_first.h"
 #include "plot/histogram_svg.h"
 #include "plot/slice_svg.h"
@@ -83,7 +83,8 @@ int run_mesh(const std::vector<std::string>& raw) {
   require_written_format("output", args.output, args.options.element_order);
   if (!args.partial.empty())
     require_written_format("--partial", args.partial, args.options.element_order);
-  // read_surface, with the soup kept to tell what --orient reversed.
+  // read_surface, with the soup kept to tell what --orient reversed (after
+  // --triangulate's split, its faces are the surface's triangles).
   io::Soup soup = io::read_soup(args.surface);
   const io::PolygonSplit split =
       args.triangulate ? io::triangulate_polygons(soup, args.surface) : io::PolygonSplit{};

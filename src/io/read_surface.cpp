@@ -974,19 +974,17 @@ void read_plc_facets(LineReader& r, bool poly, long long base, Soup& soup) {
   for (long long f = 0; f < count; ++f) {
     plc_next(r, "facet " + str(f) + " of " + str(count));
     const auto& t = r.tokens();
-    long long marker = 0;
     if (!poly) {
       add_plc_polygon(r, 0, base, f, soup);
       const std::size_t listed = soup.faces.back().vertices.size() + 1;
       if (t.size() > listed + (markers ? 1 : 0))
         fail(r.where(), "facet " + str(f) + " has " + str(t.size() - listed) + " values after its corners");
-      marker = markers ? plc_field(r, listed, "a facet marker", INT_MIN, INT_MAX) : 0;
-      if (markers) soup.face_markers.push_back(static_cast<int>(marker));
+      if (markers) soup.face_markers.push_back(int(plc_field(r, listed, "a facet marker", INT_MIN, INT_MAX)));
       continue;
     }
     const long long polygons = plc_field(r, 0, "a polygon count", 1, INT_MAX);
     const long long holes = plc_field(r, 1, "a facet hole count", 0, INT_MAX);
-    marker = markers ? plc_field(r, 2, "a facet marker", INT_MIN, INT_MAX) : 0;
+    const long long marker = markers ? plc_field(r, 2, "a facet marker", INT_MIN, INT_MAX) : 0;
     if (holes > 0)
       fail(r.where(), "facet " + str(f) + " has " + str(holes) +
                           " facet holes: only facets of triangles are supported");
@@ -1034,7 +1032,7 @@ Soup read_tetgen_plc(std::string_view text, const std::string& name, bool poly,
     if (!open_nodes) fail(r.where(), "the nodes are in a .node file: read the file itself");
     const SideFile nodes = open_nodes();
     if (!nodes.error.empty()) fail(r.where(), "the nodes are in a .node file: " + nodes.error);
-    LineReader n(nodes.bytes, nodes.name, "NODE", true);
+    LineReader n(without_utf8_bom(nodes.bytes), nodes.name, "NODE", true);
     if (!n.next()) fail(n.where(), "empty file (no data)");
     count = plc_count(n, "the node count");
     base = read_plc_nodes(n, count, soup);
