@@ -4,22 +4,9 @@
 #include <cmath>
 #include <type_traits>
 
+#include "search/closed_boxes_meet.h"
+
 namespace tetfront::search {
-namespace {
-
-bool meets(const CGAL::Bbox_3& key, const CGAL::Bbox_3& box) {
-  for (int a = 0; a < 3; ++a)
-    if (key.max(a) < box.min(a) || box.max(a) < key.min(a)) return false;
-  return true;
-}
-
-bool meets(const Point& key, const CGAL::Bbox_3& box) {
-  for (int a = 0; a < 3; ++a)
-    if (key[a] < box.min(a) || box.max(a) < key[a]) return false;
-  return true;
-}
-
-}  // namespace
 
 template <class Key>
 GridIndex<Key>::GridIndex(const CGAL::Bbox_3& domain, double cell) : side_(cell) {
@@ -105,9 +92,17 @@ void GridIndex<Key>::query(const CGAL::Bbox_3& box, std::vector<int>& ids) const
   const Cell high = cell_of(box.xmax(), box.ymax(), box.zmax());
   for (int k = low[2]; k <= high[2]; ++k)
     for (int j = low[1]; j <= high[1]; ++j)
-      for (int i = low[0]; i <= high[0]; ++i)
-        for (const Entry& e : cells_[slot({i, j, k})])
-          if (meets(e.key, box)) ids.push_back(e.id);
+      for (int i = low[0]; i <= high[0]; ++i) {
+        // Each id is written, and kept only if it meets the box.
+        const std::vector<Entry>& entries = cells_[slot({i, j, k})];
+        std::size_t n = ids.size();
+        ids.resize(n + entries.size());
+        for (const Entry& e : entries) {
+          ids[n] = e.id;
+          n += closed_boxes_meet(e.key, box);
+        }
+        ids.resize(n);
+      }
   if (wide_.size() > 0) wide_.query(box, ids);
 }
 

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "search/closed_boxes_meet.h"
+
 namespace tetfront::stages {
 
 namespace {
@@ -67,8 +69,14 @@ void faces_meeting(const front::Front& front, const Neighbourhood& near,
   out.clear();
   if (near.fetched && near.fetched_faces.size() <= kMaxFilteredFaces &&
       contains(near.fetched_box, box)) {
-    for (int f : near.fetched_faces)
-      if (CGAL::do_overlap(front.box(f), box)) out.push_back(f);
+    // Each written, and kept only where the boxes meet.
+    out.resize(near.fetched_faces.size());
+    std::size_t n = 0;
+    for (int f : near.fetched_faces) {
+      out[n] = f;
+      n += search::closed_boxes_meet(front.box(f), box);
+    }
+    out.resize(n);
     return;
   }
   front.faces_near(box, out);
