@@ -73,11 +73,19 @@ struct TetCheckOptions {
 CheckReport check_tet_mesh(const TetMesh& mesh, const SurfaceMesh* surface,
                            const TetCheckOptions& options = {});
 
+// A point that a TetGen .poly or .smesh names as a volume hole.
+struct SurfaceHole {
+  Point3 point;
+  int number = 0;  // as the file numbers it
+  int line = 0;    // of the file, 1-based; 0 when not from a file
+};
+
 // A triangle surface as read, before any validation: faces may have any
 // size and indices may be out of range.
 struct SurfaceSoup {
   std::vector<Point3> points;
   std::vector<std::vector<long long>> faces;
+  std::vector<SurfaceHole> holes;  // from .poly / .smesh; empty for other formats
 };
 
 // Checks a surface: finite coordinates, triangles only, indices in range,
@@ -85,6 +93,8 @@ struct SurfaceSoup {
 // closed, edge- and vertex-manifold, consistently oriented, self-intersecting
 // pairs (exact), and outward (every component's signed volume has the sign
 // its nesting asks for). Figures: components and their enclosed volumes.
+// With holes, also that each lies outside the volume (class holes_inside,
+// exact; decided only where the outward test is), as `tetfront mesh` asks.
 CheckReport check_surface(const SurfaceSoup& soup);
 
 }  // namespace tetfront

@@ -2,6 +2,7 @@
 // first (validate_soup, io/validate_surface.h, stops at the first one).
 #include <CGAL/Box_intersection_d/Box_with_info_d.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
+#include <CGAL/Side_of_triangle_mesh.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/box_intersection_d.h>
 
@@ -272,8 +273,12 @@ class SurfaceChecker {
     const bool decidable = closed_ && manifold_ && free_of_intersections_ && !triangles_.empty() &&
                            std::all_of(proper_.begin(), proper_.end(), [](char c) { return c != 0; }) &&
                            log_.count("duplicate_faces") == 0;
+    const int holes = soup_.holes.empty()
+                          ? -1
+                          : log_.open("holes_inside", "hole points inside the volume or on the surface");
     if (!decidable) {
       log_.figure("outward", "not decided (the surface is not a closed manifold free of intersections)", NAN);
+      if (holes >= 0) log_.figure("holes", "not decided (as outward)", NAN);
       return;
     }
     using Mesh = CGAL::Surface_mesh<Point>;
@@ -288,6 +293,23 @@ class SurfaceChecker {
       log_.note(inward, {}, [] {
         return std::string("a shell faces the wrong way (inward, or nested with the wrong orientation)");
       });
+    if (holes >= 0) check_holes_outside(mesh, holes);
+  }
+
+  // A hole must lie outside what the surface bounds (CGAL's exact side test;
+  // the side does not depend on the orientation).
+  template <class Mesh>
+  void check_holes_outside(const Mesh& mesh, int holes) {
+    const CGAL::Side_of_triangle_mesh<Mesh, Kernel> side(mesh);
+    for (const SurfaceHole& h : soup_.holes) {
+      const CGAL::Bounded_side where = side(Point(h.point[0], h.point[1], h.point[2]));
+      if (where == CGAL::ON_UNBOUNDED_SIDE) continue;
+      log_.note(holes, {h.number}, [&] {
+        return "hole " + std::to_string(h.number) + " at " + coordinates(h.point) +
+               (h.line > 0 ? " (line " + std::to_string(h.line) + ")" : std::string()) +
+               (where == CGAL::ON_BOUNDARY ? " lies on the surface" : " lies inside the volume");
+      });
+    }
   }
 
   const SurfaceSoup& soup_;

@@ -78,6 +78,7 @@ SurfaceSoup soup_for_check(const io::Soup& soup) {
   out.points = soup.points;
   out.faces.reserve(soup.faces.size());
   for (const io::SoupFace& f : soup.faces) out.faces.push_back(f.vertices);
+  for (const io::SoupHole& h : soup.holes) out.holes.push_back({h.point, h.number, h.line});
   return out;
 }
 

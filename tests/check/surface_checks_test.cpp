@@ -1,0 +1,103 @@
+// check_surface's hole test (TetGen .poly / .smesh volume holes): a hole
+// inside the volume or on the surface is a defect, decided exactly; outside,
+// one ulp off a face, it is not; on a surface that is not a closed manifold
+// it is not decided. The CLI passes a .poly's holes, with their lines.
+#include <array>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "test_support.h"
+#include "tetfront/check.h"
+
+using tetfront::CheckReport;
+using tetfront::Point3;
+using tetfront::SurfaceHole;
+using tetfront::SurfaceSoup;
+using Catch::Matchers::Contains;
+using tetfront_test::Run;
+using tetfront_test::TempDir;
+using tetfront_test::run_cli;
+
+namespace {
+
+// The cube [0, 1]^3, outward.
+SurfaceSoup unit_cube() {
+  SurfaceSoup s;
+  for (int i = 0; i < 8; ++i)
+    s.points.push_back({double(i & 1), double(i >> 1 & 1), double(i >> 2 & 1)});
+  const std::vector<std::array<long long, 3>> t{{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6},
+                                                {0, 1, 4}, {1, 5, 4}, {2, 6, 3}, {3, 6, 7},
+                                                {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+  for (const auto& f : t) s.faces.push_back({f[0], f[1], f[2]});
+  return s;
+}
+
+void write_text(const std::string& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+const tetfront::DefectClass* holes_class(const CheckReport& r) { return r.find("holes_inside"); }
+
+}  // namespace
+
+TEST_CASE("check_surface: hole points inside, on and outside the volume", "[check][surface]") {
+  SurfaceSoup cube = unit_cube();
+  REQUIRE(tetfront::check_surface(cube).valid());
+  CHECK(holes_class(tetfront::check_surface(cube)) == nullptr);  // no holes: no class
+
+  SECTION("outside, one ulp off a face, is fine") {
+    cube.holes.push_back({{std::nextafter(0.0, -1.0), 0.5, 0.5}, 1, 12});
+    const CheckReport r = tetfront::check_surface(cube);
+    REQUIRE(holes_class(r) != nullptr);
+    CHECK(holes_class(r)->count == 0);
+    CHECK(r.valid());
+  }
+  SECTION("inside and on a face are counted, each named with its line") {
+    cube.holes.push_back({{0.25, 0.5, 0.5}, 3, 40});
+    cube.holes.push_back({{0.0, 0.5, 0.5}, 4, 41});
+    cube.holes.push_back({{2.0, 0.5, 0.5}, 5, 42});
+    const CheckReport r = tetfront::check_surface(cube);
+    REQUIRE(holes_class(r) != nullptr);
+    CHECK(holes_class(r)->count == 2);
+    CHECK_FALSE(r.valid());
+    REQUIRE(holes_class(r)->first.size() == 2);
+    CHECK(holes_class(r)->first[0].text ==
+          "hole 3 at (0.25, 0.5, 0.5) (line 40) lies inside the volume");
+    CHECK(holes_class(r)->first[1].text == "hole 4 at (0, 0.5, 0.5) (line 41) lies on the surface");
+  }
+  SECTION("an open surface leaves the holes undecided, not counted") {
+    cube.faces.pop_back();
+    cube.holes.push_back({{0.5, 0.5, 0.5}, 1, 0});
+    const CheckReport r = tetfront::check_surface(cube);
+    REQUIRE(holes_class(r) != nullptr);
+    CHECK(holes_class(r)->count == 0);
+    CHECK_FALSE(r.valid());  // for the open boundary
+  }
+}
+
+TEST_CASE("tetfront check SURFACE.poly tests its holes", "[check][surface][cli]") {
+  const TempDir dir;
+  const SurfaceSoup cube = unit_cube();
+  std::ostringstream o;
+  o << "8 3 0 0\n";
+  for (std::size_t i = 0; i < cube.points.size(); ++i)
+    o << i << " " << cube.points[i][0] << " " << cube.points[i][1] << " " << cube.points[i][2]
+      << "\n";
+  o << "12 0\n";
+  for (const auto& f : cube.faces) o << "1\n3 " << f[0] << " " << f[1] << " " << f[2] << "\n";
+  const std::string faces = o.str();  // 34 lines: the hole count is line 35, the hole 36
+  const std::string inside = dir.file("in.poly"), outside = dir.file("out.poly");
+  write_text(inside, faces + "1\n1 0.5 0.5 0.5\n");
+  write_text(outside, faces + "1\n1 0.5 0.5 1.5\n");
+  const Run bad = run_cli({"check", inside}, dir);
+  CHECK(bad.exit_code == 1);
+  CHECK_THAT(bad.out, Contains("FAIL        1  hole points inside the volume or on the surface"));
+  CHECK_THAT(bad.out, Contains("hole 1 at (0.5, 0.5, 0.5) (line 36) lies inside the volume"));
+  const Run good = run_cli({"check", outside}, dir);
+  CHECK(good.exit_code == 0);
+  CHECK_THAT(good.out, Contains("verdict: valid"));
+}
