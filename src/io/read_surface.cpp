@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
-#include <cerrno>
 #include <charconv>
 #include <climits>
 #include <cstdint>
@@ -12,10 +11,10 @@
 #include <cstring>
 #include <filesystem>
 #include <functional>
-#include <memory>
 #include <unordered_map>
 
 #include "io/read_tet_formats.h"
+#include "io/read_whole_file.h"
 #include "io/text_encoding.h"
 #include "io/tet_mesh_io.h"
 #include "tetfront/result.h"
@@ -1090,18 +1089,6 @@ Soup soup_of_mesh(std::string_view bytes, const std::string& format, const std::
   return soup;
 }
 
-std::string read_file_bytes(const std::string& path) {
-  errno = 0;
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
-  if (!file) fail({path, 0}, std::string("cannot open file (") + std::strerror(errno) + ")");
-  std::string bytes;
-  char buffer[1 << 16];
-  std::size_t n;
-  while ((n = std::fread(buffer, 1, sizeof buffer, file.get())) > 0) bytes.append(buffer, n);
-  if (std::ferror(file.get()))
-    fail({path, 0}, std::string("cannot read file (") + std::strerror(errno) + ")");
-  return bytes;
-}
 
 // The .node beside a .poly or .smesh: the same stem, its extension in the
 // same case.
@@ -1143,7 +1130,7 @@ Soup read_soup(const std::string& path) {
   const std::string format = lowercase_extension(path);
   if (!is_supported(format))
     fail({path, 0}, "unsupported file format '." + format + "' (use " + kSupportedFormats + ")");
-  return parse_soup_with(read_file_bytes(path), format, path, true);
+  return parse_soup_with(read_whole_file(path), format, path, true);
 }
 
 }  // namespace tetfront::io

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
 #include <charconv>
 #include <climits>
 #include <cmath>
@@ -11,6 +10,7 @@
 #include <cstring>
 #include <filesystem>
 
+#include "io/read_whole_file.h"
 #include "io/tet_mesh_io.h"
 #include "io/text_encoding.h"
 #include "io/vtk_cells.h"
@@ -603,28 +603,6 @@ std::string lower_extension(const std::string& path) {
   return ext;
 }
 
-// A file's bytes; false, with why (strerror), when it cannot be opened or read.
-bool read_all(const std::string& path, std::string& bytes, std::string& why) {
-  FILE* file = std::fopen(path.c_str(), "rb");
-  if (!file) {
-    why = std::string("cannot open: ") + std::strerror(errno);
-    return false;
-  }
-  char chunk[1 << 16];
-  std::size_t got;
-  while ((got = std::fread(chunk, 1, sizeof chunk, file)) > 0) bytes.append(chunk, got);
-  const bool failed = std::ferror(file);
-  const int error = errno;
-  std::fclose(file);
-  if (failed) why = std::string("cannot read: ") + std::strerror(error);
-  return !failed;
-}
-
-std::string read_bytes(const std::string& path) {
-  std::string bytes, why;
-  if (!read_all(path, bytes, why)) throw InputError(path + ": error: " + why);
-  return bytes;
-}
 
 }  // namespace
 
@@ -644,7 +622,7 @@ SideFile read_side_file(const std::string& path) {
   SideFile file;
   file.name = path;
   std::string why;
-  if (!read_all(file.name, file.bytes, why)) file.error = file.name + ": " + why;
+  if (!read_whole_file(file.name, file.bytes, why)) file.error = file.name + ": " + why;
   return file;
 }
 
@@ -653,14 +631,14 @@ bool is_checkable_mesh(const std::string& path) { return is_written_mesh_extensi
 
 TetMesh read_checkable_mesh(const std::string& path) {
   const std::string ext = lower_extension(path);
-  if (ext == ".vtk") return parse_vtk_legacy(read_bytes(path), path);
-  if (ext == ".inp") return parse_abaqus(read_bytes(path), path, open_abaqus_include);
+  if (ext == ".vtk") return parse_vtk_legacy(read_whole_file(path), path);
+  if (ext == ".inp") return parse_abaqus(read_whole_file(path), path, open_abaqus_include);
   if (ext == ".node" || ext == ".ele") {
     const std::string node = sibling_path(path, ".node", ".NODE");
     const std::string ele = sibling_path(path, ".ele", ".ELE");
     const std::string face = sibling_path(path, ".face", ".FACE");
-    if (!std::filesystem::exists(face)) return parse_tetgen(read_bytes(node), node, read_bytes(ele), ele);
-    return parse_tetgen(read_bytes(node), node, read_bytes(ele), ele, read_bytes(face), face);
+    if (!std::filesystem::exists(face)) return parse_tetgen(read_whole_file(node), node, read_whole_file(ele), ele);
+    return parse_tetgen(read_whole_file(node), node, read_whole_file(ele), ele, read_whole_file(face), face);
   }
   return read_tet_mesh(path);
 }

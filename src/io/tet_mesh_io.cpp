@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
-#include <cerrno>
 #include <charconv>
 #include <climits>
 #include <cmath>
@@ -25,6 +24,7 @@
 #include "elements/second_order.h"
 #include "io/atomic_writer.h"
 #include "io/inflate.h"
+#include "io/read_whole_file.h"
 #include "io/text_encoding.h"
 #include "io/vtk_cells.h"
 #include "quality/tet_metrics.h"
@@ -512,19 +512,6 @@ void reserve_capped(Vector& v, std::size_t claimed, const Cursor& in) {
   v.reserve(std::min(claimed, in.remaining() / 2 + 1));
 }
 
-std::string read_file(const std::string& path) {
-  FILE* file = std::fopen(path.c_str(), "rb");
-  if (!file) throw InputError(path + ": error: cannot open: " + std::strerror(errno));
-  std::string text;
-  char chunk[1 << 16];
-  std::size_t got;
-  while ((got = std::fread(chunk, 1, sizeof chunk, file)) > 0) text.append(chunk, got);
-  const bool failed = std::ferror(file);
-  const int error = errno;
-  std::fclose(file);
-  if (failed) throw InputError(path + ": error: cannot read: " + std::strerror(error));
-  return text;
-}
 
 // Outward faces of a positively oriented tet (a, b, c, d), opposite each vertex.
 constexpr int kOutwardFaces[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
@@ -1746,7 +1733,7 @@ TetMesh assemble_vtu(const Cursor& in, const VtuArrays& a) {
 
 template <class Parse>
 TetMesh read_with(const std::string& path, Parse parse) {
-  const std::string text = read_file(path);
+  const std::string text = read_whole_file(path);
   return parse(text, path);
 }
 

@@ -465,7 +465,8 @@ TEST_CASE("broken files are rejected naming the defect", "[io][read]") {
   }
   SECTION("unknown extension or missing file") {
     check_rejected(cube, "unsupported file format '.xyz'", "xyz");
-    CHECK_THAT(error_of("/nonexistent/cube.off"), Contains("cannot open file"));
+    CHECK_THAT(error_of("/nonexistent/cube.off"),
+               Contains("/nonexistent/cube.off: error: cannot open: No such file or directory"));
   }
 }
 
