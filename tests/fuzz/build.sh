@@ -22,7 +22,7 @@ sources=("$root"/src/io/tet_mesh_io.cpp "$root"/src/io/read_tet_formats.cpp
          "$root"/src/quality/tet_metrics.cpp "$root"/src/predicates/*.cpp "$root"/src/check/*.cpp
          "$root"/src/io/read_abaqus.cpp "$root"/src/io/write_abaqus.cpp "$root"/src/elements/*.cpp
          "$root"/src/numerics/p2_jacobian.cpp "$root"/src/io/inflate.cpp
-         "$root"/src/io/triangulate_polygons.cpp)
+         "$root"/src/io/triangulate_polygons.cpp "$root"/src/io/read_whole_file.cpp)
 # One object set, shared by every target.
 objects=()
 for s in "${sources[@]}"; do
