@@ -1089,7 +1089,6 @@ Soup soup_of_mesh(std::string_view bytes, const std::string& format, const std::
   return soup;
 }
 
-
 // The .node beside a .poly or .smesh: the same stem, its extension in the
 // same case.
 SideFile node_file_beside(const std::string& path) {

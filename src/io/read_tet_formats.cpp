@@ -603,7 +603,6 @@ std::string lower_extension(const std::string& path) {
   return ext;
 }
 
-
 }  // namespace
 
 SideFile open_abaqus_include(const std::string& input, const std::string& including) {
@@ -637,8 +636,10 @@ TetMesh read_checkable_mesh(const std::string& path) {
     const std::string node = sibling_path(path, ".node", ".NODE");
     const std::string ele = sibling_path(path, ".ele", ".ELE");
     const std::string face = sibling_path(path, ".face", ".FACE");
-    if (!std::filesystem::exists(face)) return parse_tetgen(read_whole_file(node), node, read_whole_file(ele), ele);
-    return parse_tetgen(read_whole_file(node), node, read_whole_file(ele), ele, read_whole_file(face), face);
+    if (!std::filesystem::exists(face))
+      return parse_tetgen(read_whole_file(node), node, read_whole_file(ele), ele);
+    return parse_tetgen(read_whole_file(node), node, read_whole_file(ele), ele,
+                        read_whole_file(face), face);
   }
   return read_tet_mesh(path);
 }
