@@ -14,8 +14,6 @@
 #include "tetfront/check.h"
 
 using tetfront::CheckReport;
-using tetfront::Point3;
-using tetfront::SurfaceHole;
 using tetfront::SurfaceSoup;
 using Catch::Matchers::Contains;
 using tetfront_test::Run;
@@ -75,6 +73,8 @@ TEST_CASE("check_surface: hole points inside, on and outside the volume", "[chec
     const CheckReport r = tetfront::check_surface(cube);
     REQUIRE(holes_class(r) != nullptr);
     CHECK(holes_class(r)->count == 0);
+    REQUIRE(r.find_figure("holes") != nullptr);
+    CHECK(r.find_figure("holes")->text == "not decided (as outward)");
     CHECK_FALSE(r.valid());  // for the open boundary
   }
 }
