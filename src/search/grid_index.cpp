@@ -2,14 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <type_traits>
 
 #include "search/closed_boxes_meet.h"
 
 namespace tetfront::search {
 
-template <class Key>
-GridIndex<Key>::GridIndex(const CGAL::Bbox_3& domain, double cell) : side_(cell) {
+template <class Key, bool kCompact>
+GridIndex<Key, kCompact>::GridIndex(const CGAL::Bbox_3& domain, double cell) : side_(cell) {
   double widest = 0;
   for (int a = 0; a < 3; ++a) widest = std::max(widest, domain.max(a) - domain.min(a));
   // No usable cell size: one cell (the loop below would not end on 0).
@@ -25,13 +26,16 @@ GridIndex<Key>::GridIndex(const CGAL::Bbox_3& domain, double cell) : side_(cell)
     if (cells <= kMaxCells) break;
     side_ *= 1.25;
   }
-  for (int a = 0; a < 3; ++a) low_[a] = domain.min(a);
+  for (int a = 0; a < 3; ++a) {
+    low_[a] = domain.min(a);
+    centre_[a] = (domain.min(a) + domain.max(a)) / 2;
+  }
   inverse_side_ = 1.0 / side_;
   cells_.resize(std::size_t(count_[0]) * std::size_t(count_[1]) * std::size_t(count_[2]));
 }
 
-template <class Key>
-int GridIndex<Key>::coordinate(int axis, double x) const {
+template <class Key, bool kCompact>
+int GridIndex<Key, kCompact>::coordinate(int axis, double x) const {
   // Monotone in x: a rounded difference, a positive factor, floor, clamp.
   const double t = std::floor((x - low_[axis]) * inverse_side_);
   if (!(t > 0)) return 0;
@@ -39,41 +43,86 @@ int GridIndex<Key>::coordinate(int axis, double x) const {
   return int(t);
 }
 
-template <>
-bool GridIndex<CGAL::Bbox_3>::small(const CGAL::Bbox_3& key) const {
-  for (int a = 0; a < 3; ++a)
-    if (key.max(a) - side_ > key.min(a)) return false;
+template <class Key, bool kCompact>
+bool GridIndex<Key, kCompact>::small(const Key& key) const {
+  if constexpr (std::is_same_v<Key, Point>) {
+    return true;
+  } else {
+    for (int a = 0; a < 3; ++a)
+      if (key.max(a) - side_ > key.min(a)) return false;
+    return true;
+  }
+}
+
+namespace {
+
+// A float f with origin + f == x in double, if float(x - origin) or a
+// neighbour is one.
+bool exact_offset(double origin, double x, float& f) {
+  f = float(x - origin);
+  for (const float g : {f, std::nextafter(f, -HUGE_VALF), std::nextafter(f, HUGE_VALF)})
+    if (origin + double(g) == x) {
+      f = g;
+      return true;
+    }
+  return false;
+}
+
+}  // namespace
+
+template <class Key, bool kCompact>
+bool GridIndex<Key, kCompact>::store(const Key& key, StoredKey& stored) const {
+  if constexpr (kCompact) {
+    for (int a = 0; a < 3; ++a)
+      if (!exact_offset(centre_[a], key.min(a), stored.low[a]) ||
+          !exact_offset(centre_[a], key.max(a), stored.high[a]))
+        return false;
+  } else {
+    stored = key;
+  }
   return true;
 }
 
-template <>
-bool GridIndex<Point>::small(const Point&) const {
-  return true;
+template <class Key, bool kCompact>
+bool GridIndex<Key, kCompact>::meets(const StoredKey& key, const CGAL::Bbox_3& box) const {
+  if constexpr (kCompact) {
+    // The stored box's doubles, as store() checked they come back.
+    const CGAL::Bbox_3 exact(centre_[0] + double(key.low[0]), centre_[1] + double(key.low[1]),
+                             centre_[2] + double(key.low[2]), centre_[0] + double(key.high[0]),
+                             centre_[1] + double(key.high[1]), centre_[2] + double(key.high[2]));
+    return closed_boxes_meet(exact, box);
+  } else {
+    return closed_boxes_meet(key, box);
+  }
 }
 
-template <class Key>
-std::vector<typename GridIndex<Key>::Entry>& GridIndex<Key>::cell(const Key& key) {
+template <class Key, bool kCompact>
+std::vector<typename GridIndex<Key, kCompact>::Entry>& GridIndex<Key, kCompact>::cell(const Key& key) {
   if constexpr (std::is_same_v<Key, Point>) return cells_[slot(cell_of(key.x(), key.y(), key.z()))];
   else return cells_[slot(cell_of(key.xmin(), key.ymin(), key.zmin()))];
 }
 
-template <class Key>
-void GridIndex<Key>::insert(int id, const Key& key) {
+template <class Key, bool kCompact>
+void GridIndex<Key, kCompact>::insert(int id, const Key& key) {
   ++size_;
+  Entry entry{StoredKey{}, id};
+  const bool stored = store(key, entry.key);
   if constexpr (std::is_same_v<Key, CGAL::Bbox_3>)
-    if (!small(key)) return wide_.insert(id, key);
-  cell(key).push_back({key, id});
+    if (!small(key) || !stored) return wide_.insert(id, key);
+  cell(key).push_back(entry);
 }
 
-template <class Key>
-void GridIndex<Key>::erase(int id, const Key& key) {
-  if constexpr (std::is_same_v<Key, CGAL::Bbox_3>)
-    if (!small(key)) {
+template <class Key, bool kCompact>
+void GridIndex<Key, kCompact>::erase(int id, const Key& key) {
+  if constexpr (std::is_same_v<Key, CGAL::Bbox_3>) {
+    StoredKey stored;
+    if (!small(key) || !store(key, stored)) {
       const std::size_t before = wide_.size();
       wide_.erase(id, key);
       size_ -= wide_.size() < before;
       return;
     }
+  }
   std::vector<Entry>& entries = cell(key);
   const auto it =
       std::find_if(entries.begin(), entries.end(), [id](const Entry& e) { return e.id == id; });
@@ -83,8 +132,8 @@ void GridIndex<Key>::erase(int id, const Key& key) {
   --size_;
 }
 
-template <class Key>
-void GridIndex<Key>::query(const CGAL::Bbox_3& box, std::vector<int>& ids) const {
+template <class Key, bool kCompact>
+void GridIndex<Key, kCompact>::query(const CGAL::Bbox_3& box, std::vector<int>& ids) const {
   // A small box lies in the cell of its low corner, which is no lower than
   // box.min - side_ when it meets the box; a point's box is its cell.
   const double reach = std::is_same_v<Key, Point> ? 0.0 : side_;
@@ -99,21 +148,22 @@ void GridIndex<Key>::query(const CGAL::Bbox_3& box, std::vector<int>& ids) const
         ids.resize(n + entries.size());
         for (const Entry& e : entries) {
           ids[n] = e.id;
-          n += closed_boxes_meet(e.key, box);
+          n += meets(e.key, box);
         }
         ids.resize(n);
       }
   if (wide_.size() > 0) wide_.query(box, ids);
 }
 
-template <class Key>
-void GridIndex<Key>::clear() {
+template <class Key, bool kCompact>
+void GridIndex<Key, kCompact>::clear() {
   for (std::vector<Entry>& entries : cells_) entries.clear();
   wide_.clear();
   size_ = 0;
 }
 
 template class GridIndex<CGAL::Bbox_3>;
+template class GridIndex<CGAL::Bbox_3, true>;
 template class GridIndex<Point>;
 
 }  // namespace tetfront::search

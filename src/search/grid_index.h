@@ -16,6 +16,7 @@
 #pragma once
 #include <array>
 #include <cstddef>
+#include <type_traits>
 #include <vector>
 
 #include <CGAL/Bbox_3.h>
@@ -25,8 +26,15 @@
 
 namespace tetfront::search {
 
-template <class Key>  // CGAL::Bbox_3 or Point
+// With kCompact (boxes only), a box is kept as float offsets from the
+// domain's centre when they give back its doubles exactly, as the front's
+// boxes do (front/front.h): 28 bytes, not 56, which halves what a cell scan
+// reads from memory, where the scans outgrow the caches on large inputs.
+// Other boxes then go to the R-tree beside the grid.
+template <class Key, bool kCompact = false>  // CGAL::Bbox_3 or Point
 class GridIndex {
+  static_assert(!kCompact || std::is_same_v<Key, CGAL::Bbox_3>, "only boxes are compact");
+
  public:
   // Cells of side `cell` (> 0) over `domain`, or wider when that would
   // make more than kMaxCells cells.
@@ -36,6 +44,8 @@ class GridIndex {
   // Erases id, inserted with this key.
   void erase(int id, const Key& key);
   std::size_t size() const { return size_; }
+  // How many keys the cells hold (the rest are in the R-tree beside them).
+  std::size_t in_cells() const { return size_ - wide_.size(); }
   void clear();
   // Appends the ids whose closed keys meet `box`.
   void query(const CGAL::Bbox_3& box, std::vector<int>& ids) const;
@@ -45,8 +55,12 @@ class GridIndex {
   static constexpr std::size_t kMaxCells = std::size_t(1) << 20;
 
  private:
+  struct CompactKey {
+    float low[3], high[3];
+  };
+  using StoredKey = std::conditional_t<kCompact, CompactKey, Key>;
   struct Entry {
-    Key key;
+    StoredKey key;
     int id;
   };
   using Cell = std::array<int, 3>;
@@ -63,10 +77,15 @@ class GridIndex {
   // (box.max - side_ <= box.min, rounded, on each axis, which is what the
   // query's reach needs).
   bool small(const Key& key) const;
+  // The key as stored in a cell; false when compact offsets would not give
+  // it back exactly (it then goes to `wide_`).
+  bool store(const Key& key, StoredKey& stored) const;
+  bool meets(const StoredKey& key, const CGAL::Bbox_3& box) const;
   // The cell of a small key.
   std::vector<Entry>& cell(const Key& key);
 
   double low_[3] = {0, 0, 0};
+  double centre_[3] = {0, 0, 0};  // the compact keys' origin
   double side_ = 1, inverse_side_ = 1;
   int count_[3] = {1, 1, 1};
   std::vector<std::vector<Entry>> cells_;
@@ -75,6 +94,7 @@ class GridIndex {
 };
 
 using BoxGrid = GridIndex<CGAL::Bbox_3>;
+using CompactBoxGrid = GridIndex<CGAL::Bbox_3, true>;
 using PointGrid = GridIndex<Point>;
 
 }  // namespace tetfront::search

@@ -13,7 +13,7 @@
 
 namespace tetfront::search {
 
-template <class Tree, class Key>
+template <class Tree, class Key, bool kCompact = false>  // kCompact: see GridIndex
 class TreeOrGrid {
  public:
   // A grid of cells `cell` wide over `domain` from now on; call while empty.
@@ -40,10 +40,11 @@ class TreeOrGrid {
 
  private:
   Tree tree_;
-  std::optional<GridIndex<Key>> grid_;
+  std::optional<GridIndex<Key, kCompact>> grid_;
 };
 
-using FaceIndex = TreeOrGrid<BoxIndex, CGAL::Bbox_3>;
+// The front's face boxes give back their doubles from float offsets.
+using FaceIndex = TreeOrGrid<BoxIndex, CGAL::Bbox_3, true>;
 using NodeIndex = TreeOrGrid<PointIndex, Point>;
 using SphereIndex = TreeOrGrid<LinearBoxIndex, CGAL::Bbox_3>;
 

@@ -1,6 +1,8 @@
 // The grid indexes: the same ids as a scan of the keys, for boxes that
 // touch, boxes wider than a cell, keys and queries outside the domain, and
-// after erases; a grid too fine for kMaxCells gets wider cells.
+// after erases; a grid too fine for kMaxCells gets wider cells. The compact
+// box grid answers the same for boxes it keeps as float offsets and for
+// those it cannot.
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -11,6 +13,7 @@
 
 using tetfront::Point;
 using tetfront::search::BoxGrid;
+using tetfront::search::CompactBoxGrid;
 using tetfront::search::PointGrid;
 
 namespace {
@@ -91,6 +94,59 @@ TEST_CASE("box grid: random boxes, moves and queries answer as a scan does", "[s
   const std::vector<int> hits = sorted_query(grid, corner);
   CHECK(std::find(hits.begin(), hits.end(), 7) != hits.end());
   CHECK(hits == scan(corner));
+}
+
+namespace {
+
+// A box whose doubles are the domain centre (5, 5, 5) plus floats, as the
+// front makes its boxes (front/front.h).
+CGAL::Bbox_3 centre_plus_floats(const CGAL::Bbox_3& b) {
+  const auto at = [](double x) { return 5.0 + double(float(x - 5.0)); };
+  return {at(b.xmin()), at(b.ymin()), at(b.zmin()), at(b.xmax()), at(b.ymax()), at(b.zmax())};
+}
+
+}  // namespace
+
+TEST_CASE("compact box grid: float-offset boxes in the cells, exact answers", "[search]") {
+  CompactBoxGrid grid(CGAL::Bbox_3(0, 0, 0, 10, 10, 10), 1.0);
+  BoxGrid plain(CGAL::Bbox_3(0, 0, 0, 10, 10, 10), 1.0);
+  Random next;
+  std::vector<CGAL::Bbox_3> boxes;
+  int offsets = 0;
+  for (int id = 0; id < 2000; ++id) {
+    const double x = 12 * next() - 1, y = 12 * next() - 1, z = 12 * next() - 1;
+    CGAL::Bbox_3 b(x, y, z, x + 0.9 * next(), y + 0.9 * next(), z + 0.9 * next());
+    // Even ids as the front's boxes; odd ones of any doubles (most have no
+    // exact float offset: they go to the R-tree).
+    if (id % 2 == 0) b = centre_plus_floats(b), ++offsets;
+    boxes.push_back(b);
+    grid.insert(id, b);
+    plain.insert(id, b);
+  }
+  CHECK(grid.in_cells() >= std::size_t(offsets));
+  CHECK(grid.in_cells() < grid.size());
+  for (int q = 0; q < 300; ++q) {
+    const double x = 12 * next() - 1, y = 12 * next() - 1, z = 12 * next() - 1,
+                 s = (q % 2 == 0 ? 0.5 : 3.0) * next();
+    const CGAL::Bbox_3 query(x, y, z, x + s, y + s, z + s);
+    CHECK(sorted_query(grid, query) == sorted_query(plain, query));
+  }
+  // One double ulp beyond box 0's faces: a float comparison would hit it.
+  const CGAL::Bbox_3& b = boxes[0];
+  const double above = std::nextafter(b.xmax(), 20.0), below = std::nextafter(b.xmin(), -20.0);
+  CHECK(sorted_query(grid, CGAL::Bbox_3(above, b.ymin(), b.zmin(), above, b.ymax(), b.zmax())) ==
+        sorted_query(plain, CGAL::Bbox_3(above, b.ymin(), b.zmin(), above, b.ymax(), b.zmax())));
+  const std::vector<int> off_low =
+      sorted_query(grid, CGAL::Bbox_3(below - 1, b.ymin(), b.zmin(), below, b.ymax(), b.zmax()));
+  CHECK(std::find(off_low.begin(), off_low.end(), 0) == off_low.end());
+  const std::vector<int> touching = sorted_query(
+      grid, CGAL::Bbox_3(b.xmax(), b.ymax(), b.zmax(), b.xmax() + 1, b.ymax() + 1, b.zmax() + 1));
+  CHECK(std::find(touching.begin(), touching.end(), 0) != touching.end());
+  // Erased from where they were kept, cells or tree.
+  for (int id = 0; id < 2000; id += 3) grid.erase(id, boxes[id]), plain.erase(id, boxes[id]);
+  CHECK(grid.size() == plain.size());
+  CHECK(sorted_query(grid, CGAL::Bbox_3(-2, -2, -2, 12, 12, 12)) ==
+        sorted_query(plain, CGAL::Bbox_3(-2, -2, -2, 12, 12, 12)));
 }
 
 TEST_CASE("point grid: closed boxes, points outside the domain, erase", "[search]") {
