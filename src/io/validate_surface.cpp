@@ -154,8 +154,26 @@ std::string in_all(long long count, const char* what) {
   return count > 1 ? "; " + str(count) + " " + what + " in all" : "";
 }
 
+Triangle sorted_vertices(Triangle t) {
+  std::sort(t.begin(), t.end());
+  return t;
+}
+
+// "; face B has the vertices of face A" for the first two faces of an
+// edge's uses [b, e) that are one triangle twice, else "": a duplicated
+// triangle is what puts a third face on each of its edges.
+std::string duplicate_on_edge(const std::vector<Triangle>& triangles,
+                              const std::vector<EdgeUse>& uses, std::size_t b, std::size_t e) {
+  for (std::size_t j = b + 1; j < e; ++j)
+    for (std::size_t i = b; i < j; ++i)
+      if (sorted_vertices(triangles[uses[i].face]) == sorted_vertices(triangles[uses[j].face]))
+        return "; face " + str(uses[j].face) + " has the vertices of face " + str(uses[i].face);
+  return "";
+}
+
 // Names the face where an edge first gets a third face.
-void check_edges_manifold(const Context& c, const std::vector<EdgeUse>& uses) {
+void check_edges_manifold(const Context& c, const std::vector<Triangle>& triangles,
+                          const std::vector<EdgeUse>& uses) {
   std::size_t worst = uses.size(), faces = 0;
   long long count = 0;
   for_each_edge(uses, [&](std::size_t b, std::size_t e) {
@@ -169,7 +187,8 @@ void check_edges_manifold(const Context& c, const std::vector<EdgeUse>& uses) {
   if (count == 0) return;
   const EdgeUse& third = uses[worst + 2];
   c.at_face(third.face, "non-manifold edge (" + str(faces) + " faces) at face " + str(third.face) +
-                            " " + edge_text(third) + in_all(count, "non-manifold edges"));
+                            " " + edge_text(third) + in_all(count, "non-manifold edges") +
+                            duplicate_on_edge(triangles, uses, worst, worst + faces));
 }
 
 // For each used vertex, the lowest-numbered other used vertex at the same
@@ -453,7 +472,7 @@ SurfaceMesh validate_soup(const Soup& soup, const std::string& name, bool orient
   std::vector<Triangle> triangles = indexed_triangles(c);
   check_not_degenerate(c, triangles);
   std::vector<EdgeUse> uses = edge_uses(triangles);
-  check_edges_manifold(c, uses);
+  check_edges_manifold(c, triangles, uses);
   check_closed(c, triangles, uses);
   check_vertices_manifold(c, triangles, uses);
   if (orient) {

@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <initializer_list>
+#include <limits>
 #include <type_traits>
 
 #include "search/closed_boxes_meet.h"
@@ -83,14 +86,70 @@ bool GridIndex<Key, kCompact>::store(const Key& key, StoredKey& stored) const {
   return true;
 }
 
+namespace {
+
+// Floats in the order of their values as integers (-0 and +0 alike).
+std::int64_t float_order(float f) {
+  std::int32_t bits;
+  std::memcpy(&bits, &f, sizeof bits);
+  return bits >= 0 ? std::int64_t(bits) : -std::int64_t(bits & 0x7fffffff);
+}
+
+float float_at_order(std::int64_t k) {
+  const std::int32_t bits = k >= 0 ? std::int32_t(k) : std::int32_t(std::uint32_t(-k) | 0x80000000u);
+  float f;
+  std::memcpy(&f, &bits, sizeof f);
+  return f;
+}
+
+// The least float f with origin + f >= x in double (origin finite). As
+// origin + f rises with f, key.max < x holds exactly when the float offset of
+// key.max is below it. NaN for a NaN x: every comparison is then false, as
+// with the doubles.
+float least_offset_reaching(double origin, double x) {
+  if (std::isnan(x)) return std::numeric_limits<float>::quiet_NaN();
+  const auto reaches = [&](float f) { return origin + double(f) >= x; };
+  const float guess = float(x - origin);
+  const float below = std::nextafter(guess, -HUGE_VALF), above = std::nextafter(guess, HUGE_VALF);
+  if (reaches(guess) && !reaches(below)) return guess;
+  if (!reaches(guess) && reaches(above)) return above;
+  // Far from the guess (an origin much larger than x - origin): bisect.
+  if (reaches(-HUGE_VALF)) return -HUGE_VALF;
+  std::int64_t low = float_order(-HUGE_VALF), high = float_order(HUGE_VALF);  // fails, reaches
+  while (high - low > 1) {
+    const std::int64_t mid = low + (high - low) / 2;
+    (reaches(float_at_order(mid)) ? high : low) = mid;
+  }
+  return float_at_order(high);
+}
+
+// The greatest float f with origin + f <= x: the mirror of the above.
+float greatest_offset_within(double origin, double x) {
+  return -least_offset_reaching(-origin, -x);
+}
+
+}  // namespace
+
 template <class Key, bool kCompact>
-bool GridIndex<Key, kCompact>::meets(const StoredKey& key, const CGAL::Bbox_3& box) const {
+typename GridIndex<Key, kCompact>::CompactKey GridIndex<Key, kCompact>::compact_query(
+    const CGAL::Bbox_3& box) const {
+  CompactKey q;
+  for (int a = 0; a < 3; ++a) {
+    q.low[a] = least_offset_reaching(centre_[a], box.min(a));
+    q.high[a] = greatest_offset_within(centre_[a], box.max(a));
+  }
+  return q;
+}
+
+template <class Key, bool kCompact>
+bool GridIndex<Key, kCompact>::meets(const StoredKey& key, const CGAL::Bbox_3& box,
+                                     const CompactKey& query) const {
   if constexpr (kCompact) {
-    // The stored box's doubles, as store() checked they come back.
-    const CGAL::Bbox_3 exact(centre_[0] + double(key.low[0]), centre_[1] + double(key.low[1]),
-                             centre_[2] + double(key.low[2]), centre_[0] + double(key.high[0]),
-                             centre_[1] + double(key.high[1]), centre_[2] + double(key.high[2]));
-    return closed_boxes_meet(exact, box);
+    // centre + key.high < box.min iff key.high < query.low, and likewise
+    // above (compact_query): the doubles' answer, in floats.
+    return !(key.high[0] < query.low[0]) & !(query.high[0] < key.low[0]) &
+           !(key.high[1] < query.low[1]) & !(query.high[1] < key.low[1]) &
+           !(key.high[2] < query.low[2]) & !(query.high[2] < key.low[2]);
   } else {
     return closed_boxes_meet(key, box);
   }
@@ -139,6 +198,7 @@ void GridIndex<Key, kCompact>::query(const CGAL::Bbox_3& box, std::vector<int>& 
   const double reach = std::is_same_v<Key, Point> ? 0.0 : side_;
   const Cell low = cell_of(box.xmin() - reach, box.ymin() - reach, box.zmin() - reach);
   const Cell high = cell_of(box.xmax(), box.ymax(), box.zmax());
+  const CompactKey query = kCompact ? compact_query(box) : CompactKey{};
   for (int k = low[2]; k <= high[2]; ++k)
     for (int j = low[1]; j <= high[1]; ++j)
       for (int i = low[0]; i <= high[0]; ++i) {
@@ -148,7 +208,7 @@ void GridIndex<Key, kCompact>::query(const CGAL::Bbox_3& box, std::vector<int>& 
         ids.resize(n + entries.size());
         for (const Entry& e : entries) {
           ids[n] = e.id;
-          n += meets(e.key, box);
+          n += meets(e.key, box, query);
         }
         ids.resize(n);
       }

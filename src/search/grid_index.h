@@ -80,7 +80,10 @@ class GridIndex {
   // The key as stored in a cell; false when compact offsets would not give
   // it back exactly (it then goes to `wide_`).
   bool store(const Key& key, StoredKey& stored) const;
-  bool meets(const StoredKey& key, const CGAL::Bbox_3& box) const;
+  // The query box as compact offsets that compare with the stored ones as
+  // the doubles would (kCompact); `meets` takes it.
+  CompactKey compact_query(const CGAL::Bbox_3& box) const;
+  bool meets(const StoredKey& key, const CGAL::Bbox_3& box, const CompactKey& query) const;
   // The cell of a small key.
   std::vector<Entry>& cell(const Key& key);
 

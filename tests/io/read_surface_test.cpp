@@ -552,6 +552,12 @@ TEST_CASE("each surface defect is named with its element", "[io][validate]") {
     faces.push_back({1, 0, 8});
     check_rejected(off_text(with_point({0.5, -1, -1}), faces), "non-manifold edge (3 faces) at face 12 (vertices 0, 1)");
   }
+  SECTION("non-manifold edges of a duplicated triangle say which face it repeats") {
+    faces.push_back(faces[4]);  // face 12 again as face 4, in either turn
+    check_rejected(off_text(points, faces), "3 non-manifold edges in all; face 12 has the vertices of face 4");
+    faces.back() = {faces[4][0], faces[4][2], faces[4][1]};
+    check_rejected(off_text(points, faces), "; face 12 has the vertices of face 4");
+  }
   SECTION("open boundary") {
     faces.resize(10);
     check_rejected(off_text(points, faces), "open boundary (4 boundary edges) at face 1 (vertices 0, 3)");

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "search/grid_index.h"
@@ -142,6 +143,19 @@ TEST_CASE("compact box grid: float-offset boxes in the cells, exact answers", "[
   const std::vector<int> touching = sorted_query(
       grid, CGAL::Bbox_3(b.xmax(), b.ymax(), b.zmax(), b.xmax() + 1, b.ymax() + 1, b.zmax() + 1));
   CHECK(std::find(touching.begin(), touching.end(), 0) != touching.end());
+  // Queries that touch a box's face, or miss it by one double ulp, on each
+  // axis and side: the float comparisons answer as the doubles do.
+  for (int id = 0; id < 400; id += 2) {
+    const CGAL::Bbox_3& k = boxes[id];
+    for (int a = 0; a < 3; ++a)
+      for (const double at : {k.max(a), std::nextafter(k.max(a), 20.0), k.min(a),
+                              std::nextafter(k.min(a), -20.0)}) {
+        double low[3] = {k.xmin(), k.ymin(), k.zmin()}, high[3] = {k.xmax(), k.ymax(), k.zmax()};
+        low[a] = high[a] = at;
+        const CGAL::Bbox_3 q(low[0], low[1], low[2], high[0], high[1], high[2]);
+        CHECK(sorted_query(grid, q) == sorted_query(plain, q));
+      }
+  }
   // Erased from where they were kept, cells or tree.
   for (int id = 0; id < 2000; id += 3) grid.erase(id, boxes[id]), plain.erase(id, boxes[id]);
   CHECK(grid.size() == plain.size());
@@ -177,6 +191,74 @@ TEST_CASE("point grid: closed boxes, points outside the domain, erase", "[search
   grid.erase(421, points[421]);
   CHECK(sorted_query(grid, CGAL::Bbox_3(1, 1, 1, 2, 2, 2)).size() == 7u);
   CHECK(grid.size() == 8001u);
+}
+
+TEST_CASE("compact box grid: far from the origin, tiny boxes, odd queries", "[search]") {
+  // A domain 1e-6 wide at 1e7: the floats are far finer than the doubles'
+  // steps there, so a query's offsets are found by bisection.
+  const double c = 1e7, w = 1e-6;
+  CompactBoxGrid grid(CGAL::Bbox_3(c, c, c, c + w, c + w, c + w), w / 8);
+  BoxGrid plain(CGAL::Bbox_3(c, c, c, c + w, c + w, c + w), w / 8);
+  const double centre = c + w / 2;
+  Random next;
+  for (int id = 0; id < 500; ++id) {
+    double lo[3], hi[3];
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = centre + double(float((next() - 0.5) * 1.2 * w));
+      hi[a] = centre + double(float(lo[a] - centre + w / 16 * next()));
+      if (hi[a] < lo[a]) std::swap(lo[a], hi[a]);
+    }
+    const CGAL::Bbox_3 b(lo[0], lo[1], lo[2], hi[0], hi[1], hi[2]);
+    grid.insert(id, b);
+    plain.insert(id, b);
+  }
+  CHECK(grid.in_cells() == grid.size());
+  for (int q = 0; q < 300; ++q) {
+    const double x = c + (1.2 * next() - 0.1) * w, y = c + (1.2 * next() - 0.1) * w,
+                 z = c + (1.2 * next() - 0.1) * w, s = w / 4 * next();
+    const CGAL::Bbox_3 query(x, y, z, x + s, y + s, z + s);
+    CHECK(sorted_query(grid, query) == sorted_query(plain, query));
+  }
+  // Infinite and NaN query bounds answer as the doubles do.
+  const double inf = std::numeric_limits<double>::infinity(), nan = std::nan("");
+  for (const CGAL::Bbox_3& q : {CGAL::Bbox_3(-inf, -inf, -inf, inf, inf, inf),
+                                CGAL::Bbox_3(-inf, c, c, c + w / 2, c + w, inf),
+                                CGAL::Bbox_3(inf, c, c, inf, c + w, c + w),
+                                CGAL::Bbox_3(nan, c, c, nan, c + w / 2, c + w / 2),
+                                CGAL::Bbox_3(-1e300, -1e300, -1e300, 1e300, 1e300, 1e300)})
+    CHECK(sorted_query(grid, q) == sorted_query(plain, q));
+}
+
+TEST_CASE("point grid: a sweeping front, its cells filled and left, answers as a scan", "[search]") {
+  // A slab of points moves through the domain as a front does: cells fill
+  // up and are left empty behind it.
+  PointGrid grid(CGAL::Bbox_3(0, 0, 0, 20, 20, 20), 1.0);
+  Random next;
+  std::vector<Point> points(3000);
+  std::vector<bool> in(points.size(), false);
+  for (int step = 0; step < 40; ++step) {
+    const double z = 0.5 * step;
+    for (int id = 0; id < int(points.size()); ++id) {
+      if (in[id] && next() < 0.5) continue;  // half stay a step longer
+      if (in[id]) grid.erase(id, points[id]);
+      points[id] = Point(20 * next(), 20 * next(), z + 2 * next());
+      grid.insert(id, points[id]);
+      in[id] = true;
+    }
+    REQUIRE(grid.size() == points.size());
+    for (int q = 0; q < 10; ++q) {
+      const double x = 20 * next(), y = 20 * next(), s = 3 * next();
+      const CGAL::Bbox_3 query(x, y, z - 1, x + s, y + s, z + 1 + s);
+      std::vector<int> expected;
+      for (int id = 0; id < int(points.size()); ++id)
+        if (contains(query, points[id])) expected.push_back(id);
+      CHECK(sorted_query(grid, query) == expected);
+    }
+  }
+  grid.clear();
+  CHECK(sorted_query(grid, CGAL::Bbox_3(0, 0, 0, 20, 20, 20)).empty());
+  grid.insert(7, Point(1, 1, 1));
+  CHECK(sorted_query(grid, CGAL::Bbox_3(0, 0, 0, 20, 20, 20)) == std::vector<int>{7});
 }
 
 TEST_CASE("grid: too many cells for the domain, so wider cells", "[search]") {
