@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include <CGAL/Orthogonal_incremental_neighbor_search.h>
 #include <CGAL/Search_traits_3.h>
@@ -65,14 +67,54 @@ std::vector<double> vertex_edge_sizes(const SurfaceMesh& s) {
   return sum;
 }
 
-bool sizes_vary(const std::vector<double>& sizes) {
+namespace {
+
+// The smallest size at or above which lies the fraction q of the weight.
+double weighted_quantile(const std::vector<std::pair<double, double>>& sorted, double total,
+                         double q) {
+  double below = 0;
+  for (const auto& [size, weight] : sorted) {
+    below += weight;
+    if (below >= q * total) return size;
+  }
+  return sorted.back().first;
+}
+
+// A third of the area of each triangle at each of its vertices.
+std::vector<double> vertex_areas(const SurfaceMesh& s) {
+  std::vector<double> area(s.points.size(), 0.0);
+  for (const Triangle& t : s.triangles) {
+    const Point3 &a = s.points[t[0]], &b = s.points[t[1]], &c = s.points[t[2]];
+    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+    const double v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    const double n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+                         u[0] * v[1] - u[1] * v[0]};
+    const double third = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]) / 6.0;
+    for (int v_ : t) area[v_] += third;
+  }
+  return area;
+}
+
+}  // namespace
+
+bool sizes_vary(const SurfaceMesh& surface, const std::vector<double>& sizes) {
   std::vector<double> used;
-  for (double h : sizes)
-    if (h > 0) used.push_back(h);
+  std::vector<std::pair<double, double>> by_area;  // (h_v, area at v)
+  const std::vector<double> area = vertex_areas(surface);
+  double total_area = 0;
+  for (std::size_t v = 0; v < sizes.size(); ++v)
+    if (sizes[v] > 0) {
+      used.push_back(sizes[v]);
+      by_area.emplace_back(sizes[v], area[v]);
+      total_area += area[v];
+    }
   if (used.size() < 20) return false;
   std::sort(used.begin(), used.end());
   const double p5 = used[used.size() / 20], p95 = used[used.size() - 1 - used.size() / 20];
-  return p95 > 3.0 * p5;
+  if (p95 > 3.0 * p5) return true;
+  if (!(total_area > 0)) return false;
+  std::sort(by_area.begin(), by_area.end());
+  return weighted_quantile(by_area, total_area, 0.95) > 4.0 * p5;
 }
 
 SizeField SizeField::uniform(double h) { return SizeField(h, nullptr, 1.0); }

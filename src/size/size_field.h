@@ -49,9 +49,16 @@ class SizeField {
 std::vector<double> vertex_edge_sizes(const SurfaceMesh& surface);
 
 // True when the surface triangles have clearly different sizes: the 95th
-// percentile of h_v is more than 3 times the 5th. Such surfaces get a graded
-// field by default. (At factors near 2, e.g. a scanned bunny, the uniform
-// h_E meshed faster in our corpus; from about 4 on, grading won clearly.)
-bool sizes_vary(const std::vector<double>& vertex_sizes);
+// percentile of h_v is more than 3 times the 5th, or the 95th percentile
+// weighted by the surface area at each vertex (a third of each triangle's)
+// is more than 4 times that 5th. Such surfaces get a graded field by
+// default. (At factors near 2, e.g. a scanned bunny, the uniform h_E meshed
+// faster in our corpus; from about 4 on, grading won clearly.) The area
+// weights catch CAD surfaces whose few large triangles cover most of the
+// area, as a coarse box around finely tessellated holes: by count the fine
+// vertices hide them, the mean edge (h_E) is a tenth of those triangles,
+// and the uniform mesh took 17 times as long, with 5 times the tets. (In
+// the corpus the weighted figure is at most 3.3 times the 5th: hammer.)
+bool sizes_vary(const SurfaceMesh& surface, const std::vector<double>& vertex_sizes);
 
 }  // namespace tetfront::size

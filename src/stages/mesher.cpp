@@ -55,7 +55,7 @@ double scale_of_try(const Options& o, int k) {
 size::SizeField make_size_field(const SurfaceMesh& surface, const Options& o) {
   const std::vector<double> h_v = size::vertex_edge_sizes(surface);
   const bool graded = o.size_mode == SizeMode::graded ||
-                      (o.size_mode == SizeMode::automatic && size::sizes_vary(h_v));
+                      (o.size_mode == SizeMode::automatic && size::sizes_vary(surface, h_v));
   if (!graded) return size::SizeField::uniform(o.size > 0 ? o.size : mean_edge_length(surface));
   const double cap = o.size > 0 ? o.size : *std::max_element(h_v.begin(), h_v.end());
   return size::SizeField::graded(surface, h_v, o.gradation, cap);

@@ -50,7 +50,7 @@ TEST_CASE("size field: vertex sizes are mean incident edge lengths", "[size]") {
 TEST_CASE("size field: graded is the cone minimum, exactly", "[size]") {
   const SurfaceMesh s = tetfront_test::graded_shell_surface(2);
   const std::vector<double> h_v = tetfront::size::vertex_edge_sizes(s);
-  REQUIRE(tetfront::size::sizes_vary(h_v));
+  REQUIRE(tetfront::size::sizes_vary(s, h_v));
   const double gradation = 1.3, cap = 0.25;  // below the outer sphere's h_v
   const SizeField f = SizeField::graded(s, h_v, gradation, cap);
   REQUIRE_FALSE(f.is_uniform());
@@ -82,10 +82,33 @@ TEST_CASE("size field: graded is the cone minimum, exactly", "[size]") {
 }
 
 TEST_CASE("size field: sizes vary only past a factor 3 between percentiles", "[size]") {
-  CHECK_FALSE(tetfront::size::sizes_vary(std::vector<double>(100, 1.0)));
+  SurfaceMesh no_area;  // vertices only: the area weights play no part
+  no_area.points.resize(100);
+  CHECK_FALSE(tetfront::size::sizes_vary(no_area, std::vector<double>(100, 1.0)));
   std::vector<double> two_sizes(100, 1.0);
   for (int i = 0; i < 50; ++i) two_sizes[i] = 2.9;
-  CHECK_FALSE(tetfront::size::sizes_vary(two_sizes));
+  CHECK_FALSE(tetfront::size::sizes_vary(no_area, two_sizes));
   for (int i = 0; i < 50; ++i) two_sizes[i] = 3.1;
-  CHECK(tetfront::size::sizes_vary(two_sizes));
+  CHECK(tetfront::size::sizes_vary(no_area, two_sizes));
+}
+
+TEST_CASE("size field: a coarse box around a fine cavity varies by area", "[size]") {
+  // A box of 12 triangles 4 wide around an icosphere cavity of radius 0.5
+  // (642 vertices): by count the box's 8 corners are under 2% of the
+  // vertices, by area 97% of the surface.
+  SurfaceMesh s;
+  for (int i = 0; i < 8; ++i) s.points.push_back({i & 1 ? 2.0 : -2.0, i & 2 ? 2.0 : -2.0, i & 4 ? 2.0 : -2.0});
+  s.triangles = {{0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6}, {0, 1, 5}, {0, 5, 4},
+                 {2, 6, 7}, {2, 7, 3}, {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};
+  tetfront_test::add_icosphere(s, 3, 0.5, true);
+  const std::vector<double> h_v = tetfront::size::vertex_edge_sizes(s);
+  std::vector<double> sorted = h_v;
+  std::sort(sorted.begin(), sorted.end());
+  const std::size_t n = sorted.size();
+  REQUIRE(sorted[n - 1 - n / 20] < 3 * sorted[n / 20]);  // not by count
+  CHECK(tetfront::size::sizes_vary(s, h_v));
+  // The box's triangles as fine as the cavity's: no longer.
+  SurfaceMesh sphere;
+  tetfront_test::add_icosphere(sphere, 3, 0.5, false);
+  CHECK_FALSE(tetfront::size::sizes_vary(sphere, tetfront::size::vertex_edge_sizes(sphere)));
 }
