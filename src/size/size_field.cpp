@@ -69,7 +69,8 @@ std::vector<double> vertex_edge_sizes(const SurfaceMesh& s) {
 
 namespace {
 
-// The smallest size at or above which lies the fraction q of the weight.
+// The smallest size whose weight, with that of the smaller ones, reaches q
+// of the total (pairs of size and weight, sorted).
 double weighted_quantile(const std::vector<std::pair<double, double>>& sorted, double total,
                          double q) {
   double below = 0;
@@ -90,7 +91,7 @@ std::vector<double> vertex_areas(const SurfaceMesh& s) {
     const double n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
                          u[0] * v[1] - u[1] * v[0]};
     const double third = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]) / 6.0;
-    for (int v_ : t) area[v_] += third;
+    for (int corner : t) area[corner] += third;
   }
   return area;
 }
