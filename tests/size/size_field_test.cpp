@@ -107,7 +107,7 @@ TEST_CASE("size field: a coarse box around a fine cavity varies by area", "[size
   const std::size_t n = sorted.size();
   REQUIRE(sorted[n - 1 - n / 20] < 3 * sorted[n / 20]);  // not by count
   CHECK(tetfront::size::sizes_vary(s, h_v));
-  // The box's triangles as fine as the cavity's: no longer.
+  // A lone icosphere: alike by count and by area.
   SurfaceMesh sphere;
   tetfront_test::add_icosphere(sphere, 3, 0.5, false);
   CHECK_FALSE(tetfront::size::sizes_vary(sphere, tetfront::size::vertex_edge_sizes(sphere)));
