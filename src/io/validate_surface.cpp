@@ -351,9 +351,7 @@ void check_no_duplicate_faces(const Context& c, const std::vector<Triangle>& tri
   std::vector<std::pair<Triangle, int>> sorted;
   sorted.reserve(triangles.size());
   for (std::size_t f = 0; f < triangles.size(); ++f) {
-    Triangle t = triangles[f];
-    std::sort(t.begin(), t.end());
-    sorted.emplace_back(t, static_cast<int>(f));
+    sorted.emplace_back(sorted_vertices(triangles[f]), static_cast<int>(f));
   }
   std::sort(sorted.begin(), sorted.end());
   int a = -1, b = -1;

@@ -165,9 +165,10 @@ template <class Key, bool kCompact>
 void GridIndex<Key, kCompact>::insert(int id, const Key& key) {
   ++size_;
   Entry entry{StoredKey{}, id};
-  const bool stored = store(key, entry.key);
-  if constexpr (std::is_same_v<Key, CGAL::Bbox_3>)
-    if (!small(key) || !stored) return wide_.insert(id, key);
+  if (!small(key) || !store(key, entry.key)) {
+    if constexpr (std::is_same_v<Key, CGAL::Bbox_3>) wide_.insert(id, key);
+    return;  // (a point is always small and stored)
+  }
   cell(key).push_back(entry);
 }
 
