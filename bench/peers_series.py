@@ -59,7 +59,8 @@ COLUMNS = [  # (row key, markdown header)
     ("certified", "check --surface"), ("note", "note"),
 ]
 CSV_FIELDS = ["input", "mesher", "size", "edge_ratio", "calibration_runs", "tets", "vertices",
-              "seconds", "tets_per_s", "peak_rss_mb", "runs", "mean_edge",
+              "seconds", "seconds_min", "seconds_max", "tets_per_s", "peak_rss_mb", "runs",
+              "mean_edge",
               "sigma_min_mean", "sigma_min_min", "rho_mean", "rho_min", "eta_mean", "eta_min",
               "eta_half_pct", "dihedral_min", "dihedrals_below_10", "boundary_kept",
               "certified", "note"]
@@ -80,7 +81,8 @@ def parse_args(argv):
                         help="comma-separated subset of: %(default)s")
     parser.add_argument("--repeat", type=int, default=3,
                         help="runs per mesher and input (median) when a run takes under "
-                        "%g s (default: %%(default)s)" % REPEAT_BELOW_SECONDS)
+                        "%g s, and always on the cubes (default: %%(default)s)"
+                        % REPEAT_BELOW_SECONDS)
     parser.add_argument("--calibration-runs", type=int, default=5,
                         help="at most this many sizes tried per peer and input (default: "
                         "%(default)s)")
@@ -294,11 +296,14 @@ def measure(args, run, surface):
     return fields
 
 
-def repeated(args, mesher, surface, size, directory, first=None):
+def repeated(args, mesher, surface, size, directory, first=None, always=False):
     """Up to --repeat runs (the first may be given) while a run is under
-    REPEAT_BELOW_SECONDS. Returns (runs, error or None)."""
+    REPEAT_BELOW_SECONDS, or --repeat runs when `always` (the cubes: the
+    exponent p is fitted to their times, and one run of 40 s moved it by
+    0.18 from run to run on a busy machine). Returns (runs, error or None)."""
     runs = [first] if first else []
-    while len(runs) < args.repeat and (not runs or runs[-1]["seconds"] < REPEAT_BELOW_SECONDS):
+    while len(runs) < args.repeat and (always or not runs
+                                       or runs[-1]["seconds"] < REPEAT_BELOW_SECONDS):
         run = mesh_once(args, mesher, surface, size, directory)
         if "error" in run:
             return runs, run
@@ -309,17 +314,19 @@ def repeated(args, mesher, surface, size, directory, first=None):
 def summary_row(args, name, mesher, surface, size, runs):
     """The row of the runs: median seconds, max peak RSS, and the measures of
     the last run's mesh (the one on disk)."""
-    seconds = statistics.median_low([r["seconds"] for r in runs])
+    times = [r["seconds"] for r in runs]
+    seconds = statistics.median_low(times)
     row = dict(input=name, mesher=mesher, size=size, seconds=seconds, runs=len(runs),
+               seconds_min=min(times), seconds_max=max(times),
                peak_rss_mb=max(r["peak_rss_mb"] for r in runs))
     row.update(measure(args, runs[-1], surface))
     row["tets_per_s"] = row["tets"] / seconds if seconds > 0 else float("nan")
     return row
 
 
-def tetfront_row(args, name, surface, directory):
+def tetfront_row(args, name, surface, directory, always):
     """tetfront's row, or (None, reason) when it fails."""
-    runs, error = repeated(args, "tetfront", surface, None, directory)
+    runs, error = repeated(args, "tetfront", surface, None, directory, always=always)
     if error:
         return None, error["error"]
     report = runs[-1]["report"]
@@ -346,7 +353,7 @@ def calibrate(args, mesher, surface, reference, directory):
     raise AssertionError("unreachable")
 
 
-def peer_row(args, name, mesher, surface, reference, directory):
+def peer_row(args, name, mesher, surface, reference, directory, always):
     run, size, ratio, attempts = calibrate(args, mesher, surface, reference, directory)
     row = dict(input=name, mesher=mesher, size=size, edge_ratio=ratio, calibration_runs=attempts)
     if "error" in run:
@@ -354,7 +361,7 @@ def peer_row(args, name, mesher, surface, reference, directory):
         if run.get("unavailable"):
             row["size"] = None
         return row
-    runs, error = repeated(args, mesher, surface, size, directory, first=run)
+    runs, error = repeated(args, mesher, surface, size, directory, first=run, always=always)
     row.update(summary_row(args, name, mesher, surface, size, runs))
     row.update(edge_ratio=ratio, calibration_runs=attempts)
     notes = []
@@ -389,13 +396,14 @@ def markdown_table(rows):
     return lines + ["| " + " | ".join(cell(r, key) for key, _ in COLUMNS) + " |" for r in rows]
 
 
-def fit_exponent(rows):
-    """Least squares of log t = log c + p log N; (p, c, n) or None."""
-    used = [r for r in rows if r.get("seconds", 0) > 0 and r.get("tets", 0) > 1]
+def fit_exponent(rows, key="seconds"):
+    """Least squares of log t = log c + p log N, t the rows' `key`; (p, c, n)
+    or None."""
+    used = [r for r in rows if r.get(key, 0) > 0 and r.get("tets", 0) > 1]
     if len({r["tets"] for r in used}) < 2:
         return None
     p, log_c = statistics.linear_regression([math.log(r["tets"]) for r in used],
-                                            [math.log(r["seconds"]) for r in used])
+                                            [math.log(r[key]) for r in used])
     return p, math.exp(log_c), len(used)
 
 
@@ -422,9 +430,15 @@ def ratio_lines(rows, cubes):
 def fit_lines(rows, cubes):
     lines = []
     for mesher in ["tetfront"] + list(ALL_PEERS):
-        fit = fit_exponent([r for r in (find(rows, n, mesher) for n, _ in cubes) if r])
-        if fit:
-            lines.append("- %s: p = %.3f, c = %.3g s (%d cubes)" % ((mesher,) + fit))
+        used = [r for r in (find(rows, n, mesher) for n, _ in cubes) if r]
+        fit = fit_exponent(used)
+        if not fit:
+            continue
+        # The spread: p of each cube's fastest and of its slowest run.
+        spread = [fit_exponent(used, key) for key in ("seconds_min", "seconds_max")]
+        lines.append("- %s: p = %.3f, c = %.3g s (%d cubes, medians)" % ((mesher,) + fit) +
+                     ("; fastest runs %.3f, slowest %.3f" % (spread[0][0], spread[1][0])
+                      if all(spread) else ""))
     return ["fit of t ≈ c·N^p over the cubes (t = meshing seconds, N = tets):"] + (
         lines or ["- not enough cubes (need 2 with distinct N)"])
 
@@ -475,12 +489,14 @@ def header_lines(args, argv, skipped):
             "- command: /usr/bin/python3 bench/peers_series.py " + " ".join(argv),
             "- tetfront: " + str(args.tetfront),
             "- skipped inputs: " + (", ".join(skipped) or "none"), "",
-            "seconds: meshing only, median of up to %d runs when a run is under %g s "
+            "seconds: meshing only, median of up to %d runs when a run is under %g s, "
+            "of %d runs on every cube "
             "(tetfront: report seconds.total; TetGen: its Total less Output seconds, CPU "
             "clock; Netgen, Gmsh: wall time around the meshing call, one thread). Peak RSS "
             "is the meshing process's (for Netgen and Gmsh it includes the Python "
             "interpreter and the module). Quality and validity by tetfront quality and "
-            "tetfront check --surface on every mesh." % (args.repeat, REPEAT_BELOW_SECONDS), ""]
+            "tetfront check --surface on every mesh."
+            % (args.repeat, REPEAT_BELOW_SECONDS, args.repeat), ""]
 
 
 def write_csv(path, rows):
@@ -492,11 +508,11 @@ def write_csv(path, rows):
 
 # -------------------------------------------------------------------- main
 
-def bench_input(args, name, surface, unavailable, directory):
+def bench_input(args, name, surface, is_cube, unavailable, directory):
     """The rows of one input: tetfront's, then each peer's. Returns (rows,
     tetfront's failure or None)."""
     print("%s: tetfront ..." % name, file=sys.stderr, flush=True)
-    reference, failure = tetfront_row(args, name, surface, directory / "tetfront")
+    reference, failure = tetfront_row(args, name, surface, directory / "tetfront", is_cube)
     if failure:
         return [dict(input=name, mesher="tetfront", note="FAILED: " + failure)], failure
     rows = [reference]
@@ -505,7 +521,7 @@ def bench_input(args, name, surface, unavailable, directory):
         if mesher in unavailable:
             rows.append(dict(input=name, mesher=mesher, note=unavailable[mesher]))
             continue
-        row = peer_row(args, name, mesher, surface, reference, directory / mesher)
+        row = peer_row(args, name, mesher, surface, reference, directory / mesher, is_cube)
         rows.append(row)
         if row["note"].startswith("unavailable"):
             unavailable[mesher] = row["note"]  # the same for every input: try it once
@@ -523,8 +539,9 @@ def main(argv):
     with tempfile.TemporaryDirectory(prefix="tetfront_peers_") as tmp:
         inputs, skipped = resolve_inputs(args, Path(tmp))
         lines = header_lines(args, argv, skipped)
-        for name, surface, _ in inputs:
-            input_rows, failure = bench_input(args, name, surface, unavailable, Path(tmp) / "run")
+        for name, surface, k in inputs:
+            input_rows, failure = bench_input(args, name, surface, bool(k), unavailable,
+                                              Path(tmp) / "run")
             rows += input_rows
             if failure:
                 failures.append("%s: %s" % (name, failure))
