@@ -298,9 +298,10 @@ def measure(args, run, surface):
 
 def repeated(args, mesher, surface, size, directory, first=None, always=False):
     """Up to --repeat runs (the first may be given) while a run is under
-    REPEAT_BELOW_SECONDS, or --repeat runs when `always` (the cubes: the
-    exponent p is fitted to their times, and one run of 40 s moved it by
-    0.18 from run to run on a busy machine). Returns (runs, error or None)."""
+    REPEAT_BELOW_SECONDS, or --repeat runs when `always` (the cubes: p is
+    fitted to their times, and with one run per large cube it moved by 0.18
+    from one benchmark run to the next on a busy machine). Returns (runs,
+    error or None)."""
     runs = [first] if first else []
     while len(runs) < args.repeat and (always or not runs
                                        or runs[-1]["seconds"] < REPEAT_BELOW_SECONDS):
