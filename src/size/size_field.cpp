@@ -99,23 +99,21 @@ std::vector<double> vertex_areas(const SurfaceMesh& s) {
 }  // namespace
 
 bool sizes_vary(const SurfaceMesh& surface, const std::vector<double>& sizes) {
-  std::vector<double> used;
-  std::vector<std::pair<double, double>> by_area;  // (h_v, area at v)
+  std::vector<std::pair<double, double>> used;  // (h_v, area at v) of the used vertices
   const std::vector<double> area = vertex_areas(surface);
   double total_area = 0;
   for (std::size_t v = 0; v < sizes.size(); ++v)
     if (sizes[v] > 0) {
-      used.push_back(sizes[v]);
-      by_area.emplace_back(sizes[v], area[v]);
+      used.emplace_back(sizes[v], area[v]);
       total_area += area[v];
     }
   if (used.size() < 20) return false;
-  std::sort(used.begin(), used.end());
-  const double p5 = used[used.size() / 20], p95 = used[used.size() - 1 - used.size() / 20];
+  std::sort(used.begin(), used.end());  // by h_v first
+  const double p5 = used[used.size() / 20].first;
+  const double p95 = used[used.size() - 1 - used.size() / 20].first;
   if (p95 > 3.0 * p5) return true;
   if (!(total_area > 0)) return false;
-  std::sort(by_area.begin(), by_area.end());
-  return weighted_quantile(by_area, total_area, 0.95) > 4.0 * p5;
+  return weighted_quantile(used, total_area, 0.95) > 4.0 * p5;
 }
 
 SizeField SizeField::uniform(double h) { return SizeField(h, nullptr, 1.0); }
