@@ -2,6 +2,7 @@
 // make the CGAL Surface_mesh well defined), then the exact geometric ones.
 #include "io/validate_surface.h"
 
+#include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Side_of_triangle_mesh.h>
@@ -414,6 +415,17 @@ void check_no_self_intersections(const Context& c, const Mesh& mesh) {
                                                         "intersecting pairs"));
 }
 
+// The triangles in file order and vertex order, reversed as `mesh` is.
+std::vector<Triangle> triangles_as_in(const Mesh& mesh, std::vector<Triangle> triangles) {
+  for (std::size_t f = 0; f < triangles.size(); ++f) {
+    Triangle& t = triangles[f];
+    auto h = mesh.halfedge(Mesh::Face_index(static_cast<Mesh::size_type>(f)));
+    while (static_cast<int>(mesh.source(h).idx()) != t[0]) h = mesh.next(h);
+    if (static_cast<int>(mesh.target(h).idx()) != t[1]) std::swap(t[1], t[2]);
+  }
+  return triangles;
+}
+
 // CGAL's does_bound_a_volume also accepts a surface whose outer shells all
 // face inward (it bounds the unbounded complement); the outer shells share
 // one orientation then, and the topmost vertex lies on an outer shell.
@@ -421,12 +433,40 @@ bool bounds_volume_outward(const Mesh& mesh) {
   return PMP::does_bound_a_volume(mesh) && PMP::is_outward_oriented(mesh);
 }
 
+// Names the shells that face inward: those whose faces reorienting a copy
+// reverses. Reports at the first such face, with how many faces and shells.
+[[noreturn]] void reject_inward(const Context& c, const Mesh& mesh,
+                                const std::vector<Triangle>& triangles) {
+  Mesh oriented = mesh;
+  PMP::orient_to_bound_a_volume(oriented);
+  if (!bounds_volume_outward(oriented)) c.at_file("cannot orient the surface to bound a volume");
+  const std::vector<Triangle> outward = triangles_as_in(oriented, triangles);
+  auto shell = oriented.add_property_map<Mesh::Face_index, std::size_t>("f:shell", 0).first;
+  const std::size_t shells = PMP::connected_components(oriented, shell);
+  std::vector<bool> shell_inward(shells, false);
+  std::size_t first = triangles.size(), faces = 0;
+  for (std::size_t f = 0; f < triangles.size(); ++f) {
+    if (outward[f] == triangles[f]) continue;
+    first = std::min(first, f);
+    ++faces;
+    shell_inward[shell[Mesh::Face_index(static_cast<Mesh::size_type>(f))]] = true;
+  }
+  const auto inward = std::count(shell_inward.begin(), shell_inward.end(), true);
+  c.at_face(first, "inward orientation at face " + str(static_cast<long long>(first)) + ": " +
+                       (inward == 1 ? "its shell (" : str(inward) + " shells (") +
+                       str(static_cast<long long>(faces)) + " of " +
+                       str(static_cast<long long>(triangles.size())) + " faces, " +
+                       str(static_cast<long long>(shells)) +
+                       (shells == 1 ? " shell" : " shells") +
+                       " in all) faces the wrong way, its normals into the volume; use --orient "
+                       "to reorient it");
+}
+
 // True when `mesh` had to be (and was) reoriented to bound its volume.
-bool orient_outward(const Context& c, Mesh& mesh, bool orient) {
+bool orient_outward(const Context& c, Mesh& mesh, const std::vector<Triangle>& triangles,
+                    bool orient) {
   if (bounds_volume_outward(mesh)) return false;
-  if (!orient)
-    c.at_file("inward orientation: the surface does not bound a volume with outward normals "
-              "(a shell faces the wrong way); use --orient to reorient it");
+  if (!orient) reject_inward(c, mesh, triangles);
   PMP::orient_to_bound_a_volume(mesh);
   if (!bounds_volume_outward(mesh)) c.at_file("cannot orient the surface to bound a volume");
   return true;
@@ -447,17 +487,6 @@ void check_holes_outside(const Context& c, const Mesh& mesh) {
                           ": tetfront meshes all that the surface bounds (a cavity is a closed "
                           "inner surface)");
   }
-}
-
-// The triangles in file order and vertex order, reversed as `mesh` is.
-std::vector<Triangle> triangles_as_in(const Mesh& mesh, std::vector<Triangle> triangles) {
-  for (std::size_t f = 0; f < triangles.size(); ++f) {
-    Triangle& t = triangles[f];
-    auto h = mesh.halfedge(Mesh::Face_index(static_cast<Mesh::size_type>(f)));
-    while (static_cast<int>(mesh.source(h).idx()) != t[0]) h = mesh.next(h);
-    if (static_cast<int>(mesh.target(h).idx()) != t[1]) std::swap(t[1], t[2]);
-  }
-  return triangles;
 }
 
 }  // namespace
@@ -483,7 +512,7 @@ SurfaceMesh validate_soup(const Soup& soup, const std::string& name, bool orient
   check_no_coincident_vertices(c, triangles);
   Mesh mesh = build_mesh(c, triangles);
   check_no_self_intersections(c, mesh);
-  if (orient_outward(c, mesh, orient)) triangles = triangles_as_in(mesh, std::move(triangles));
+  if (orient_outward(c, mesh, triangles, orient)) triangles = triangles_as_in(mesh, std::move(triangles));
   check_holes_outside(c, mesh);
   return SurfaceMesh{soup.points, std::move(triangles), soup.face_markers};
 }

@@ -28,7 +28,8 @@ namespace tetfront::io {
 //   unused vertex        NAME:LINE: error: unused vertex 8 ...
 //   coincident vertices  NAME:LINE: error: duplicated vertices 0 and 3 (identical coordinates ...)
 //   self-intersection    NAME:LINE: error: self-intersection between faces 2 and 16 ...
-//   inward               NAME: error: inward orientation: ... use --orient to reorient it
+//   inward               NAME:LINE: error: inward orientation at face 12: its shell (12 of 24
+//                        faces, 2 shells in all) faces the wrong way, ... use --orient ...
 // Edge-manifoldness is checked before closedness, so that a fin on an edge
 // is named as the non-manifold edge it makes, not as its open edges.
 //

@@ -609,7 +609,8 @@ TEST_CASE("each surface defect is named with its element", "[io][validate]") {
   }
   SECTION("inward orientation") {
     for (auto& f : faces) std::swap(f[1], f[2]);
-    check_rejected(off_text(points, faces), "inward orientation");
+    check_rejected(off_text(points, faces),
+                   "inward orientation at face 0: its shell (12 of 12 faces, 1 shell in all)");
   }
 }
 
@@ -635,6 +636,10 @@ TEST_CASE("several shells, orientation and --orient", "[io][validate]") {
     Faces wrong = cube_faces();
     for (const auto& f : cube_faces(8)) wrong.push_back(f);
     CHECK_THROWS_WITH(read_bytes(off_text(points, wrong), "off"), Contains("inward orientation") && Contains("--orient"));
+    // Named by its first face and line (OFF, counts, 16 vertices: face 12 on line 31).
+    check_rejected(off_text(points, wrong),
+                   ":31: error: inward orientation at face 12: its shell (12 of 24 faces, 2 "
+                   "shells in all) faces the wrong way");
     const SurfaceMesh s = read_bytes(off_text(points, wrong), "off", true);
     for (std::size_t f = 0; f < faces.size(); ++f)
       CHECK(s.triangles[f] == Triangle{int(faces[f][0]), int(faces[f][1]), int(faces[f][2])});
