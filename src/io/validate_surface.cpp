@@ -458,8 +458,9 @@ bool bounds_volume_outward(const Mesh& mesh) {
                        str(static_cast<long long>(triangles.size())) + " faces, " +
                        str(static_cast<long long>(shells)) +
                        (shells == 1 ? " shell" : " shells") +
-                       " in all) faces the wrong way, its normals into the volume; use --orient "
-                       "to reorient it");
+                       (inward == 1 ? " in all) faces the wrong way, its normals"
+                                    : " in all) face the wrong way, their normals") +
+                       " into the volume; use --orient to reorient it");
 }
 
 // True when `mesh` had to be (and was) reoriented to bound its volume.

@@ -645,6 +645,17 @@ TEST_CASE("several shells, orientation and --orient", "[io][validate]") {
       CHECK(s.triangles[f] == Triangle{int(faces[f][0]), int(faces[f][1]), int(faces[f][2])});
     CHECK(s.points == points);
   }
+  SECTION("two cavities facing outward are named together") {
+    auto three = outer;  // cavities [0.5, 1] and [2, 2.5] in the cube [0, 3]
+    for (const Point3& p : cube_points(0.5, 1)) three.push_back(p);
+    for (const Point3& p : cube_points(2, 2.5)) three.push_back(p);
+    Faces wrong = cube_faces();
+    for (const auto& f : cube_faces(8)) wrong.push_back(f);
+    for (const auto& f : cube_faces(16)) wrong.push_back(f);
+    check_rejected(off_text(three, wrong),
+                   "inward orientation at face 12: 2 shells (24 of 36 faces, 3 shells in all) "
+                   "face the wrong way, their normals into the volume");
+  }
   SECTION("an inward cube is reversed triangle by triangle with orient") {
     Faces inward = cube_faces();
     for (auto& f : inward) std::swap(f[1], f[2]);
