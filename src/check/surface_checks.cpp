@@ -11,6 +11,7 @@
 #include <tuple>
 
 #include "check/defect_log.h"
+#include "io/shell_orientation.h"
 #include "io/union_find.h"
 #include "kernel.h"
 #include "predicates/triangle_pair.h"
@@ -289,11 +290,26 @@ class SurfaceChecker {
       mesh.add_face(Mesh::Vertex_index(t[0]), Mesh::Vertex_index(t[1]), Mesh::Vertex_index(t[2]));
     const bool outward = PMP::does_bound_a_volume(mesh) && PMP::is_outward_oriented(mesh);
     log_.figure("outward", outward ? "yes" : "no", outward ? 1.0 : 0.0);
-    if (!outward)
-      log_.note(inward, {}, [] {
-        return std::string("a shell faces the wrong way (inward, or nested with the wrong orientation)");
-      });
+    if (!outward) note_wrong_shells(mesh, inward);
     if (holes >= 0) check_holes_outside(mesh, holes);
+  }
+
+  // One defect per shell that faces the wrong way (inward, or nested with
+  // the wrong orientation), named by its first face.
+  template <class Mesh>
+  void note_wrong_shells(const Mesh& mesh, int inward) {
+    const io::ShellOrientation o = io::shells_facing_wrong_way(mesh);
+    if (!o.orientable || o.wrong.empty()) {
+      log_.note(inward, {}, [] { return std::string("no reorientation of its shells bounds a volume"); });
+      return;
+    }
+    for (const io::WrongShell& w : o.wrong)
+      log_.note(inward, {static_cast<long long>(w.first_face)}, [&] {
+        return "the shell of face " + std::to_string(w.first_face) + " (" +
+               std::to_string(w.faces) + " faces; " + std::to_string(o.shells) +
+               (o.shells == 1 ? " shell" : " shells") +
+               " in all) faces the wrong way: its normals point into the volume";
+      });
   }
 
   // A hole must lie outside what the surface bounds (CGAL's exact side test;

@@ -2,7 +2,6 @@
 // make the CGAL Surface_mesh well defined), then the exact geometric ones.
 #include "io/validate_surface.h"
 
-#include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Side_of_triangle_mesh.h>
@@ -16,6 +15,7 @@
 #include <tuple>
 #include <utility>
 
+#include "io/shell_orientation.h"
 #include "io/union_find.h"
 #include "kernel.h"
 
@@ -433,41 +433,28 @@ bool bounds_volume_outward(const Mesh& mesh) {
   return PMP::does_bound_a_volume(mesh) && PMP::is_outward_oriented(mesh);
 }
 
-// Names the shells that face inward: those whose faces reorienting a copy
-// reverses. Reports at the first such face, with how many faces and shells.
-[[noreturn]] void reject_inward(const Context& c, const Mesh& mesh,
-                                const std::vector<Triangle>& triangles) {
-  Mesh oriented = mesh;
-  PMP::orient_to_bound_a_volume(oriented);
-  if (!bounds_volume_outward(oriented)) c.at_file("cannot orient the surface to bound a volume");
-  const std::vector<Triangle> outward = triangles_as_in(oriented, triangles);
-  auto shell = oriented.add_property_map<Mesh::Face_index, std::size_t>("f:shell", 0).first;
-  const std::size_t shells = PMP::connected_components(oriented, shell);
-  std::vector<bool> shell_inward(shells, false);
-  std::size_t first = triangles.size(), faces = 0;
-  for (std::size_t f = 0; f < triangles.size(); ++f) {
-    if (outward[f] == triangles[f]) continue;
-    first = std::min(first, f);
-    ++faces;
-    shell_inward[shell[Mesh::Face_index(static_cast<Mesh::size_type>(f))]] = true;
-  }
-  const auto inward = std::count(shell_inward.begin(), shell_inward.end(), true);
-  c.at_face(first, "inward orientation at face " + str(static_cast<long long>(first)) + ": " +
-                       (inward == 1 ? "its shell (" : str(inward) + " shells (") +
-                       str(static_cast<long long>(faces)) + " of " +
-                       str(static_cast<long long>(triangles.size())) + " faces, " +
-                       str(static_cast<long long>(shells)) +
-                       (shells == 1 ? " shell" : " shells") +
-                       (inward == 1 ? " in all) faces the wrong way, its normals"
-                                    : " in all) face the wrong way, their normals") +
+// Names the shells that face the wrong way, at the first one's first face.
+[[noreturn]] void reject_inward(const Context& c, const Mesh& mesh) {
+  const ShellOrientation o = shells_facing_wrong_way(mesh);
+  if (!o.orientable || o.wrong.empty()) c.at_file("cannot orient the surface to bound a volume");
+  std::size_t faces = 0;
+  for (const WrongShell& w : o.wrong) faces += w.faces;
+  const auto count = [](std::size_t n) { return str(static_cast<long long>(n)); };
+  const bool one = o.wrong.size() == 1;
+  const std::size_t first = o.wrong.front().first_face;
+  c.at_face(first, "inward orientation at face " + count(first) + ": " +
+                       (one ? "its shell (" : count(o.wrong.size()) + " shells (") + count(faces) +
+                       " of " + count(mesh.number_of_faces()) + " faces, " + count(o.shells) +
+                       (o.shells == 1 ? " shell" : " shells") +
+                       (one ? " in all) faces the wrong way, its normals"
+                            : " in all) face the wrong way, their normals") +
                        " into the volume; use --orient to reorient it");
 }
 
 // True when `mesh` had to be (and was) reoriented to bound its volume.
-bool orient_outward(const Context& c, Mesh& mesh, const std::vector<Triangle>& triangles,
-                    bool orient) {
+bool orient_outward(const Context& c, Mesh& mesh, bool orient) {
   if (bounds_volume_outward(mesh)) return false;
-  if (!orient) reject_inward(c, mesh, triangles);
+  if (!orient) reject_inward(c, mesh);
   PMP::orient_to_bound_a_volume(mesh);
   if (!bounds_volume_outward(mesh)) c.at_file("cannot orient the surface to bound a volume");
   return true;
@@ -513,7 +500,7 @@ SurfaceMesh validate_soup(const Soup& soup, const std::string& name, bool orient
   check_no_coincident_vertices(c, triangles);
   Mesh mesh = build_mesh(c, triangles);
   check_no_self_intersections(c, mesh);
-  if (orient_outward(c, mesh, triangles, orient)) triangles = triangles_as_in(mesh, std::move(triangles));
+  if (orient_outward(c, mesh, orient)) triangles = triangles_as_in(mesh, std::move(triangles));
   check_holes_outside(c, mesh);
   return SurfaceMesh{soup.points, std::move(triangles), soup.face_markers};
 }

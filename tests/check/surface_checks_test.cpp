@@ -79,6 +79,46 @@ TEST_CASE("check_surface: hole points inside, on and outside the volume", "[chec
   }
 }
 
+TEST_CASE("check_surface names each shell that faces the wrong way", "[check][surface]") {
+  // The cube [0, 4]^3 with cavities [1, 2]^3 and [2.5, 3.5]^3 (faces 12-23, 24-35).
+  SurfaceSoup s;
+  for (const double scale : {4.0, 1.0, 1.0}) {
+    const SurfaceSoup cube = unit_cube();
+    const double shift = s.points.empty() ? 0.0 : (s.points.size() == 8 ? 1.0 : 2.5);
+    const long long base = static_cast<long long>(s.points.size());
+    for (const auto& p : cube.points)
+      s.points.push_back({p[0] * scale + shift, p[1] * scale + shift, p[2] * scale + shift});
+    for (const auto& f : cube.faces) s.faces.push_back({f[0] + base, f[1] + base, f[2] + base});
+  }
+  const auto wrong_shells = [&](const SurfaceSoup& soup) {
+    const CheckReport r = tetfront::check_surface(soup);
+    const tetfront::DefectClass* c = r.find("not_outward");
+    REQUIRE(c != nullptr);
+    return *c;
+  };
+  SECTION("cavities facing outward: one defect each, by first face") {
+    const tetfront::DefectClass c = wrong_shells(s);
+    CHECK(c.count == 2);
+    REQUIRE(c.first.size() == 2);
+    CHECK(c.first[0].indices == std::vector<long long>{12});
+    CHECK(c.first[1].indices == std::vector<long long>{24});
+    CHECK(c.first[1].text == "the shell of face 24 (12 faces; 3 shells in all) faces the wrong way: "
+                             "its normals point into the volume");
+  }
+  SECTION("one cavity turned into the cavity: the other is the one named") {
+    for (std::size_t f = 12; f < 24; ++f) std::swap(s.faces[f][1], s.faces[f][2]);
+    const tetfront::DefectClass c = wrong_shells(s);
+    CHECK(c.count == 1);
+    REQUIRE(c.first.size() == 1);
+    CHECK(c.first[0].indices == std::vector<long long>{24});
+  }
+  SECTION("both turned: valid") {
+    for (std::size_t f = 12; f < 36; ++f) std::swap(s.faces[f][1], s.faces[f][2]);
+    CHECK(wrong_shells(s).count == 0);
+    CHECK(tetfront::check_surface(s).valid());
+  }
+}
+
 TEST_CASE("tetfront check SURFACE.poly tests its holes", "[check][surface][cli]") {
   const TempDir dir;
   const SurfaceSoup cube = unit_cube();
