@@ -18,7 +18,7 @@ flags=(-std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recov
        -I"$root/src" -I"$root/include" -DCGAL_DISABLE_ROUNDING_MATH_CHECK)
 sources=("$root"/src/io/tet_mesh_io.cpp "$root"/src/io/read_tet_formats.cpp
          "$root"/src/io/read_surface.cpp "$root"/src/io/validate_surface.cpp
-         "$root"/src/io/surface_api.cpp
+         "$root"/src/io/surface_api.cpp "$root"/src/io/shell_orientation.cpp
          "$root"/src/quality/tet_metrics.cpp "$root"/src/predicates/*.cpp "$root"/src/check/*.cpp
          "$root"/src/io/read_abaqus.cpp "$root"/src/io/write_abaqus.cpp "$root"/src/elements/*.cpp
          "$root"/src/numerics/p2_jacobian.cpp "$root"/src/io/inflate.cpp

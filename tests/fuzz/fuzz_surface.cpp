@@ -27,7 +27,7 @@ namespace {
 
 const std::string kFormat = TETFRONT_FUZZ_FORMAT;
 const std::string kName = "fuzz." + kFormat;
-const std::string kInward = kName + ": error: inward orientation:";
+const std::string kInward = ": error: inward orientation at face ";  // after NAME[:LINE]
 const std::string kInconsistent = ": error: inconsistent orientation at face";
 const std::string kHole = ": error: hole ";
 
@@ -137,7 +137,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (oriented.surface) passes_without_orient(*oriented.surface);
     return 0;
   }
-  if (plain.error.compare(0, kInward.size(), kInward) != 0) {
+  if (plain.error.compare(0, kName.size(), kName) != 0 ||
+      plain.error.find(kInward) == std::string::npos) {
     if (oriented.error != plain.error)
       finding("--orient changed the error '" + plain.error + "' to '" + oriented.error + "'");
     return 0;
