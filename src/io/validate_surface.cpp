@@ -415,17 +415,6 @@ void check_no_self_intersections(const Context& c, const Mesh& mesh) {
                                                         "intersecting pairs"));
 }
 
-// The triangles in file order and vertex order, reversed as `mesh` is.
-std::vector<Triangle> triangles_as_in(const Mesh& mesh, std::vector<Triangle> triangles) {
-  for (std::size_t f = 0; f < triangles.size(); ++f) {
-    Triangle& t = triangles[f];
-    auto h = mesh.halfedge(Mesh::Face_index(static_cast<Mesh::size_type>(f)));
-    while (static_cast<int>(mesh.source(h).idx()) != t[0]) h = mesh.next(h);
-    if (static_cast<int>(mesh.target(h).idx()) != t[1]) std::swap(t[1], t[2]);
-  }
-  return triangles;
-}
-
 // CGAL's does_bound_a_volume also accepts a surface whose outer shells all
 // face inward (it bounds the unbounded complement); the outer shells share
 // one orientation then, and the topmost vertex lies on an outer shell.
@@ -475,6 +464,17 @@ void check_holes_outside(const Context& c, const Mesh& mesh) {
                           ": tetfront meshes all that the surface bounds (a cavity is a closed "
                           "inner surface)");
   }
+}
+
+// The triangles in file order and vertex order, reversed as `mesh` is.
+std::vector<Triangle> triangles_as_in(const Mesh& mesh, std::vector<Triangle> triangles) {
+  for (std::size_t f = 0; f < triangles.size(); ++f) {
+    Triangle& t = triangles[f];
+    auto h = mesh.halfedge(Mesh::Face_index(static_cast<Mesh::size_type>(f)));
+    while (static_cast<int>(mesh.source(h).idx()) != t[0]) h = mesh.next(h);
+    if (static_cast<int>(mesh.target(h).idx()) != t[1]) std::swap(t[1], t[2]);
+  }
+  return triangles;
 }
 
 }  // namespace
