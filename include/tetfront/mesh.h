@@ -31,6 +31,13 @@ struct SurfaceMesh {
 //   everywhere); a mesh of a SurfaceMesh has its triangle_markers.
 // - tet_stage: the step that made each tet (may be empty): 1 or 2 for the
 //   advancing front's stages, 3 for a tet made by the optimisation's moves.
+// - tet_regions: a region label per tet, or empty (label 1 everywhere). A
+//   mesh of a SurfaceMesh with several solids (closed shells that are not
+//   each other's cavities) labels their tets 1, 2, ... in the order of each
+//   solid's first input triangle; with one solid it is empty. Written as
+//   Medit's tet reference, VTK's "region" cell data, TetGen's tet attribute,
+//   a Gmsh volume entity and physical group per label, an Abaqus element set
+//   per label; kept by the optimisation (a new tet takes its old tets' label).
 // - tet_edge_nodes, boundary_edge_nodes: empty for a linear mesh. A
 //   second-order (10-node) mesh has a node per edge, shared by the elements
 //   around it: per tet, the nodes of its edges in kTetEdges order; per
@@ -43,6 +50,7 @@ struct TetMesh {
   std::vector<Triangle> boundary;
   std::vector<int> boundary_markers;
   std::vector<std::uint8_t> tet_stage;
+  std::vector<int> tet_regions;
   std::vector<std::array<int, 6>> tet_edge_nodes;
   std::vector<std::array<int, 3>> boundary_edge_nodes;
 };

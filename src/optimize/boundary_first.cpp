@@ -31,6 +31,7 @@ BoundaryFirst boundary_vertices_first(const TetMesh& mesh) {
   out.mesh.boundary = renumber(mesh.boundary);
   out.mesh.boundary_markers = mesh.boundary_markers;
   out.mesh.tet_stage = mesh.tet_stage;
+  out.mesh.tet_regions = mesh.tet_regions;
   return out;
 }
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "quality/tet_metrics.h"
 
@@ -63,10 +65,16 @@ TetComplex::TetComplex(const TetMesh& mesh, int fixed_vertices)
     : tets_of_vertex_(mesh.points.size()),
       changed_at_(mesh.points.size(), 1),
       fixed_vertices_(fixed_vertices) {
+  if (!mesh.tet_regions.empty() && mesh.tet_regions.size() != mesh.tets.size())
+    throw std::invalid_argument("TetComplex: tet_regions has " +
+                                std::to_string(mesh.tet_regions.size()) + " entries for " +
+                                std::to_string(mesh.tets.size()) + " tets");
+  has_regions_ = !mesh.tet_regions.empty();
   points_.reserve(mesh.points.size());
   for (const Point3& p : mesh.points) points_.emplace_back(p[0], p[1], p[2]);
   for (std::size_t t = 0; t < mesh.tets.size(); ++t)
-    add_tet(mesh.tets[t], mesh.tet_stage.empty() ? 0 : mesh.tet_stage[t]);
+    add_tet(mesh.tets[t], mesh.tet_stage.empty() ? 0 : mesh.tet_stage[t],
+            has_regions_ ? mesh.tet_regions[t] : 1);
   floor_ = {1.0, 1.0};
   double smallest_angle = M_PI;
   for (std::size_t t = 0; t < tets_.size(); ++t) {
@@ -79,11 +87,12 @@ TetComplex::TetComplex(const TetMesh& mesh, int fixed_vertices)
   floor_.sine = std::min(1.0, dihedral_sine_ratio(smallest_angle));
 }
 
-void TetComplex::add_tet(const Tet& t, std::uint8_t stage) {
+void TetComplex::add_tet(const Tet& t, std::uint8_t stage, int region) {
   const int id = int(tets_.size());
   tets_.push_back(t);
   alive_.push_back(true);
   stage_.push_back(stage);
+  region_.push_back(region);
   shape_.push_back(tet_shape(points_[t[0]], points_[t[1]], points_[t[2]], points_[t[3]]));
   for (int v : t) tets_of_vertex_[v].push_back(id);
 }
@@ -136,6 +145,7 @@ void TetComplex::apply(const Replacement& r, std::uint8_t stage) {
 
 void TetComplex::replace(const std::vector<int>& old, const std::vector<Tet>& fresh,
                          std::uint8_t stage) {
+  const int region = old.empty() ? 1 : region_[old.front()];
   for (int t : old) {
     alive_[t] = false;
     touch(tets_[t]);
@@ -144,7 +154,7 @@ void TetComplex::replace(const std::vector<int>& old, const std::vector<Tet>& fr
       around.erase(std::find(around.begin(), around.end(), t));
     }
   }
-  for (const Tet& t : fresh) add_tet(t, stage);
+  for (const Tet& t : fresh) add_tet(t, stage, region);
 }
 
 TetMesh TetComplex::to_tet_mesh(const std::vector<Triangle>& boundary) const {
@@ -163,6 +173,7 @@ TetMesh TetComplex::to_tet_mesh(const std::vector<Triangle>& boundary) const {
     for (int& v : tet) v = new_index[v];
     mesh.tets.push_back(tet);
     mesh.tet_stage.push_back(stage_[t]);
+    if (has_regions_) mesh.tet_regions.push_back(region_[t]);
   }
   return mesh;
 }

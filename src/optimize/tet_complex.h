@@ -85,7 +85,7 @@ class TetComplex {
   TetMesh to_tet_mesh(const std::vector<Triangle>& boundary) const;
 
  private:
-  void add_tet(const Tet& t, std::uint8_t stage);
+  void add_tet(const Tet& t, std::uint8_t stage, int region);
   void touch(const Tet& t) {
     ++changes_;
     for (int v : t) changed_at_[v] = changes_;
@@ -96,6 +96,11 @@ class TetComplex {
   std::vector<bool> alive_;
   std::vector<TetShape> shape_;
   std::vector<std::uint8_t> stage_;
+  // Per tet, its TetMesh::tet_regions label (1 without). A move's new tets
+  // take its first old tet's: the tets a move replaces share interior faces,
+  // so they are of one region.
+  std::vector<int> region_;
+  bool has_regions_ = false;  // the mesh given had tet_regions, so to_tet_mesh's has
   std::vector<std::vector<int>> tets_of_vertex_;
   std::vector<long> changed_at_;  // per vertex, changes_ at its star's last change
   long changes_ = 1;

@@ -321,6 +321,10 @@ QualityReport measure_quality_as_given(const TetMesh& mesh) {
   report.edge_nodes = count_edge_nodes(mesh);
   report.vertices = mesh.points.size() - report.edge_nodes;
   report.tets = mesh.tets.size();
+  std::vector<int> labels = mesh.tet_regions;
+  std::sort(labels.begin(), labels.end());
+  report.regions = std::max<std::size_t>(
+      1, std::unique(labels.begin(), labels.end()) - labels.begin());
   const auto edges = unique_edges(mesh);
   report.edges = edges.rest.size();
   report.faces = count_unique_faces(mesh);
@@ -372,6 +376,7 @@ std::string format_table(const QualityReport& r) {
   std::string out;
   out += "vertices " + std::to_string(r.vertices) + "  edges " + std::to_string(r.edges) +
          "  faces " + std::to_string(r.faces) + "  tets " + std::to_string(r.tets) +
+         (r.regions > 1 ? "  regions " + std::to_string(r.regions) : "") +
          (r.edge_nodes ? "  (second order: " + std::to_string(r.edge_nodes) + " edge nodes)" : "") +
          "\n";
   out += pad("", 10);
@@ -402,6 +407,7 @@ io::JsonObject to_json_object(const QualityReport& r) {
   io::JsonObject object;
   object.add("vertices", r.vertices).add("edges", r.edges).add("faces", r.faces);
   object.add("edge_nodes", r.edge_nodes);
+  object.add("regions", r.regions);
   object.add("tets", r.tets).add("dihedrals_below_10_deg", r.dihedrals_below_10_deg);
   object.add("tets_with_dihedral_below_10_deg", r.tets_with_dihedral_below_10_deg);
   object.add("edge_length", stats_json(r.edge_length));

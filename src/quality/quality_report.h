@@ -41,6 +41,7 @@ BoundaryFaceReport measure_boundary_faces(const TetMesh& mesh);
 struct QualityReport {
   std::size_t vertices = 0, edges = 0, faces = 0, tets = 0;  // unique edges and triangles
   std::size_t edge_nodes = 0;  // of a second-order mesh (not among the vertices)
+  std::size_t regions = 1;     // distinct TetMesh::tet_regions labels (1 without)
   Stats edge_length;  // ℓ, over unique edges
   Stats volume;       // V, signed: an inverted tet shows as a negative minimum
   Stats sigma_min;    // σ_min, minimum solid angle / that of the regular tet

@@ -5,9 +5,11 @@
 #include <cmath>
 #include <functional>
 #include <memory>
+#include <numeric>
 #include <stdexcept>
 
 #include "certify/certificate.h"
+#include "elements/solid_regions.h"
 #include "numerics/power_of_two_scale.h"
 #include "optimize/boundary_first.h"
 #include "optimize/optimize_mesh.h"
@@ -49,6 +51,22 @@ double mean_edge_length(const SurfaceMesh& s) {
 // The scale of try k: 1, then 1 + δ_k.
 double scale_of_try(const Options& o, int k) {
   return k == 0 ? 1.0 : 1.0 + o.restart_deltas[(k - 1) % o.restart_deltas.size()];
+}
+
+// Whether the surface's triangles form more than one edge-connected shell
+// (else the mesh is one solid, and solid_regions need not run).
+bool has_several_shells(const SurfaceMesh& surface) {
+  std::vector<int> parent(surface.points.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  const auto root = [&](int v) {
+    while (parent[v] != v) v = parent[v] = parent[parent[v]];
+    return v;
+  };
+  for (const Triangle& t : surface.triangles)
+    for (int i = 1; i < 3; ++i) parent[root(t[i])] = root(t[0]);
+  for (const Triangle& t : surface.triangles)
+    if (root(t[0]) != root(surface.triangles.front()[0])) return true;
+  return false;
 }
 
 // The paper's constant h_E, or the graded field (see Options::size_mode).
@@ -316,6 +334,9 @@ MeshResult mesh_surface_with_clock(const SurfaceMesh& surface, const Options& op
   }
   // The boundary is the input's triangles, in its order: so are its markers.
   result.mesh.boundary_markers = surface.triangle_markers;
+  // A partial mesh's pieces are no solids.
+  if (result.converged && has_several_shells(surface))
+    result.mesh.tet_regions = elements::solid_regions(result.mesh);
   // On the returned coordinates: a Steiner point scaled back to a
   // subnormal one would have rounded.
   if (options.element_order == 2) result.mesh = make_second_order(result.mesh);

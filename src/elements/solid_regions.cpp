@@ -1,0 +1,83 @@
+#include "elements/solid_regions.h"
+
+#include <algorithm>
+#include <array>
+#include <numeric>
+
+namespace tetfront::elements {
+namespace {
+
+// Union-find over tet indices, each root the lowest tet of its set.
+class TetSets {
+ public:
+  explicit TetSets(std::size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), 0); }
+  int root(int t) {
+    while (parent_[t] != t) t = parent_[t] = parent_[parent_[t]];
+    return t;
+  }
+  void join(int a, int b) {
+    a = root(a);
+    b = root(b);
+    if (a != b) parent_[std::max(a, b)] = std::min(a, b);
+  }
+
+ private:
+  std::vector<int> parent_;
+};
+
+using FaceKey = std::array<int, 3>;  // sorted corners
+
+FaceKey face_key(int a, int b, int c) {
+  FaceKey k{a, b, c};
+  std::sort(k.begin(), k.end());
+  return k;
+}
+
+// Each face of each tet with its tet, sorted by face: a face that two tets
+// share comes twice in a row.
+std::vector<std::pair<FaceKey, int>> tet_faces(const TetMesh& mesh) {
+  std::vector<std::pair<FaceKey, int>> faces;
+  faces.reserve(4 * mesh.tets.size());
+  for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
+    const Tet& v = mesh.tets[t];
+    for (int skip = 0; skip < 4; ++skip) {
+      std::array<int, 3> f{};
+      for (int i = 0, j = 0; i < 4; ++i)
+        if (i != skip) f[j++] = v[i];
+      faces.emplace_back(face_key(f[0], f[1], f[2]), int(t));
+    }
+  }
+  std::sort(faces.begin(), faces.end());
+  return faces;
+}
+
+}  // namespace
+
+std::vector<int> solid_regions(const TetMesh& mesh) {
+  const std::size_t n = mesh.tets.size();
+  if (n == 0) return {};
+  TetSets sets(n);
+  const std::vector<std::pair<FaceKey, int>> faces = tet_faces(mesh);
+  for (std::size_t i = 1; i < faces.size(); ++i)
+    if (faces[i].first == faces[i - 1].first) sets.join(faces[i].second, faces[i - 1].second);
+  // Labels in the order of each solid's lowest boundary triangle.
+  std::vector<int> label_of_root(n, 0);
+  int labels = 0;
+  for (const Triangle& tri : mesh.boundary) {
+    const FaceKey key = face_key(tri[0], tri[1], tri[2]);
+    const auto it = std::lower_bound(faces.begin(), faces.end(), std::make_pair(key, -1));
+    if (it == faces.end() || it->first != key) continue;  // no tet's face
+    const int r = sets.root(it->second);
+    if (label_of_root[r] == 0) label_of_root[r] = ++labels;
+  }
+  std::vector<int> regions(n);
+  for (std::size_t t = 0; t < n; ++t) {
+    const int r = sets.root(int(t));
+    if (label_of_root[r] == 0) label_of_root[r] = ++labels;
+    regions[t] = label_of_root[r];
+  }
+  if (labels <= 1) return {};
+  return regions;
+}
+
+}  // namespace tetfront::elements

@@ -1,0 +1,20 @@
+// The solids of a tet mesh: its tets grouped by the faces they share. Two
+// tets are in one solid when a path of tets, each sharing a face with the
+// next, joins them; a boundary triangle is a face of one tet only, so the
+// surface separates solids. A solid with cavities is one region; a solid
+// inside another's cavity is a region of its own.
+#pragma once
+#include <vector>
+
+#include "tetfront/mesh.h"
+
+namespace tetfront::elements {
+
+// Per tet, its solid's label: 1, 2, ... in the order of the lowest-index
+// boundary triangle that bounds each solid (a solid with no boundary
+// triangle, which a mesh_surface result never has, comes after them, by its
+// lowest tet). Empty when the mesh has one solid, TetMesh::tet_regions'
+// "all 1".
+std::vector<int> solid_regions(const TetMesh& mesh);
+
+}  // namespace tetfront::elements
