@@ -531,6 +531,23 @@ struct Reader {
     if (any) mesh.boundary_markers = std::move(markers);
   }
 
+  // Tet regions from the element sets named REGION_L (or REGION_MINUS_L), as
+  // tetfront writes them; a tet in none is in region 1. None when every tet
+  // ends in one region.
+  void assign_regions() {
+    std::vector<int> regions(mesh.tets.size(), 1);
+    for (const auto& [name, surface] : defined) {
+      if (surface || name.rfind("REGION_", 0) != 0) continue;
+      const std::optional<int> label = marker_in_name(name);
+      if (!label || name.find_first_not_of("0123456789", name.rfind('_') + 1) != std::string::npos)
+        continue;
+      for (int member : elements_of_set(name, InpPlace{}))
+        if (member >= 0) regions[member] = *label;
+    }
+    if (std::any_of(regions.begin(), regions.end(), [&](int r) { return r != regions.front(); }))
+      mesh.tet_regions = std::move(regions);
+  }
+
   void skip_data() {
     std::string_view line;
     while (in.next(line))
@@ -566,6 +583,7 @@ TetMesh parse_abaqus(std::string_view text, const std::string& name,
   if (!any_node) in.fail("no *NODE block");
   complete_boundary(r.mesh, name);
   r.assign_markers();
+  r.assign_regions();
   return std::move(r.mesh);
 }
 

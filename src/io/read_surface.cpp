@@ -1013,8 +1013,8 @@ void read_plc_holes_and_regions(LineReader& r, Soup& soup) {
   }
   if (!r.next()) return;
   if (plc_count(r, "the region count") > 0)
-    fail(r.where(), "region attributes are not supported: tetfront meshes the whole volume as "
-                    "one region (remove the region list)");
+    fail(r.where(), "region attributes are not supported: tetfront numbers each solid as a "
+                    "region itself (remove the region list)");
   if (r.next()) fail(r.where(), "data after the region list");
 }
 

@@ -398,22 +398,29 @@ std::vector<double> read_vtk_values(ByteCursor& in, const VtkHeader& h, std::str
 
 // Cell data after CELL_TYPES: the per-cell marker of the array named
 // boundary_marker (tetfront's) or gmsh:physical (meshio's for Gmsh's
-// physical groups), from SCALARS or FIELD arrays. Reading stops, the rest
-// ignored, at POINT_DATA, at other attributes (VECTORS, ...), or at a data
-// type not read here. Empty when there is no such array.
-std::vector<int> read_vtk_cell_markers(ByteCursor& in, const VtkHeader& h, std::size_t cells) {
-  std::vector<int> best;
-  int best_rank = 0;  // 2: boundary_marker, 1: gmsh:physical
+// physical groups), and the region of the array named region (tetfront's),
+// else of gmsh:physical, from SCALARS or FIELD arrays. Reading stops, the
+// rest ignored, at POINT_DATA, at other attributes (VECTORS, ...), or at a
+// data type not read here. Empty where there is no such array.
+struct VtkCellLabels {
+  std::vector<int> markers, regions;
+};
+
+VtkCellLabels read_vtk_cell_labels(ByteCursor& in, const VtkHeader& h, std::size_t cells) {
+  VtkCellLabels best;
+  int best_rank = 0, best_region_rank = 0;  // 2: boundary_marker or region, 1: gmsh:physical
   const auto keep = [&](std::string_view name, const std::vector<double>& values, int line) {
     const int rank = name == "boundary_marker" ? 2 : name == "gmsh:physical" ? 1 : 0;
-    if (rank <= best_rank) return;
-    std::vector<int> markers;
+    const int region_rank = name == "region" ? 2 : name == "gmsh:physical" ? 1 : 0;
+    if (rank <= best_rank && region_rank <= best_region_rank) return;
+    std::vector<int> labels;
     for (std::size_t c = 0; c < values.size(); ++c) {
       if (!(values[c] == std::floor(values[c]) && std::abs(values[c]) <= INT_MAX))
         in.fail_at(line, std::string(name) + " of cell " + std::to_string(c) + " is not an integer marker");
-      markers.push_back(int(values[c]));
+      labels.push_back(int(values[c]));
     }
-    best = std::move(markers), best_rank = rank;
+    if (region_rank > best_region_rank) best.regions = labels, best_region_rank = region_rank;
+    if (rank > best_rank) best.markers = std::move(labels), best_rank = rank;
   };
   bool in_cell_data = false;
   while (!in.at_end()) {
@@ -505,6 +512,7 @@ TetMesh parse_vtk_legacy(std::string_view bytes, const std::string& name) {
   std::vector<std::vector<long long>> cells;
   bool have_cells = false, have_types = false;
   std::vector<std::size_t> triangle_cells;  // the cells that are triangles, in order
+  std::vector<std::size_t> tet_cells;       // and those that are tets
   while (!in.at_end() && !have_types) {
     const std::string_view keyword = in.token("a section keyword");
     if (keyword == "POINTS") {
@@ -525,6 +533,7 @@ TetMesh parse_vtk_legacy(std::string_view bytes, const std::string& name) {
         const VtkCellKind kind = add_vtk_cell(mesh, types[c], v.data(), std::int64_t(v.size()), mixed);
         if (mixed) in.fail("cell " + std::to_string(c) + ": " + mixed);
         if (kind == VtkCellKind::triangle) triangle_cells.push_back(c);
+        if (kind == VtkCellKind::tet) tet_cells.push_back(c);
         if (kind == VtkCellKind::other && !is_vtk_point_or_line(types[c]))
           in.fail("cell " + std::to_string(c) + " of type " + std::to_string(types[c]) + " with " +
                   std::to_string(v.size()) +
@@ -541,9 +550,11 @@ TetMesh parse_vtk_legacy(std::string_view bytes, const std::string& name) {
   }
   if (!have_points) in.fail("no POINTS section");
   if (!have_types) in.fail(have_cells ? "no CELL_TYPES section" : "no CELLS section");
-  const std::vector<int> markers = read_vtk_cell_markers(in, header, cells.size());
-  if (!markers.empty() && triangle_cells.size() == mesh.boundary.size())
-    for (const std::size_t c : triangle_cells) mesh.boundary_markers.push_back(markers[c]);
+  const VtkCellLabels labels = read_vtk_cell_labels(in, header, cells.size());
+  if (!labels.markers.empty() && triangle_cells.size() == mesh.boundary.size())
+    for (const std::size_t c : triangle_cells) mesh.boundary_markers.push_back(labels.markers[c]);
+  if (!labels.regions.empty())
+    for (const std::size_t c : tet_cells) mesh.tet_regions.push_back(labels.regions[c]);
   complete_boundary(mesh, name);
   return mesh;
 }
@@ -573,6 +584,7 @@ TetMesh parse_tetgen(std::string_view node, const std::string& node_name, std::s
   if (corners != 4 && corners != 10) tets.fail("nodes per tet must be 4 or 10");
   const long long tet_attributes = tets.integer("an attribute count", 0, 1000, true);
   mesh.tets.reserve(tets.capped(tet_count, 10));
+  bool integral_regions = true;
   const long long last = base + static_cast<long long>(mesh.points.size()) - 1;
   for (std::size_t i = 0; i < tet_count; ++i) {
     tets.integer("a tet number", LLONG_MIN, LLONG_MAX);
@@ -585,9 +597,15 @@ TetMesh parse_tetgen(std::string_view node, const std::string& node_name, std::s
             static_cast<int>(tets.integer("a node number", base, last, true) - base);
       mesh.tet_edge_nodes.push_back(edges);
     }
-    for (long long k = 0; k < tet_attributes; ++k) tets.real("an attribute", true);
+    for (long long k = 0; k < tet_attributes; ++k) {
+      const double attribute = tets.real("an attribute", true);
+      // The first attribute is the region (TetGen -A), when it is an integer.
+      if (k == 0) integral_regions &= attribute == std::floor(attribute) && std::abs(attribute) <= INT_MAX;
+      if (k == 0 && integral_regions) mesh.tet_regions.push_back(int(attribute));
+    }
     mesh.tets.push_back(t);
   }
+  if (!integral_regions) mesh.tet_regions.clear();
   if (!face_name.empty())
     mesh.boundary = read_tetgen_faces(face, face_name, base, mesh.points.size(), corners == 10,
                                       mesh.boundary_markers, mesh.boundary_edge_nodes);

@@ -54,6 +54,9 @@ void check_writable(const TetMesh& mesh, const std::string& path) {
   if (!mesh.tet_stage.empty() && mesh.tet_stage.size() != mesh.tets.size())
     refuse("tet_stage has " + std::to_string(mesh.tet_stage.size()) + " entries for " +
            std::to_string(mesh.tets.size()) + " tets");
+  if (!mesh.tet_regions.empty() && mesh.tet_regions.size() != mesh.tets.size())
+    refuse("tet_regions has " + std::to_string(mesh.tet_regions.size()) + " entries for " +
+           std::to_string(mesh.tets.size()) + " tets");
   if (!is_second_order(mesh) && mesh.boundary_edge_nodes.empty()) return;
   if (mesh.tet_edge_nodes.size() != mesh.tets.size() ||
       mesh.boundary_edge_nodes.size() != mesh.boundary.size())
@@ -80,6 +83,10 @@ std::string lower_extension(const std::string& path) {
 // Boundary triangle i's marker: 1 when the mesh has none.
 int marker_of(const TetMesh& mesh, std::size_t i) {
   return mesh.boundary_markers.empty() ? 1 : mesh.boundary_markers[i];
+}
+
+int region_of(const TetMesh& mesh, std::size_t t) {
+  return mesh.tet_regions.empty() ? 1 : mesh.tet_regions[t];
 }
 
 template <class Cell>
@@ -113,9 +120,9 @@ void write_medit_body(const TetMesh& mesh, AtomicWriter& out) {
   }
   if (!mesh.tets.empty()) {
     out.text("Tetrahedra\n").integer(mesh.tets.size()).ch('\n');
-    for (const Tet& t : mesh.tets) {
-      put_cell_one_based(out, t);
-      out.text(" 1\n");
+    for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
+      put_cell_one_based(out, mesh.tets[t]);
+      out.ch(' ').integer(region_of(mesh, t)).ch('\n');
     }
   }
   out.text("End\n");
@@ -154,28 +161,99 @@ GmshSurfaces gmsh_surfaces(const TetMesh& mesh) {
   return g;
 }
 
+// The volume entities of a .msh: one (tag 1, physical 2 "domain") for a mesh
+// without regions, else one per distinct region label, ascending, tagged 1,
+// 2, ...; each label > 0 is also its physical tag, named "region_L".
+struct GmshVolumes {
+  bool plain = true;                         // no tet_regions
+  std::vector<int> labels;                   // of entity tag i + 1
+  std::vector<std::vector<int>> tets;        // per entity, in tet order
+  std::vector<std::vector<int>> surfaces;    // per entity, its bounding surface tags
+};
+
+// Per boundary triangle, the region of the tet it is a face of (1 if none).
+std::vector<int> triangle_regions(const TetMesh& mesh) {
+  std::map<std::array<int, 3>, int> triangle_of;
+  for (std::size_t i = 0; i < mesh.boundary.size(); ++i) {
+    std::array<int, 3> f = mesh.boundary[i];
+    std::sort(f.begin(), f.end());
+    triangle_of.emplace(f, int(i));
+  }
+  std::vector<int> regions(mesh.boundary.size(), 1);
+  for (std::size_t t = 0; t < mesh.tets.size(); ++t)
+    for (int skip = 0; skip < 4; ++skip) {
+      std::array<int, 3> f{};
+      for (int i = 0, j = 0; i < 4; ++i)
+        if (i != skip) f[j++] = mesh.tets[t][i];
+      std::sort(f.begin(), f.end());
+      const auto it = triangle_of.find(f);
+      if (it != triangle_of.end()) regions[it->second] = region_of(mesh, t);
+    }
+  return regions;
+}
+
+GmshVolumes gmsh_volumes(const TetMesh& mesh, const GmshSurfaces& surfaces) {
+  GmshVolumes g;
+  g.plain = mesh.tet_regions.empty();
+  g.labels = g.plain ? std::vector<int>{1} : mesh.tet_regions;
+  std::sort(g.labels.begin(), g.labels.end());
+  g.labels.erase(std::unique(g.labels.begin(), g.labels.end()), g.labels.end());
+  const auto entity = [&](int label) {
+    return std::lower_bound(g.labels.begin(), g.labels.end(), label) - g.labels.begin();
+  };
+  g.tets.resize(g.labels.size());
+  for (std::size_t t = 0; t < mesh.tets.size(); ++t)
+    g.tets[entity(region_of(mesh, t))].push_back(int(t));
+  g.surfaces.resize(g.labels.size());
+  if (g.plain) {
+    for (std::size_t e = 0; e < surfaces.markers.size(); ++e) g.surfaces[0].push_back(int(e) + 1);
+    return g;
+  }
+  const std::vector<int> regions = triangle_regions(mesh);
+  for (std::size_t e = 0; e < surfaces.markers.size(); ++e) {
+    std::vector<int> labels;
+    for (int i : surfaces.triangles[e]) labels.push_back(regions[i]);
+    std::sort(labels.begin(), labels.end());
+    labels.erase(std::unique(labels.begin(), labels.end()), labels.end());
+    for (int label : labels) g.surfaces[entity(label)].push_back(int(e) + 1);
+  }
+  return g;
+}
+
 // Gmsh 4.1: a surface entity per marker (gmsh_surfaces) holding its boundary
-// triangles, one volume entity (tag 1) bounded by them holding the nodes and
-// the tets. Physical names: "boundary" when every marker is 1 (or none are
-// given), else "boundary_M" per marker M > 0; the volume is physical 2, "domain".
-void write_gmsh_header(const TetMesh& mesh, const GmshSurfaces& surfaces, AtomicWriter& out) {
+// triangles, a volume entity per region (gmsh_volumes) bounded by the
+// surfaces of its triangles and holding its tets; the nodes are all on
+// volume 1. Physical names: "boundary" when every marker is 1 (or none are
+// given), else "boundary_M" per marker M > 0; the volume is physical 2,
+// "domain", or per region label L > 0 physical L, "region_L".
+void write_gmsh_header(const TetMesh& mesh, const GmshSurfaces& surfaces,
+                       const GmshVolumes& volumes, AtomicWriter& out) {
   const bool plain = surfaces.markers.size() == 1 && surfaces.markers[0] == 1;
   std::vector<int> physical;
   for (int m : surfaces.markers)
     if (m > 0) physical.push_back(m);
+  std::vector<int> volume_physical;
+  for (int label : volumes.labels)
+    if (volumes.plain || label > 0) volume_physical.push_back(volumes.plain ? 2 : label);
   out.text("$MeshFormat\n4.1 0 8\n$EndMeshFormat\n");
-  out.text("$PhysicalNames\n").integer(physical.size() + 1).ch('\n');
+  out.text("$PhysicalNames\n").integer(physical.size() + volume_physical.size()).ch('\n');
   for (int m : physical) {
     out.text("2 ").integer(m).text(" \"boundary");
     if (!plain) out.ch('_').integer(m);
     out.text("\"\n");
   }
-  out.text("3 2 \"domain\"\n$EndPhysicalNames\n");
+  for (int tag : volume_physical) {
+    out.text("3 ").integer(tag);
+    if (volumes.plain) out.text(" \"domain\"\n");
+    else out.text(" \"region_").integer(tag).text("\"\n");
+  }
+  out.text("$EndPhysicalNames\n");
   const auto box = bounding_box(mesh);
   auto put_box = [&] {
     for (const double x : box) out.ch(' ').real(x);
   };
-  out.text("$Entities\n0 0 ").integer(surfaces.markers.size()).text(" 1\n");
+  out.text("$Entities\n0 0 ").integer(surfaces.markers.size()).ch(' ');
+  out.integer(volumes.labels.size()).ch('\n');
   for (std::size_t e = 0; e < surfaces.markers.size(); ++e) {
     const int m = surfaces.markers[e];
     out.integer(e + 1LL);
@@ -183,16 +261,24 @@ void write_gmsh_header(const TetMesh& mesh, const GmshSurfaces& surfaces, Atomic
     if (m > 0) out.text(" 1 ").integer(m).text(" 0\n");  // its physical tag, no bounding curves
     else out.text(" 0 0\n");
   }
-  out.ch('1');
-  put_box();
-  out.text(" 1 2 ").integer(surfaces.markers.size());  // physical 2, bounded by the surfaces
-  for (std::size_t e = 0; e < surfaces.markers.size(); ++e) out.ch(' ').integer(e + 1LL);
-  out.text("\n$EndEntities\n");
+  for (std::size_t e = 0; e < volumes.labels.size(); ++e) {
+    const int label = volumes.labels[e];
+    out.integer(e + 1LL);
+    put_box();
+    if (volumes.plain) out.text(" 1 2 ");
+    else if (label > 0) out.text(" 1 ").integer(label).ch(' ');
+    else out.text(" 0 ");
+    out.integer(volumes.surfaces[e].size());  // bounded by its surfaces
+    for (int tag : volumes.surfaces[e]) out.ch(' ').integer(tag);
+    out.ch('\n');
+  }
+  out.text("$EndEntities\n");
 }
 
 void write_gmsh_body(const TetMesh& mesh, AtomicWriter& out) {
   const GmshSurfaces surfaces = gmsh_surfaces(mesh);
-  write_gmsh_header(mesh, surfaces, out);
+  const GmshVolumes volumes = gmsh_volumes(mesh, surfaces);
+  write_gmsh_header(mesh, surfaces, volumes, out);
   const long long n = mesh.points.size();
   out.text("$Nodes\n").integer(n ? 1 : 0).ch(' ').integer(n).ch(' ');
   out.integer(n ? 1 : 0).ch(' ').integer(n).ch('\n');
@@ -206,7 +292,9 @@ void write_gmsh_body(const TetMesh& mesh, AtomicWriter& out) {
 
   const long long triangles = mesh.boundary.size(), tets = mesh.tets.size();
   const bool second = is_second_order(mesh);
-  const long long blocks = (long long)surfaces.markers.size() + (tets ? 1 : 0);
+  long long tet_blocks = 0;
+  for (const std::vector<int>& block : volumes.tets) tet_blocks += !block.empty();
+  const long long blocks = (long long)surfaces.markers.size() + tet_blocks;
   out.text("$Elements\n").integer(blocks).ch(' ').integer(triangles + tets).ch(' ');
   out.integer(triangles + tets ? 1 : 0).ch(' ').integer(triangles + tets).ch('\n');
   long long tag = 0;
@@ -219,9 +307,11 @@ void write_gmsh_body(const TetMesh& mesh, AtomicWriter& out) {
       out.ch('\n');
     }
   }
-  if (tets) {
-    out.text(second ? "3 1 11 " : "3 1 4 ").integer(tets).ch('\n');  // 10- or 4-node tets
-    for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
+  for (std::size_t e = 0; e < volumes.tets.size(); ++e) {
+    if (volumes.tets[e].empty()) continue;
+    out.text("3 ").integer(e + 1LL).text(second ? " 11 " : " 4 ");  // 10- or 4-node tets
+    out.integer(volumes.tets[e].size()).ch('\n');
+    for (int t : volumes.tets[e]) {
       out.integer(++tag).ch(' ');
       put_cell_one_based(out, elements::tet_nodes(mesh, t, elements::kGmshTetEdges));
       out.ch('\n');
@@ -295,6 +385,11 @@ void write_vtu_cell_data(const TetMesh& mesh, AtomicWriter& out) {
   for (std::size_t i = 0; i < mesh.tets.size(); ++i)
     out.integer(mesh.tet_stage.empty() ? 0 : mesh.tet_stage[i]).ch('\n');
   close_array(out);
+  if (!mesh.tet_regions.empty()) {
+    open_array(out, "Int32", "region");
+    for (int r : mesh.tet_regions) out.integer(r).ch('\n');
+    close_array(out);
+  }
   out.text("      </CellData>\n");
 }
 
@@ -315,8 +410,9 @@ void write_vtu_body(const TetMesh& mesh, AtomicWriter& out) {
 }
 
 // VTK legacy 4.2: the tets (VTK_TETRA) and then the boundary triangles
-// (VTK_TRIANGLE), 0-based; cell data only for a mesh with boundary markers:
-// "boundary_marker", 0 on the tets (.vtu has the quality arrays).
+// (VTK_TRIANGLE), 0-based; cell data only for a mesh with boundary markers
+// or regions: "boundary_marker", 0 on the tets, and "region", 0 on the
+// triangles (.vtu has the quality arrays).
 void write_vtk_body(const TetMesh& mesh, AtomicWriter& out) {
   out.text("# vtk DataFile Version 4.2\ntetfront\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS ")
       .integer(mesh.points.size()).text(" double\n");
@@ -341,15 +437,23 @@ void write_vtk_body(const TetMesh& mesh, AtomicWriter& out) {
   // VTK_QUADRATIC_TETRA and VTK_QUADRATIC_TRIANGLE, or VTK_TETRA and VTK_TRIANGLE
   for (std::size_t i = 0; i < mesh.tets.size(); ++i) out.text(second ? "24\n" : "10\n");
   for (std::size_t i = 0; i < mesh.boundary.size(); ++i) out.text(second ? "22\n" : "5\n");
-  if (mesh.boundary_markers.empty()) return;
-  out.text("CELL_DATA ").integer(cells).text("\nSCALARS boundary_marker int 1\n");
-  out.text("LOOKUP_TABLE default\n");
-  for (std::size_t i = 0; i < mesh.tets.size(); ++i) out.text("0\n");
-  for (int m : mesh.boundary_markers) out.integer(m).ch('\n');
+  if (mesh.boundary_markers.empty() && mesh.tet_regions.empty()) return;
+  out.text("CELL_DATA ").integer(cells).ch('\n');
+  if (!mesh.boundary_markers.empty()) {
+    out.text("SCALARS boundary_marker int 1\nLOOKUP_TABLE default\n");
+    for (std::size_t i = 0; i < mesh.tets.size(); ++i) out.text("0\n");
+    for (int m : mesh.boundary_markers) out.integer(m).ch('\n');
+  }
+  if (!mesh.tet_regions.empty()) {
+    out.text("SCALARS region int 1\nLOOKUP_TABLE default\n");
+    for (int r : mesh.tet_regions) out.integer(r).ch('\n');
+    for (std::size_t i = 0; i < mesh.boundary.size(); ++i) out.text("0\n");
+  }
 }
 
 // TetGen's files, numbered from 1 (its default without -z): .node "i x y z",
-// .ele "i a b c d" (positively oriented, as TetGen's own), .face "i a b c m"
+// .ele "i a b c d" (positively oriented, as TetGen's own; with regions "i a b
+// c d r", one attribute, as TetGen -A writes), .face "i a b c m"
 // (m the boundary marker, 1 when the mesh has none; the input triangles as
 // given, outward, where TetGen writes its own faces inward).
 void write_tetgen_node(const TetMesh& mesh, AtomicWriter& out) {
@@ -360,10 +464,13 @@ void write_tetgen_node(const TetMesh& mesh, AtomicWriter& out) {
   }
 }
 void write_tetgen_ele(const TetMesh& mesh, AtomicWriter& out) {
-  out.integer(mesh.tets.size()).text(is_second_order(mesh) ? " 10 0\n" : " 4 0\n");
+  const bool regions = !mesh.tet_regions.empty();
+  out.integer(mesh.tets.size()).text(is_second_order(mesh) ? " 10 " : " 4 ");
+  out.text(regions ? "1\n" : "0\n");
   for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
     out.integer(t + 1LL).ch(' ');
     put_cell_one_based(out, elements::tet_nodes(mesh, t, elements::kTetgenTetEdges));
+    if (regions) out.ch(' ').integer(mesh.tet_regions[t]);
     out.ch('\n');
   }
 }
@@ -554,6 +661,11 @@ std::vector<Triangle> boundary_of(const std::vector<Tet>& tets) {
 
 void complete_boundary(TetMesh& mesh, const std::string& name) {
   if (mesh.boundary.empty()) mesh.boundary = boundary_of(mesh.tets);
+  // One label on every tet is one region: TetMesh::tet_regions' empty.
+  const std::vector<int>& r = mesh.tet_regions;
+  if (r.size() != mesh.tets.size() ||
+      std::all_of(r.begin(), r.end(), [&](int label) { return label == r.front(); }))
+    mesh.tet_regions.clear();
   const std::string wrong = elements::finish_second_order(mesh);
   if (!wrong.empty()) throw InputError(name + ": error: " + wrong);
 }
@@ -735,6 +847,7 @@ const char* add_gmsh_cell(TetMesh& mesh, std::int64_t type, const int* v, int ma
     const char* mixed = elements::mixed_tet_order(mesh, type == 11);
     if (mixed) return mixed;
     mesh.tets.push_back({v[0], v[1], v[2], v[3]});
+    mesh.tet_regions.push_back(marker);
     if (type == 4) return nullptr;
     std::array<int, 6> edges{};
     for (int k = 0; k < 6; ++k) edges[elements::kGmshTetEdges[k]] = v[4 + k];
@@ -761,6 +874,7 @@ void read_gmsh_element(Cursor& in, std::int64_t type, bool skippable, const Node
   if (type == 4) {
     if (const char* mixed = elements::mixed_tet_order(mesh, false)) in.fail(mixed);
     mesh.tets.push_back(read_gmsh_cell<4>(in, tags));
+    mesh.tet_regions.push_back(marker);
   } else if (type == 11) {
     if (const char* mixed = add_gmsh_cell(mesh, type, read_gmsh_cell<10>(in, tags).data(), marker))
       in.fail(mixed);
@@ -779,8 +893,9 @@ void read_gmsh_element(Cursor& in, std::int64_t type, bool skippable, const Node
   }
 }
 
-// 4.1 surface entity tags to their first physical tags, from $Entities.
-using GmshPhysicals = std::map<std::int64_t, std::int64_t>;
+// 4.1 surface and volume entities, by (dimension, tag), to their first
+// physical tags, from $Entities.
+using GmshPhysicals = std::map<std::pair<int, std::int64_t>, std::int64_t>;
 
 // Skips a 4.1 $Entities entry's box (or point) and reads its physical tags
 // (the first kept) and, unless a point, its bounding entities.
@@ -807,7 +922,7 @@ GmshPhysicals read_gmsh_entities(Cursor& in) {
     for (std::size_t i = 0; i < counts[dim]; ++i) {
       const std::int64_t tag = in.integer("an entity tag", INT_MIN, INT_MAX);
       const std::optional<std::int64_t> physical = read_gmsh_entity(in, dim == 0);
-      if (dim == 2 && physical) surfaces[tag] = *physical;
+      if (dim >= 2 && physical) surfaces[{dim, tag}] = *physical;
     }
   return surfaces;
 }
@@ -820,10 +935,10 @@ int gmsh_v2_marker(const std::int64_t* element_tags, std::size_t count) {
   return 1;
 }
 
-// The marker of a 4.1 surface entity: its first physical tag ($Entities),
-// else its own tag.
-int gmsh_v41_marker(const GmshPhysicals& physicals, std::int64_t entity) {
-  const auto it = physicals.find(entity);
+// The marker of a 4.1 surface entity, or the region of a volume entity: its
+// first physical tag ($Entities), else its own tag.
+int gmsh_v41_marker(const GmshPhysicals& physicals, int dim, std::int64_t entity) {
+  const auto it = physicals.find({dim, entity});
   return int(it != physicals.end() ? it->second : entity);
 }
 
@@ -858,7 +973,7 @@ void read_gmsh_elements(Cursor& in, GmshVersion version, const NodeTags& tags,
     const std::int64_t type = in.integer("an element type");
     const std::size_t count = in.count("an element count");
     const bool skippable = dim <= 1 || is_gmsh_point_or_line(type);
-    const int marker = gmsh_v41_marker(physicals, entity);
+    const int marker = gmsh_v41_marker(physicals, int(dim), entity);
     for (std::size_t i = 0; i < count; ++i) {
       in.integer("an element tag");
       read_gmsh_element(in, type, skippable, tags, marker, mesh);
@@ -1134,7 +1249,7 @@ GmshPhysicals read_gmsh_binary_entities(BinaryCursor& in, const GmshFormat& f) {
       in.require(physicals, 4, "physical tags");
       for (std::size_t k = 0; k < physicals; ++k) {
         const std::int32_t physical = in.get<std::int32_t>("a physical tag");
-        if (dim == 2 && k == 0) surfaces[tag] = physical;
+        if (dim >= 2 && k == 0) surfaces[{dim, tag}] = physical;
       }
       if (dim == 0) continue;
       const std::size_t bounding = in.size_field(f.data_size, "a bounding entity count");
@@ -1152,8 +1267,8 @@ void read_gmsh_binary_elements_v41(BinaryCursor& in, const GmshFormat& f, const 
   in.size_field(f.data_size, "a maximum element tag");
   std::size_t seen = 0;
   for (std::size_t b = 0; b < blocks; ++b) {
-    in.get<std::int32_t>("an entity dimension");
-    const int marker = gmsh_v41_marker(physicals, in.get<std::int32_t>("an entity tag"));
+    const std::int32_t dim = in.get<std::int32_t>("an entity dimension");
+    const int marker = gmsh_v41_marker(physicals, dim, in.get<std::int32_t>("an entity tag"));
     const std::int32_t type = in.get<std::int32_t>("an element type");
     const int nodes = checked_nodes_per_element(in, type);
     const std::size_t count = in.size_field(f.data_size, "an element count");
@@ -1366,10 +1481,11 @@ ArraySource array_source(Cursor& in, const XmlTag& tag) {
 struct VtuArrays {
   std::size_t point_count = 0, cell_count = 0;
   bool have_piece = false;
-  ArraySource coordinates_source, connectivity_source, offsets_source, types_source, stage_source;
+  ArraySource coordinates_source, connectivity_source, offsets_source, types_source, stage_source,
+      region_source;
   std::vector<double> coordinates;
-  std::vector<std::int64_t> connectivity, offsets, types, stage;
-  int points_line = 0, cells_line = 0, stage_line = 0;
+  std::vector<std::int64_t> connectivity, offsets, types, stage, region;
+  int points_line = 0, cells_line = 0, stage_line = 0, region_line = 0;
 };
 
 // Base64 in groups of four characters, blanks skipped; a group may end in
@@ -1582,6 +1698,13 @@ std::vector<std::int64_t> read_integers(const Cursor& file, const ArraySource& a
   return values;
 }
 
+// Whether a DataArray holds integers (a "region" of reals, another tool's, is
+// not read as labels).
+bool integer_array(const XmlTag& tag) {
+  const std::string* type = tag.attribute("type");
+  return type && (type->rfind("Int", 0) == 0 || type->rfind("UInt", 0) == 0);
+}
+
 void read_vtu_array(Cursor& in, const XmlTag& tag, const std::string& parent, VtuArrays& a) {
   if (!a.have_piece) in.fail_at(tag.line, "DataArray outside a <Piece>");
   const std::string* name_attr = tag.attribute("Name");
@@ -1602,6 +1725,9 @@ void read_vtu_array(Cursor& in, const XmlTag& tag, const std::string& parent, Vt
   } else if (parent == "CellData" && name == "stage") {
     a.stage_line = tag.line;
     a.stage_source = array_source(in, tag);
+  } else if (parent == "CellData" && name == "region" && integer_array(tag)) {
+    a.region_line = tag.line;
+    a.region_source = array_source(in, tag);
   }
 }
 
@@ -1613,6 +1739,7 @@ void decode_vtu_arrays(const Cursor& in, const VtuBinary& b, VtuArrays& a) {
                             std::numeric_limits<std::int64_t>::max());
   a.types = read_integers(in, a.types_source, b, a.cell_count, "a cell type", 0, 255);
   a.stage = read_integers(in, a.stage_source, b, a.cell_count, "a stage", 0, 255);
+  a.region = read_integers(in, a.region_source, b, a.cell_count, "a region", INT_MIN, INT_MAX);
 }
 
 // VTKFile's byte_order, header_type and compressor.
@@ -1673,7 +1800,7 @@ VtuArrays scan_vtu(Cursor& in) {
       arrays.point_count = attribute_count(in, tag, "NumberOfPoints");
       arrays.cell_count = attribute_count(in, tag, "NumberOfCells");
       // Where a missing array is reported.
-      arrays.points_line = arrays.cells_line = arrays.stage_line = tag.line;
+      arrays.points_line = arrays.cells_line = arrays.stage_line = arrays.region_line = tag.line;
     } else if (tag.name == "AppendedData") {
       read_vtu_appended(in, tag, binary);
     } else if (tag.name == "DataArray") {
@@ -1707,6 +1834,10 @@ TetMesh assemble_vtu(const Cursor& in, const VtuArrays& a) {
   if (has_stage && a.stage.size() != a.cell_count)
     in.fail_at(a.stage_line, "stage has " + std::to_string(a.stage.size()) + " values for " +
                                  std::to_string(a.cell_count) + " cells");
+  const bool has_region = !a.region.empty();
+  if (has_region && a.region.size() != a.cell_count)
+    in.fail_at(a.region_line, "region has " + std::to_string(a.region.size()) + " values for " +
+                                  std::to_string(a.cell_count) + " cells");
   std::int64_t begin = 0;
   for (std::size_t i = 0; i < a.cell_count; ++i) {
     const std::int64_t end = a.offsets[i];
@@ -1719,6 +1850,8 @@ TetMesh assemble_vtu(const Cursor& in, const VtuArrays& a) {
     if (mixed) in.fail_at(a.cells_line, "cell " + std::to_string(i) + ": " + mixed);
     if (kind == VtkCellKind::tet && has_stage)
       stage.push_back(static_cast<std::uint8_t>(a.stage[i]));
+    if (kind == VtkCellKind::tet && has_region)
+      mesh.tet_regions.push_back(static_cast<int>(a.region[i]));
     if (kind == VtkCellKind::other && !is_vtk_point_or_line(a.types[i]))
       in.fail_at(a.cells_line, "cell " + std::to_string(i) + " of type " +
                                    std::to_string(a.types[i]) + " with " + std::to_string(size) +
@@ -1827,7 +1960,7 @@ TetMesh parse_medit(std::string_view text, const std::string& name) {
     } else if (keyword == "triangles") {
       read_medit_cells(in, mesh.boundary, bound, &mesh.boundary_markers);
     } else if (keyword == "tetrahedra") {
-      read_medit_cells(in, mesh.tets, bound);
+      read_medit_cells(in, mesh.tets, bound, &mesh.tet_regions);
     } else if (keyword == "hexahedra" || keyword == "prisms" || keyword == "pyramids") {
       in.fail("non-tetrahedral volume elements (" + keyword + ") are not supported");
     } else if (const int size = medit_skipped_entry_size(keyword); size >= 0) {

@@ -1,5 +1,6 @@
-// Abaqus / CalculiX input (.inp): the nodes, the tets as C3D4 (or C3D10),
-// and per boundary marker a node set and an element-face surface, so that
+// Abaqus / CalculiX input (.inp): the nodes, the tets as C3D4 (or C3D10) in
+// the element set "domain", with regions an element set "region_L" per
+// label L, and per boundary marker a node set and an element-face surface, so that
 // boundary conditions (*BOUNDARY on the node set) and loads (*DSLOAD on the
 // surface) can be put on the surface's parts.
 #include <algorithm>
@@ -78,6 +79,19 @@ void write_ids(const std::vector<int>& ids, AtomicWriter& out) {
   }
 }
 
+// Per region label, its tets' element set (none without tet_regions), so that
+// a material (*SOLID SECTION, ELSET=region_L) can be put on each solid.
+void write_region_sets(const TetMesh& mesh, AtomicWriter& out) {
+  std::map<int, std::vector<int>> tets_of;  // label -> its tets, in order
+  for (std::size_t t = 0; t < mesh.tet_regions.size(); ++t)
+    tets_of[mesh.tet_regions[t]].push_back(int(t));
+  for (const auto& [label, tets] : tets_of) {
+    out.text("*ELSET, ELSET=region_");
+    out.text(label >= 0 ? std::to_string(label) : "minus_" + std::to_string(-static_cast<long long>(label))).ch('\n');
+    write_ids(tets, out);
+  }
+}
+
 void write_boundary_sets(const TetMesh& mesh, const std::string& path, AtomicWriter& out) {
   const std::vector<std::array<int, 2>> faces = boundary_faces(mesh, path);
   std::map<int, std::vector<int>> triangles_of;  // marker -> its triangles, in order
@@ -107,6 +121,7 @@ void write_abaqus(const TetMesh& mesh, const std::string& path) {
   check_writable(mesh, path);
   AtomicWriter out(path);
   write_nodes_and_tets(mesh, out);
+  write_region_sets(mesh, out);
   write_boundary_sets(mesh, path, out);
   out.commit();
 }
