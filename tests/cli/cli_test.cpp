@@ -291,6 +291,38 @@ TEST_CASE("cli: the groups of an OBJ surface become the output's boundary marker
   }
 }
 
+TEST_CASE("cli: two solids are regions 1 and 2 in the mesh, and optimize keeps them", "[cli]") {
+  TempDir scratch, out;
+  const tetfront::SurfaceMesh cube = tetfront::read_surface(kCube);
+  // Two OFF cubes, the first at x + 3: region 1.
+  std::ostringstream off;
+  off.precision(17);
+  off << "OFF\n" << 2 * cube.points.size() << " " << 2 * cube.triangles.size() << " 0\n";
+  for (double dx : {3.0, 0.0})
+    for (const tetfront::Point3& p : cube.points) off << p[0] + dx << " " << p[1] << " " << p[2] << "\n";
+  for (int copy = 0; copy < 2; ++copy)
+    for (const tetfront::Triangle& t : cube.triangles) {
+      const std::size_t n = copy * cube.points.size();
+      off << "3 " << t[0] + n << " " << t[1] + n << " " << t[2] + n << "\n";
+    }
+  const std::string input = scratch.file("two.off");
+  std::ofstream(input) << off.str();
+  const Run r = run_cli({"mesh", input, "-o", out.file("two.mesh")}, scratch);
+  INFO(r.out << r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK_THAT(r.out, Contains("  regions 2\n"));
+  const auto check_regions = [](const tetfront::TetMesh& m) {
+    REQUIRE(m.tet_regions.size() == m.tets.size());
+    for (std::size_t t = 0; t < m.tets.size(); ++t)
+      CHECK(m.tet_regions[t] == (m.points[m.tets[t][0]][0] >= 2.0 ? 1 : 2));
+  };
+  check_regions(tetfront::io::read_tet_mesh(out.file("two.mesh")));
+  const Run o = run_cli({"optimize", out.file("two.mesh"), "-o", out.file("o.msh")}, scratch);
+  INFO(o.out << o.err);
+  REQUIRE(o.exit_code == 0);
+  check_regions(tetfront::io::read_tet_mesh(out.file("o.msh")));
+}
+
 TEST_CASE("cli: optimize improves another mesher's file, its boundary kept", "[cli][optimize]") {
   TempDir scratch, out;
   const tetfront::SurfaceMesh cube = tetfront::read_surface(kCube);

@@ -867,8 +867,8 @@ TEST_CASE("TetGen .poly and .smesh: triangular facets, their markers, a .node be
           "e.poly:9: error: facet 0 has a polygon of 2 corners: embedded segments and points are "
           "not supported");
     CHECK(error(nodes + "1 0\n1\n3 1 2 3\n0\n1\n1 0.5 0.5 0.5 1 0.1\n") ==
-          "e.poly:10: error: region attributes are not supported: tetfront meshes the whole "
-          "volume as one region (remove the region list)");
+          "e.poly:10: error: region attributes are not supported: tetfront numbers each "
+          "solid as a region itself (remove the region list)");
     CHECK(error("2 3\n0 0 0 0\n5 1 0 0\n") == "e.poly:3: error: node number 5, expected 1");
     CHECK(error("2 3\n2 0 0 0\n3 1 0 0\n") ==
           "e.poly:2: error: the first node is numbered 2 (TetGen numbers from 0 or 1)");

@@ -594,3 +594,91 @@ TEST_CASE("compressed .vtu (vtkZLibDataCompressor) reads as the uncompressed", "
   bomb[underscore + 8 + 6] = '\x7f';  // block size, UInt64, little-endian: byte 6
   check_error(error_of(io::parse_vtu, bomb, "bomb.vtu"), "bomb.vtu:6: error: compressed block 0 claims ");
 }
+
+namespace {
+
+// Two unit cubes of six tets, the second at x + 2, labelled 7 and -3.
+TetMesh two_labelled_cubes(const std::string& scratch) {
+  io::write_tet_mesh(cube_six_tets(), scratch);
+  const TetMesh cube = io::read_tet_mesh(scratch);  // with its boundary
+  std::filesystem::remove(scratch);
+  TetMesh m = cube;
+  const int n = int(cube.points.size());
+  for (tetfront::Point3 p : cube.points) m.points.push_back({p[0] + 2.0, p[1], p[2]});
+  for (Tet t : cube.tets) m.tets.push_back({t[0] + n, t[1] + n, t[2] + n, t[3] + n});
+  for (tetfront::Triangle f : cube.boundary) m.boundary.push_back({f[0] + n, f[1] + n, f[2] + n});
+  m.tet_regions.assign(6, 7);
+  m.tet_regions.resize(12, -3);
+  return m;
+}
+
+// (tet, label) pairs, sorted: .msh groups
+// the tets by region.
+std::vector<std::pair<Tet, int>> labelled(const TetMesh& mesh) {
+  std::vector<std::pair<Tet, int>> out;
+  for (std::size_t t = 0; t < mesh.tets.size(); ++t)
+    out.push_back({mesh.tets[t], mesh.tet_regions.empty() ? 1 : mesh.tet_regions[t]});
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("tet regions are written and read back in every format", "[io][regions]") {
+  TempDir dir;
+  const TetMesh m = two_labelled_cubes(dir.file("scratch.mesh"));
+  SECTION("Medit's tet references, .vtu's region array, TetGen's attribute: in order") {
+    for (const char* name : {"m.mesh", "m.vtu"}) {
+      io::write_tet_mesh(m, dir.file(name));
+      CHECK(io::read_tet_mesh(dir.file(name)).tet_regions == m.tet_regions);
+    }
+    io::write_tet_mesh(m, dir.file("t.node"));
+    CHECK(slurp(dir.file("t.ele")).rfind("12 4 1\n", 0) == 0);
+    CHECK(io::read_checkable_mesh(dir.file("t.node")).tet_regions == m.tet_regions);
+  }
+  SECTION("VTK legacy: the region array, 0 on the triangles") {
+    io::write_tet_mesh(m, dir.file("v.vtk"));
+    CHECK(slurp(dir.file("v.vtk")).find("SCALARS region int 1\nLOOKUP_TABLE default\n"
+                                        "7\n7\n7\n7\n7\n7\n-3\n") != std::string::npos);
+    CHECK(io::read_checkable_mesh(dir.file("v.vtk")).tet_regions == m.tet_regions);
+  }
+  SECTION("Gmsh 4.1: a volume entity per label, bounded by its own surface") {
+    io::write_tet_mesh(m, dir.file("g.msh"));
+    const std::string text = slurp(dir.file("g.msh"));
+    // Label -3 has no physical group; label 7 is physical 7.
+    CHECK(text.find("$PhysicalNames\n2\n2 1 \"boundary\"\n3 7 \"region_7\"\n") !=
+          std::string::npos);
+    const TetMesh back = io::read_tet_mesh(dir.file("g.msh"));
+    // Without a physical group, a volume reads back as its entity tag (1).
+    std::vector<std::pair<Tet, int>> expected = labelled(m);
+    for (auto& [tet, label] : expected)
+      if (label == -3) label = 1;
+    std::sort(expected.begin(), expected.end());
+    CHECK(labelled(back) == expected);
+  }
+  SECTION("Abaqus: an element set per label beside the set domain") {
+    io::write_tet_mesh(m, dir.file("a.inp"));
+    const std::string text = slurp(dir.file("a.inp"));
+    CHECK(text.find("*ELSET, ELSET=region_minus_3\n7, 8, 9, 10, 11, 12\n") != std::string::npos);
+    CHECK(text.find("*ELSET, ELSET=region_7\n1, 2, 3, 4, 5, 6\n") != std::string::npos);
+    CHECK(io::read_checkable_mesh(dir.file("a.inp")).tet_regions == m.tet_regions);
+  }
+  SECTION("one label on every tet reads back as no regions, and is written as before") {
+    TetMesh one = m;
+    one.tet_regions.assign(12, 5);
+    for (const char* name : {"o.mesh", "o.vtu", "o.msh"}) {
+      io::write_tet_mesh(one, dir.file(name));
+      CHECK(io::read_tet_mesh(dir.file(name)).tet_regions.empty());
+    }
+    one.tet_regions.clear();
+    io::write_tet_mesh(one, dir.file("p.vtu"));
+    CHECK(slurp(dir.file("p.vtu")).find("\"region\"") == std::string::npos);
+  }
+  SECTION("a region list of the wrong length is not written") {
+    TetMesh wrong = m;
+    wrong.tet_regions.pop_back();
+    CHECK_THROWS_WITH(io::write_tet_mesh(wrong, dir.file("w.mesh")),
+                      Catch::Matchers::Contains("tet_regions has 11 entries for 12"));
+    CHECK(!std::filesystem::exists(dir.file("w.mesh")));
+  }
+}
