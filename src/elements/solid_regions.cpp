@@ -80,4 +80,15 @@ std::vector<int> solid_regions(const TetMesh& mesh) {
   return regions;
 }
 
+std::vector<Triangle> region_interfaces(const TetMesh& mesh) {
+  if (mesh.tet_regions.size() != mesh.tets.size()) return {};
+  std::vector<Triangle> interfaces;
+  const std::vector<std::pair<FaceKey, int>> faces = tet_faces(mesh);
+  for (std::size_t i = 1; i < faces.size(); ++i)
+    if (faces[i].first == faces[i - 1].first &&
+        mesh.tet_regions[faces[i].second] != mesh.tet_regions[faces[i - 1].second])
+      interfaces.push_back(faces[i].first);
+  return interfaces;
+}
+
 }  // namespace tetfront::elements

@@ -17,4 +17,9 @@ namespace tetfront::elements {
 // "all 1".
 std::vector<int> solid_regions(const TetMesh& mesh);
 
+// The faces that two tets of different TetMesh::tet_regions labels share (an
+// internal interface between materials, as a Gmsh mesh of several volumes
+// has), in the order of their sorted corners; empty without labels.
+std::vector<Triangle> region_interfaces(const TetMesh& mesh);
+
 }  // namespace tetfront::elements

@@ -4,6 +4,7 @@
 #include <map>
 #include <vector>
 
+#include "elements/solid_regions.h"
 #include "tetfront/check.h"
 #include "tetfront/result.h"
 
@@ -12,6 +13,8 @@ namespace tetfront::optimize {
 BoundaryFirst boundary_vertices_first(const TetMesh& mesh) {
   std::vector<char> on_boundary(mesh.points.size(), 0);
   for (const Triangle& t : mesh.boundary)
+    for (int v : t) on_boundary[v] = 1;
+  for (const Triangle& t : elements::region_interfaces(mesh))
     for (int v : t) on_boundary[v] = 1;
   std::vector<int> new_index(mesh.points.size(), -1);
   BoundaryFirst out;

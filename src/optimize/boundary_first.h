@@ -1,6 +1,7 @@
 // A tet mesh renumbered for the optimiser, whose fixed vertices are the
 // first ones (optimize_mesh's contract): the vertices of the boundary
-// triangles first, in increasing index, then the others, in increasing index.
+// triangles and of the faces between regions (elements::region_interfaces)
+// first, in increasing index, then the others, in increasing index.
 #pragma once
 #include <string>
 #include <vector>
@@ -10,7 +11,7 @@
 namespace tetfront::optimize {
 
 struct BoundaryFirst {
-  TetMesh mesh;              // renumbered; boundary_markers and tet_stage kept
+  TetMesh mesh;              // renumbered; boundary_markers, tet_stage, tet_regions kept
   int boundary_vertices = 0;  // how many come first
 };
 

@@ -102,30 +102,28 @@ struct TetPlan {
 TetPlan plan_improvement(const TetComplex& m, int t, double mean_eta, const FailedMoves& failed) {
   TetPlan plan;
   plan.planned_at = m.changes();
+  // A move pays and stays within one region (TetComplex::one_region).
+  const auto take = [&](std::optional<Replacement> move, TetPlan::Kind kind) {
+    if (!move || !m.one_region(move->old)) return false;
+    plan.move = std::move(move);
+    plan.kind = kind;
+    return true;
+  };
   for (const auto& e : kTetEdges) {
     const int a = m.tet(t)[e[0]], b = m.tet(t)[e[1]];
     if (failed.removal_fails(m, a, b)) continue;
-    if ((plan.move = plan_edge_removal(m, a, b, mean_eta))) {
-      plan.kind = TetPlan::Kind::removal;
-      return plan;
-    }
+    if (take(plan_edge_removal(m, a, b, mean_eta), TetPlan::Kind::removal)) return plan;
     plan.failures.push_back({true, a, b, false});
   }
-  for (int corner = 0; corner < 4; ++corner) {
-    if ((plan.move = plan_face_flip_2_3(m, t, corner, mean_eta))) {
-      plan.kind = TetPlan::Kind::flip;
-      return plan;
-    }
-  }
+  for (int corner = 0; corner < 4; ++corner)
+    if (take(plan_face_flip_2_3(m, t, corner, mean_eta), TetPlan::Kind::flip)) return plan;
   // An uncomfortable tet may lose any of its edges, not only a short one.
   const bool any_length = m.objective(t) < kComfortableObjective;
   for (const auto& e : edges_by_length(m, t))
     for (const auto& [u, v] : {std::pair(e[0], e[1]), std::pair(e[1], e[0])}) {
       if (failed.collapse_fails(m, u, v, any_length)) continue;
-      if ((plan.move = plan_edge_collapse(m, u, v, mean_eta, any_length))) {
-        plan.kind = TetPlan::Kind::collapse;
+      if (take(plan_edge_collapse(m, u, v, mean_eta, any_length), TetPlan::Kind::collapse))
         return plan;
-      }
       plan.failures.push_back({false, u, v, any_length});
     }
   plan.then_split = any_length;

@@ -45,6 +45,7 @@ std::vector<Point> start_positions(const TetComplex& mesh, const std::vector<int
 
 bool split_edge(TetComplex& mesh, int a, int b) {
   const std::vector<int> ring = mesh.tets_around_edge(a, b);
+  if (!mesh.one_region(ring)) return false;
   const std::vector<int> link = closed_edge_link(mesh, a, b, ring);
   if (link.empty()) return false;
   double old_worst = 2.0, old_eta_sum = 0;

@@ -31,6 +31,14 @@ class TetComplex {
   int tet_slots() const { return int(tets_.size()); }  // alive or not
   const Point& point(int v) const { return points_[v]; }
   bool is_fixed(int v) const { return v < fixed_vertices_; }
+  // Whether tets carry one region label (always without TetMesh::tet_regions).
+  // A move is made only on tets of one region, so that an internal interface
+  // between regions (its vertices fixed, boundary_first.h) is kept.
+  bool one_region(const std::vector<int>& tets) const {
+    for (int t : tets)
+      if (region_[t] != region_[tets.front()]) return false;
+    return true;
+  }
   const Tet& tet(int t) const { return tets_[t]; }
   bool alive(int t) const { return alive_[t]; }
   double objective(int t) const { return shape_[t].objective; }

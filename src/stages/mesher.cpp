@@ -359,7 +359,8 @@ MeshResult optimize_tet_mesh(const TetMesh& mesh, const Options& options) {
   const Clock::time_point start = Clock::now();
   const std::function<double()> seconds = [start] { return seconds_since(start); };
   optimize::BoundaryFirst given = optimize::boundary_vertices_first(mesh);
-  // The boundary as the surface the result must keep: its points come first.
+  // The boundary as the surface the result must keep: its points come first
+  // (with those of the faces between regions, fixed too).
   SurfaceMesh boundary;
   boundary.points.assign(given.mesh.points.begin(),
                          given.mesh.points.begin() + given.boundary_vertices);

@@ -3,9 +3,14 @@
 // planning each tet in turn on one.
 #include "optimize/optimize_mesh.h"
 
+#include <algorithm>
+#include <array>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstring>
+#include <map>
+#include <utility>
+#include <vector>
 
 #include "test_paths.h"
 #include "tetfront/tetfront.h"
@@ -105,4 +110,74 @@ TEST_CASE("optimize_mesh: two threads make the one-thread mesh, bit for bit", "[
   REQUIRE(a.points.size() >= surface.points.size());
   CHECK(same_bits(std::vector<Point3>(a.points.begin(), a.points.begin() + fixed),
                   surface.points));
+}
+
+namespace {
+
+// The faces between differently labelled tets, as sorted corner coordinates
+// (the optimiser renumbers vertices).
+std::vector<std::array<Point3, 3>> interface_faces(const TetMesh& m) {
+  std::map<std::array<int, 3>, std::pair<int, int>> seen;  // face -> (label, tets)
+  std::vector<std::array<Point3, 3>> out;
+  for (std::size_t t = 0; t < m.tets.size(); ++t)
+    for (int skip = 0; skip < 4; ++skip) {
+      std::array<int, 3> f{};
+      for (int i = 0, j = 0; i < 4; ++i)
+        if (i != skip) f[j++] = m.tets[t][i];
+      std::sort(f.begin(), f.end());
+      const auto [it, added] = seen.emplace(f, std::make_pair(m.tet_regions[t], 1));
+      if (!added && it->second.first != m.tet_regions[t]) {
+        std::array<Point3, 3> corners{m.points[f[0]], m.points[f[1]], m.points[f[2]]};
+        std::sort(corners.begin(), corners.end());
+        out.push_back(corners);
+      }
+    }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// The volume of the tets of each label.
+std::map<int, double> volume_by_label(const TetMesh& m) {
+  std::map<int, double> volume;
+  for (std::size_t t = 0; t < m.tets.size(); ++t) {
+    const Point3 &a = m.points[m.tets[t][0]], &b = m.points[m.tets[t][1]],
+                 &c = m.points[m.tets[t][2]], &d = m.points[m.tets[t][3]];
+    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+    const double v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    const double w[3] = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
+    volume[m.tet_regions[t]] += (u[0] * (v[1] * w[2] - v[2] * w[1]) -
+                                 u[1] * (v[0] * w[2] - v[2] * w[0]) +
+                                 u[2] * (v[0] * w[1] - v[1] * w[0])) / 6;
+  }
+  return volume;
+}
+
+}  // namespace
+
+TEST_CASE("optimize_tet_mesh keeps the faces between regions and each region's tets",
+          "[optimize][regions]") {
+  // A generated (unoptimised) mesh of the box [0, 2] x [0, 1]^2, its tets
+  // labelled 4 left of x = 1 (by centroid) and 8 right of it: a jagged
+  // internal interface, as between two materials.
+  SurfaceMesh box = read_surface(tetfront_test::data_path("cube_h5.off"));
+  for (Point3& p : box.points) p[0] *= 2;
+  Options generate;
+  generate.optimize = false;
+  TetMesh mesh = mesh_surface(box, generate).mesh;
+  for (const Tet& t : mesh.tets) {
+    double x = 0;
+    for (int v : t) x += mesh.points[v][0] / 4;
+    mesh.tet_regions.push_back(x < 1 ? 4 : 8);
+  }
+  const auto interfaces = interface_faces(mesh);
+  REQUIRE(interfaces.size() > 20);
+  const MeshResult r = optimize_tet_mesh(mesh, Options{});
+  REQUIRE(r.certified);
+  REQUIRE(r.optimization.vertices_moved + r.optimization.edges_removed > 0);
+  REQUIRE(r.mesh.tet_regions.size() == r.mesh.tets.size());
+  CHECK(interface_faces(r.mesh) == interfaces);  // the same faces, their corners unmoved
+  const auto before = volume_by_label(mesh), after = volume_by_label(r.mesh);
+  REQUIRE(after.size() == 2);
+  for (const auto& [label, volume] : before) CHECK(after.at(label) == Approx(volume).epsilon(1e-12));
+  CHECK(r.optimization.after.eta_mean > r.optimization.before.eta_mean);
 }
