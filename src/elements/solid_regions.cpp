@@ -51,6 +51,13 @@ std::vector<std::pair<FaceKey, int>> tet_faces(const TetMesh& mesh) {
   return faces;
 }
 
+// The first tet that has triangle `tri` as a face, or -1.
+int tet_of_face(const std::vector<std::pair<FaceKey, int>>& faces, const Triangle& tri) {
+  const FaceKey key = face_key(tri[0], tri[1], tri[2]);
+  const auto it = std::lower_bound(faces.begin(), faces.end(), std::make_pair(key, -1));
+  return it != faces.end() && it->first == key ? it->second : -1;
+}
+
 }  // namespace
 
 std::vector<int> solid_regions(const TetMesh& mesh) {
@@ -64,10 +71,9 @@ std::vector<int> solid_regions(const TetMesh& mesh) {
   std::vector<int> label_of_root(n, 0);
   int labels = 0;
   for (const Triangle& tri : mesh.boundary) {
-    const FaceKey key = face_key(tri[0], tri[1], tri[2]);
-    const auto it = std::lower_bound(faces.begin(), faces.end(), std::make_pair(key, -1));
-    if (it == faces.end() || it->first != key) continue;  // no tet's face
-    const int r = sets.root(it->second);
+    const int t = tet_of_face(faces, tri);
+    if (t < 0) continue;
+    const int r = sets.root(t);
     if (label_of_root[r] == 0) label_of_root[r] = ++labels;
   }
   std::vector<int> regions(n);
@@ -77,6 +83,17 @@ std::vector<int> solid_regions(const TetMesh& mesh) {
     regions[t] = label_of_root[r];
   }
   if (labels <= 1) return {};
+  return regions;
+}
+
+std::vector<int> triangle_regions(const TetMesh& mesh) {
+  std::vector<int> regions(mesh.boundary.size(), 1);
+  if (mesh.tet_regions.size() != mesh.tets.size()) return regions;
+  const std::vector<std::pair<FaceKey, int>> faces = tet_faces(mesh);
+  for (std::size_t i = 0; i < mesh.boundary.size(); ++i) {
+    const int t = tet_of_face(faces, mesh.boundary[i]);
+    if (t >= 0) regions[i] = mesh.tet_regions[t];
+  }
   return regions;
 }
 

@@ -17,6 +17,10 @@ namespace tetfront::elements {
 // "all 1".
 std::vector<int> solid_regions(const TetMesh& mesh);
 
+// Per boundary triangle, the TetMesh::tet_regions label of the tet it is a
+// face of (1 without labels, or for a triangle that is no tet's face).
+std::vector<int> triangle_regions(const TetMesh& mesh);
+
 // The faces that two tets of different TetMesh::tet_regions labels share (an
 // internal interface between materials, as a Gmsh mesh of several volumes
 // has), in the order of their sorted corners; empty without labels.

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "elements/second_order.h"
+#include "elements/solid_regions.h"
 #include "io/atomic_writer.h"
 #include "io/inflate.h"
 #include "io/read_whole_file.h"
@@ -171,27 +172,6 @@ struct GmshVolumes {
   std::vector<std::vector<int>> surfaces;    // per entity, its bounding surface tags
 };
 
-// Per boundary triangle, the region of the tet it is a face of (1 if none).
-std::vector<int> triangle_regions(const TetMesh& mesh) {
-  std::map<std::array<int, 3>, int> triangle_of;
-  for (std::size_t i = 0; i < mesh.boundary.size(); ++i) {
-    std::array<int, 3> f = mesh.boundary[i];
-    std::sort(f.begin(), f.end());
-    triangle_of.emplace(f, int(i));
-  }
-  std::vector<int> regions(mesh.boundary.size(), 1);
-  for (std::size_t t = 0; t < mesh.tets.size(); ++t)
-    for (int skip = 0; skip < 4; ++skip) {
-      std::array<int, 3> f{};
-      for (int i = 0, j = 0; i < 4; ++i)
-        if (i != skip) f[j++] = mesh.tets[t][i];
-      std::sort(f.begin(), f.end());
-      const auto it = triangle_of.find(f);
-      if (it != triangle_of.end()) regions[it->second] = region_of(mesh, t);
-    }
-  return regions;
-}
-
 GmshVolumes gmsh_volumes(const TetMesh& mesh, const GmshSurfaces& surfaces) {
   GmshVolumes g;
   g.plain = mesh.tet_regions.empty();
@@ -209,7 +189,7 @@ GmshVolumes gmsh_volumes(const TetMesh& mesh, const GmshSurfaces& surfaces) {
     for (std::size_t e = 0; e < surfaces.markers.size(); ++e) g.surfaces[0].push_back(int(e) + 1);
     return g;
   }
-  const std::vector<int> regions = triangle_regions(mesh);
+  const std::vector<int> regions = elements::triangle_regions(mesh);
   for (std::size_t e = 0; e < surfaces.markers.size(); ++e) {
     std::vector<int> labels;
     for (int i : surfaces.triangles[e]) labels.push_back(regions[i]);
