@@ -86,8 +86,9 @@ void write_region_sets(const TetMesh& mesh, AtomicWriter& out) {
   for (std::size_t t = 0; t < mesh.tet_regions.size(); ++t)
     tets_of[mesh.tet_regions[t]].push_back(int(t));
   for (const auto& [label, tets] : tets_of) {
+    const long long l = label;
     out.text("*ELSET, ELSET=region_");
-    out.text(label >= 0 ? std::to_string(label) : "minus_" + std::to_string(-static_cast<long long>(label))).ch('\n');
+    out.text(l >= 0 ? std::to_string(l) : "minus_" + std::to_string(-l)).ch('\n');
     write_ids(tets, out);
   }
 }

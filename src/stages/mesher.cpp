@@ -53,8 +53,9 @@ double scale_of_try(const Options& o, int k) {
   return k == 0 ? 1.0 : 1.0 + o.restart_deltas[(k - 1) % o.restart_deltas.size()];
 }
 
-// Whether the surface's triangles form more than one edge-connected shell
-// (else the mesh is one solid, and solid_regions need not run).
+// Whether the surface's triangles form more than one shell, connected through
+// shared vertices (a valid surface's shells share none): else the mesh is one
+// solid, and solid_regions need not run.
 bool has_several_shells(const SurfaceMesh& surface) {
   std::vector<int> parent(surface.points.size());
   std::iota(parent.begin(), parent.end(), 0);
