@@ -612,8 +612,7 @@ TetMesh two_labelled_cubes(const std::string& scratch) {
   return m;
 }
 
-// (tet, label) pairs, sorted: .msh groups
-// the tets by region.
+// (tet, label) pairs, sorted: .msh groups the tets by region.
 std::vector<std::pair<Tet, int>> labelled(const TetMesh& mesh) {
   std::vector<std::pair<Tet, int>> out;
   for (std::size_t t = 0; t < mesh.tets.size(); ++t)
@@ -642,12 +641,16 @@ TEST_CASE("tet regions are written and read back in every format", "[io][regions
                                         "7\n7\n7\n7\n7\n7\n-3\n") != std::string::npos);
     CHECK(io::read_checkable_mesh(dir.file("v.vtk")).tet_regions == m.tet_regions);
   }
-  SECTION("Gmsh 4.1: a volume entity per label, bounded by its own surface") {
+  SECTION("Gmsh 4.1: a volume entity per label, bounded by the surface of its triangles") {
     io::write_tet_mesh(m, dir.file("g.msh"));
     const std::string text = slurp(dir.file("g.msh"));
     // Label -3 has no physical group; label 7 is physical 7.
     CHECK(text.find("$PhysicalNames\n2\n2 1 \"boundary\"\n3 7 \"region_7\"\n") !=
           std::string::npos);
+    // Volumes 1 (label -3: no physical) and 2 (physical 7), each bounded by surface 1.
+    CHECK(text.find("$Entities\n0 0 1 2\n") != std::string::npos);
+    CHECK(text.find(" 0 1 1\n2 ") != std::string::npos);
+    CHECK(text.find(" 1 7 1 1\n$EndEntities") != std::string::npos);
     const TetMesh back = io::read_tet_mesh(dir.file("g.msh"));
     // Without a physical group, a volume reads back as its entity tag (1).
     std::vector<std::pair<Tet, int>> expected = labelled(m);
@@ -663,7 +666,7 @@ TEST_CASE("tet regions are written and read back in every format", "[io][regions
     CHECK(text.find("*ELSET, ELSET=region_7\n1, 2, 3, 4, 5, 6\n") != std::string::npos);
     CHECK(io::read_checkable_mesh(dir.file("a.inp")).tet_regions == m.tet_regions);
   }
-  SECTION("one label on every tet reads back as no regions, and is written as before") {
+  SECTION("one label on every tet reads back as no regions; no regions, no region array") {
     TetMesh one = m;
     one.tet_regions.assign(12, 5);
     for (const char* name : {"o.mesh", "o.vtu", "o.msh"}) {
