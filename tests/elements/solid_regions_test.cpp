@@ -83,7 +83,11 @@ TEST_CASE("solid_regions labels solids by their first boundary triangle", "[elem
     m.points.push_back({0, -1, 0});
     m.points.push_back({0, 0, -1});
     m.tets.push_back({0, 4, 6, 5});  // meets the first tet at vertex 0 only
-    CHECK(solid_regions(m) == std::vector<int>{1, 2});  // its boundary is not given: after
+    m.points.push_back({0.5, -1, 0});
+    m.points.push_back({0.5, -0.5, -1});
+    m.tets.push_back({0, 1, 7, 8});  // meets the first at edge (0, 1), the second at vertex 0
+    // Their boundaries are not given: labelled after, by lowest tet.
+    CHECK(solid_regions(m) == std::vector<int>{1, 2, 3});
   }
   SECTION("an empty mesh has none") { CHECK(solid_regions(TetMesh{}).empty()); }
 }
