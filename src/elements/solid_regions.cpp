@@ -2,28 +2,12 @@
 
 #include <algorithm>
 #include <array>
-#include <numeric>
+#include <utility>
+
+#include "io/union_find.h"
 
 namespace tetfront::elements {
 namespace {
-
-// Union-find over tet indices, each root the lowest tet of its set.
-class TetSets {
- public:
-  explicit TetSets(std::size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), 0); }
-  int root(int t) {
-    while (parent_[t] != t) t = parent_[t] = parent_[parent_[t]];
-    return t;
-  }
-  void join(int a, int b) {
-    a = root(a);
-    b = root(b);
-    if (a != b) parent_[std::max(a, b)] = std::min(a, b);
-  }
-
- private:
-  std::vector<int> parent_;
-};
 
 using FaceKey = std::array<int, 3>;  // sorted corners
 
@@ -63,7 +47,7 @@ int tet_of_face(const std::vector<std::pair<FaceKey, int>>& faces, const Triangl
 std::vector<int> solid_regions(const TetMesh& mesh) {
   const std::size_t n = mesh.tets.size();
   if (n == 0) return {};
-  TetSets sets(n);
+  io::UnionFind sets(n);
   const std::vector<std::pair<FaceKey, int>> faces = tet_faces(mesh);
   for (std::size_t i = 1; i < faces.size(); ++i)
     if (faces[i].first == faces[i - 1].first) sets.join(faces[i].second, faces[i - 1].second);
@@ -73,12 +57,12 @@ std::vector<int> solid_regions(const TetMesh& mesh) {
   for (const Triangle& tri : mesh.boundary) {
     const int t = tet_of_face(faces, tri);
     if (t < 0) continue;
-    const int r = sets.root(t);
+    const std::size_t r = sets.find(std::size_t(t));
     if (label_of_root[r] == 0) label_of_root[r] = ++labels;
   }
   std::vector<int> regions(n);
   for (std::size_t t = 0; t < n; ++t) {
-    const int r = sets.root(int(t));
+    const std::size_t r = sets.find(t);
     if (label_of_root[r] == 0) label_of_root[r] = ++labels;
     regions[t] = label_of_root[r];
   }

@@ -1,5 +1,6 @@
 // Disjoint sets over 0..n-1 (path halving), for grouping faces into
-// vertex fans and shells: used by the surface validation and by check.
+// vertex fans and shells, and tets into solids: used by the surface
+// validation, check, and the mesher's region labels.
 #pragma once
 #include <cstddef>
 #include <numeric>

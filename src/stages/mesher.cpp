@@ -5,11 +5,11 @@
 #include <cmath>
 #include <functional>
 #include <memory>
-#include <numeric>
 #include <stdexcept>
 
 #include "certify/certificate.h"
 #include "elements/solid_regions.h"
+#include "io/union_find.h"
 #include "numerics/power_of_two_scale.h"
 #include "optimize/boundary_first.h"
 #include "optimize/optimize_mesh.h"
@@ -57,16 +57,14 @@ double scale_of_try(const Options& o, int k) {
 // shared vertices (a valid surface's shells share none): else the mesh is one
 // solid, and solid_regions need not run.
 bool has_several_shells(const SurfaceMesh& surface) {
-  std::vector<int> parent(surface.points.size());
-  std::iota(parent.begin(), parent.end(), 0);
-  const auto root = [&](int v) {
-    while (parent[v] != v) v = parent[v] = parent[parent[v]];
-    return v;
-  };
+  io::UnionFind shells(surface.points.size());
+  for (const Triangle& t : surface.triangles) {
+    shells.join(std::size_t(t[1]), std::size_t(t[0]));
+    shells.join(std::size_t(t[2]), std::size_t(t[0]));
+  }
   for (const Triangle& t : surface.triangles)
-    for (int i = 1; i < 3; ++i) parent[root(t[i])] = root(t[0]);
-  for (const Triangle& t : surface.triangles)
-    if (root(t[0]) != root(surface.triangles.front()[0])) return true;
+    if (shells.find(std::size_t(t[0])) != shells.find(std::size_t(surface.triangles.front()[0])))
+      return true;
   return false;
 }
 

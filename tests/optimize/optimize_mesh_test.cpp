@@ -9,7 +9,6 @@
 #include <cmath>
 #include <cstring>
 #include <map>
-#include <utility>
 #include <vector>
 
 #include "test_paths.h"
@@ -117,7 +116,7 @@ namespace {
 // The faces between differently labelled tets, as sorted corner coordinates
 // (the optimiser renumbers vertices).
 std::vector<std::array<Point3, 3>> interface_faces(const TetMesh& m) {
-  std::map<std::array<int, 3>, std::pair<int, int>> seen;  // face -> (label, tets)
+  std::map<std::array<int, 3>, int> label_of;  // face -> the label of its first tet
   std::vector<std::array<Point3, 3>> out;
   for (std::size_t t = 0; t < m.tets.size(); ++t)
     for (int skip = 0; skip < 4; ++skip) {
@@ -125,8 +124,8 @@ std::vector<std::array<Point3, 3>> interface_faces(const TetMesh& m) {
       for (int i = 0, j = 0; i < 4; ++i)
         if (i != skip) f[j++] = m.tets[t][i];
       std::sort(f.begin(), f.end());
-      const auto [it, added] = seen.emplace(f, std::make_pair(m.tet_regions[t], 1));
-      if (!added && it->second.first != m.tet_regions[t]) {
+      const auto [it, added] = label_of.emplace(f, m.tet_regions[t]);
+      if (!added && it->second != m.tet_regions[t]) {
         std::array<Point3, 3> corners{m.points[f[0]], m.points[f[1]], m.points[f[2]]};
         std::sort(corners.begin(), corners.end());
         out.push_back(corners);
