@@ -39,6 +39,9 @@ MeshResult mesh_surface(const SurfaceMesh& surface, const Options& options = {})
 // valid, as check_tet_mesh(mesh, &its boundary) finds no defect: positively
 // oriented tets filling its boundary triangles (mesh.boundary) without
 // overlaps; this function does not check it (`tetfront optimize` does).
+// With mesh.tet_regions, mesh.boundary may also list faces between two
+// labels (as Gmsh saves a mesh of several volumes); they are kept, with the
+// other faces between labels, and listed again in their place.
 // The boundary triangles, their markers and their vertices never change;
 // interior vertices move, and some are removed or added. The result is
 // renumbered: the boundary triangles' vertices first, bit-exact and in

@@ -40,19 +40,51 @@ BoundaryFirst boundary_vertices_first(const TetMesh& mesh) {
 
 namespace {
 
-// A positively oriented tet's faces, each seen from outside.
-constexpr int kOutward[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
-
 Triangle sorted(Triangle t) {
   std::sort(t.begin(), t.end());
   return t;
 }
 
-// The tets' faces used once, outward, in tet order.
-std::vector<Triangle> faces_used_once(const std::vector<Tet>& tets) {
+}  // namespace
+
+std::vector<char> listed_interfaces(const TetMesh& mesh) {
+  std::vector<Triangle> interfaces = elements::region_interfaces(mesh);  // sorted corners, in order
+  std::vector<char> listed(mesh.boundary.size(), 0);
+  for (std::size_t i = 0; i < mesh.boundary.size(); ++i)
+    listed[i] = std::binary_search(interfaces.begin(), interfaces.end(), sorted(mesh.boundary[i]));
+  return listed;
+}
+
+namespace {
+
+// A positively oriented tet's faces, each seen from outside.
+constexpr int kOutward[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
+
+// How many tets have each face, by its sorted corners.
+std::map<Triangle, int> face_uses(const std::vector<Tet>& tets) {
   std::map<Triangle, int> uses;
   for (const Tet& tet : tets)
     for (const auto& f : kOutward) ++uses[sorted({tet[f[0]], tet[f[1]], tet[f[2]]})];
+  return uses;
+}
+
+// Throws when a listed triangle other than a face between regions is a face
+// of two tets: a clearer message than its check's "not a boundary face".
+void refuse_faces_of_one_region(const TetMesh& mesh, const std::vector<char>& interface,
+                                const std::string& name) {
+  const std::map<Triangle, int> uses = face_uses(mesh.tets);
+  for (std::size_t i = 0; i < mesh.boundary.size(); ++i) {
+    const auto it = uses.find(sorted(mesh.boundary[i]));
+    if (!interface[i] && it != uses.end() && it->second == 2)
+      throw InputError(name + ": error: not a valid tet mesh to optimise: surface triangle " +
+                       std::to_string(i) + " is a face of two tets of one region; " +
+                       "tetfront optimize keeps listed faces of two tets only between regions");
+  }
+}
+
+// The tets' faces used once, outward, in tet order.
+std::vector<Triangle> faces_used_once(const std::vector<Tet>& tets) {
+  std::map<Triangle, int> uses = face_uses(tets);
   std::vector<Triangle> once;
   for (const Tet& tet : tets)
     for (const auto& f : kOutward) {
@@ -105,12 +137,17 @@ int prepare_to_optimize(TetMesh& mesh, const std::string& name, bool overlap) {
   if (mesh.tets.empty()) throw InputError(name + ": error: no tets to optimise");
   mesh.boundary = outward_boundary(mesh);
   const int added = add_unlisted_boundary_faces(mesh);
-  const SurfaceMesh boundary{mesh.points, mesh.boundary, {}};
+  // Listed faces between regions are kept; the check is of the others.
+  const std::vector<char> interface = listed_interfaces(mesh);
+  SurfaceMesh boundary{mesh.points, {}, {}};
+  for (std::size_t i = 0; i < mesh.boundary.size(); ++i)
+    if (!interface[i]) boundary.triangles.push_back(mesh.boundary[i]);
   TetCheckOptions options;
   options.overlap = overlap;
   const CheckReport report = check_tet_mesh(mesh, &boundary, options);
   for (const DefectClass& d : report.defects) {
     if (d.count == 0) continue;
+    if (d.key == "surface_triangles_lost") refuse_faces_of_one_region(mesh, interface, name);
     std::string what = std::to_string(d.count) + " " + d.title;
     if (!d.first.empty()) what += ", the first: " + d.first.front().text;
     throw InputError(name + ": error: not a valid tet mesh to optimise: " + what +

@@ -314,6 +314,20 @@ void certify_result(const SurfaceMesh& surface, MeshResult& result) {
   if (!c.ok) result.status = Status::certificate_failed;
 }
 
+// That the listed faces between regions still are (their vertices are
+// fixed, so a face kept is the same triangle).
+void certify_listed_interfaces(const std::vector<Triangle>& listed,
+                               const std::vector<char>& interface, MeshResult& result) {
+  const std::vector<char> still = optimize::listed_interfaces(result.mesh);
+  long long lost = 0;
+  for (std::size_t i = 0; i < listed.size(); ++i) lost += interface[i] && !still[i];
+  if (lost == 0) return;
+  result.certified = false;
+  result.certificate_failures.push_back(std::to_string(lost) +
+                                        " listed faces between regions are no longer such faces");
+  result.status = Status::certificate_failed;
+}
+
 }  // namespace
 
 namespace stages {
@@ -358,12 +372,18 @@ MeshResult optimize_tet_mesh(const TetMesh& mesh, const Options& options) {
   const Clock::time_point start = Clock::now();
   const std::function<double()> seconds = [start] { return seconds_since(start); };
   optimize::BoundaryFirst given = optimize::boundary_vertices_first(mesh);
+  // The listed triangles, of which the faces between regions are kept by
+  // the optimiser's rules for them, and listed again in the result.
+  const std::vector<Triangle> listed = given.mesh.boundary;
+  const std::vector<char> interface = optimize::listed_interfaces(given.mesh);
   // The boundary as the surface the result must keep: its points come first
   // (with those of the faces between regions, fixed too).
   SurfaceMesh boundary;
   boundary.points.assign(given.mesh.points.begin(),
                          given.mesh.points.begin() + given.boundary_vertices);
-  boundary.triangles = given.mesh.boundary;
+  for (std::size_t i = 0; i < listed.size(); ++i)
+    if (!interface[i]) boundary.triangles.push_back(listed[i]);
+  given.mesh.boundary = boundary.triangles;
   // Far from unit size, on a copy scaled by 2^k (exact), as mesh_surface.
   const int k = numerics::normalising_exponent(given.mesh.points);
   MeshResult result;
@@ -378,9 +398,13 @@ MeshResult optimize_tet_mesh(const TetMesh& mesh, const Options& options) {
   result.time_limit_reached = progress.out_of_time();
   result.status = progress.cancelled() ? Status::cancelled : Status::ok;
   if (k != 0) stages::scale_back(result, boundary, k);
+  result.mesh.boundary = listed;  // fixed vertices keep their indices
   result.mesh.boundary_markers = mesh.boundary_markers;
   if (options.element_order == 2) result.mesh = make_second_order(result.mesh);
-  if (options.certify && result.status != Status::cancelled) certify_result(boundary, result);
+  if (options.certify && result.status != Status::cancelled) {
+    certify_result(boundary, result);
+    certify_listed_interfaces(listed, interface, result);
+  }
   result.seconds.total = seconds();
   return result;
 }

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <iterator>
 #include <map>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -321,6 +322,40 @@ TEST_CASE("cli: two solids are regions 1 and 2 in the mesh, and optimize keeps t
   INFO(o.out << o.err);
   REQUIRE(o.exit_code == 0);
   check_regions(tetfront::io::read_tet_mesh(out.file("o.msh")));
+}
+
+TEST_CASE("cli: optimize keeps the listed faces between two volumes, as Gmsh saves them",
+          "[cli][optimize][regions]") {
+  TempDir scratch, out;
+  tetfront::Options generate_only;
+  generate_only.optimize = false;
+  tetfront::TetMesh m = tetfront::mesh_surface(tetfront::read_surface(kCube), generate_only).mesh;
+  for (const tetfront::Tet& t : m.tets) {
+    double x = 0;
+    for (int v : t) x += m.points[v][0] / 4;
+    m.tet_regions.push_back(x < 0.5 ? 1 : 2);
+  }
+  const std::size_t outer = m.boundary.size();
+  std::map<tetfront::Triangle, int> label_of;  // sorted face -> its first tet's label
+  for (std::size_t t = 0; t < m.tets.size(); ++t)
+    for (int skip = 0; skip < 4; ++skip) {
+      tetfront::Triangle f{};
+      for (int i = 0, j = 0; i < 4; ++i)
+        if (i != skip) f[j++] = m.tets[t][i];
+      std::sort(f.begin(), f.end());
+      const auto [it, added] = label_of.emplace(f, m.tet_regions[t]);
+      if (!added && it->second != m.tet_regions[t]) m.boundary.push_back(f);
+    }
+  REQUIRE(m.boundary.size() > outer + 10);
+  tetfront::io::write_tet_mesh(m, scratch.file("two.msh"));
+  const Run o = run_cli({"optimize", scratch.file("two.msh"), "-o", out.file("o.msh")}, scratch);
+  INFO(o.out << o.err);
+  REQUIRE(o.exit_code == 0);
+  CHECK_THAT(o.out, Contains("certified"));
+  const tetfront::TetMesh r = tetfront::io::read_tet_mesh(out.file("o.msh"));
+  CHECK(r.boundary.size() == m.boundary.size());
+  REQUIRE(r.tet_regions.size() == r.tets.size());
+  CHECK(std::set<int>(r.tet_regions.begin(), r.tet_regions.end()) == std::set<int>{1, 2});
 }
 
 TEST_CASE("cli: optimize improves another mesher's file, its boundary kept", "[cli][optimize]") {

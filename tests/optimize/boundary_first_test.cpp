@@ -112,3 +112,22 @@ TEST_CASE("prepare_to_optimize appends the boundary faces the triangles lack, ma
   CHECK(m.boundary_markers.empty());
   CHECK(m.boundary.size() == 6);
 }
+
+TEST_CASE("prepare_to_optimize keeps a listed face between regions, refuses one within a region",
+          "[optimize][boundary_first][regions]") {
+  TetMesh m = bipyramid();
+  m.points.pop_back();
+  m.boundary.push_back({0, 2, 1});  // the face the two tets share
+  m.tet_regions = {3, 5};
+  CHECK(optimize::listed_interfaces(m) == std::vector<char>{0, 0, 0, 0, 0, 0, 1});
+  TetMesh two_regions = m;
+  CHECK(optimize::prepare_to_optimize(two_regions, "m") == 0);
+  CHECK(two_regions.boundary.size() == 7);
+  TetMesh one_region = m;
+  one_region.tet_regions = {3, 3};
+  CHECK(optimize::listed_interfaces(one_region) == std::vector<char>(7, 0));
+  CHECK_THROWS_WITH(optimize::prepare_to_optimize(one_region, "one.msh"),
+                    "one.msh: error: not a valid tet mesh to optimise: surface triangle 6 is a "
+                    "face of two tets of one region; tetfront optimize keeps listed faces of two "
+                    "tets only between regions");
+}

@@ -11,6 +11,7 @@
 #include <map>
 #include <vector>
 
+#include "elements/solid_regions.h"
 #include "test_paths.h"
 #include "tetfront/tetfront.h"
 
@@ -151,13 +152,10 @@ std::map<int, double> volume_by_label(const TetMesh& m) {
   return volume;
 }
 
-}  // namespace
-
-TEST_CASE("optimize_tet_mesh keeps the faces between regions and each region's tets",
-          "[optimize][regions]") {
-  // A generated (unoptimised) mesh of the box [0, 2] x [0, 1]^2, its tets
-  // labelled 4 left of x = 1 (by centroid) and 8 right of it: a jagged
-  // internal interface, as between two materials.
+// A generated (unoptimised) mesh of the box [0, 2] x [0, 1]^2, its tets
+// labelled 4 left of x = 1 (by centroid) and 8 right of it: a jagged
+// internal interface, as between two materials.
+TetMesh labelled_box() {
   SurfaceMesh box = read_surface(tetfront_test::data_path("cube_h5.off"));
   for (Point3& p : box.points) p[0] *= 2;
   Options generate;
@@ -168,6 +166,14 @@ TEST_CASE("optimize_tet_mesh keeps the faces between regions and each region's t
     for (int v : t) x += mesh.points[v][0] / 4;
     mesh.tet_regions.push_back(x < 1 ? 4 : 8);
   }
+  return mesh;
+}
+
+}  // namespace
+
+TEST_CASE("optimize_tet_mesh keeps the faces between regions and each region's tets",
+          "[optimize][regions]") {
+  const TetMesh mesh = labelled_box();
   const auto interfaces = interface_faces(mesh);
   REQUIRE(interfaces.size() > 20);
   const MeshResult r = optimize_tet_mesh(mesh, Options{});
@@ -179,4 +185,28 @@ TEST_CASE("optimize_tet_mesh keeps the faces between regions and each region's t
   REQUIRE(after.size() == 2);
   for (const auto& [label, volume] : before) CHECK(after.at(label) == Approx(volume).epsilon(1e-12));
   CHECK(r.optimization.after.eta_mean > r.optimization.before.eta_mean);
+}
+
+TEST_CASE("optimize_tet_mesh lists the given faces between regions again, in order, with markers",
+          "[optimize][regions]") {
+  // As Gmsh saves a mesh of two volumes: the interface among the triangles.
+  TetMesh mesh = labelled_box();
+  mesh.boundary_markers.assign(mesh.boundary.size(), 1);
+  const std::vector<Triangle> interface = elements::region_interfaces(mesh);
+  REQUIRE(interface.size() > 20);
+  const std::size_t outer = mesh.boundary.size();
+  for (std::size_t i = 0; i < interface.size(); ++i) {
+    // Interleaved, to see the order kept.
+    mesh.boundary.insert(mesh.boundary.begin() + std::ptrdiff_t(2 * i), interface[i]);
+    mesh.boundary_markers.insert(mesh.boundary_markers.begin() + std::ptrdiff_t(2 * i), 9);
+  }
+  const MeshResult r = optimize_tet_mesh(mesh, Options{});
+  REQUIRE(r.certified);
+  REQUIRE(r.optimization.vertices_moved > 0);
+  CHECK(r.mesh.boundary_markers == mesh.boundary_markers);
+  REQUIRE(r.mesh.boundary.size() == outer + interface.size());
+  for (std::size_t i = 0; i < mesh.boundary.size(); ++i)
+    for (int k = 0; k < 3; ++k)
+      CHECK(r.mesh.points[r.mesh.boundary[i][k]] == mesh.points[mesh.boundary[i][k]]);
+  CHECK(interface_faces(r.mesh) == interface_faces(mesh));
 }
