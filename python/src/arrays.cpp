@@ -2,7 +2,9 @@
 
 #include "elements/second_order.h"
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <string>
 
 namespace tetfront::python {
@@ -97,6 +99,27 @@ void tets_or_p2_tets_from_array(const py::handle& object, const char* name, TetM
       if (k < 4) mesh.tets[t][k] = rows[t][k];
       else mesh.tet_edge_nodes[t][elements::kVtkTetEdges[k - 4]] = rows[t][k];
     }
+}
+
+std::vector<int> labels_from_array(const py::handle& object, const char* name, std::size_t count) {
+  const py::array a = py::module_::import("numpy").attr("asarray")(object);
+  const char kind = a.dtype().kind();
+  if (a.ndim() != 1 || a.shape(0) != py::ssize_t(count) || (kind != 'i' && kind != 'u'))
+    fail(name, "expected an integer array of shape (" + std::to_string(count) +
+                   ",), one label per tet, got shape " + shape_of(a) + " and dtype " +
+                   std::string(py::str(a.dtype())));
+  const auto labels = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>::ensure(a);
+  if (!labels) fail(name, "labels do not fit in int64");
+  const auto view = labels.unchecked<1>();
+  std::vector<int> out(count);
+  for (py::ssize_t t = 0; t < view.shape(0); ++t) {
+    if (view(t) < INT32_MIN || view(t) > INT32_MAX)
+      fail(name, "label " + std::to_string(view(t)) + " out of the int range at tet " +
+                     std::to_string(t));
+    out[t] = static_cast<int>(view(t));
+  }
+  if (std::adjacent_find(out.begin(), out.end(), std::not_equal_to<int>()) == out.end()) out.clear();
+  return out;
 }
 
 py::array_t<double> points_to_array(const std::vector<Point3>& points) {

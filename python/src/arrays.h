@@ -31,6 +31,11 @@ std::vector<Tet> tets_from_array(const py::handle& object, const char* name,
 // order, into mesh.tets and, for (T, 10), mesh.tet_edge_nodes.
 void tets_or_p2_tets_from_array(const py::handle& object, const char* name, TetMesh& mesh);
 
+// `object` as one integer label per tet (TetMesh::tet_regions): integer
+// dtype, shape (count,), each label an int. Labels all equal give none,
+// as the file readers do.
+std::vector<int> labels_from_array(const py::handle& object, const char* name, std::size_t count);
+
 // float64 (N, 3), int64 (N, 4) and (N, 3) copies.
 py::array_t<double> points_to_array(const std::vector<Point3>& points);
 py::array_t<std::int64_t> tets_to_array(const std::vector<Tet>& tets);

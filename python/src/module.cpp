@@ -81,14 +81,17 @@ Released run_released(const MeshKeywords& k, const std::function<MeshResult(cons
 }
 
 // (points, tets, report), or CertificateError when the certificate failed.
-py::tuple mesh_tuple(const Released& r, const py::module_& module) {
+py::tuple mesh_tuple(const Released& r, bool return_regions, const py::module_& module) {
   if (r.result.status == Status::certificate_failed) {
     std::string what = "certificate failed (a bug); no mesh returned";
     for (const std::string& failure : r.result.certificate_failures) what += "; " + failure;
     raise_with_report(module.attr("CertificateError"), what, r.report);
   }
-  return py::make_tuple(points_to_array(r.result.mesh.points), mesh_tets_to_array(r.result.mesh),
-                        r.report);
+  const TetMesh& mesh = r.result.mesh;
+  if (return_regions)
+    return py::make_tuple(points_to_array(mesh.points), mesh_tets_to_array(mesh),
+                          markers_to_array(mesh.tet_regions, mesh.tets.size()), r.report);
+  return py::make_tuple(points_to_array(mesh.points), mesh_tets_to_array(mesh), r.report);
 }
 
 // Meshes a surface that is not yet validated.
@@ -111,7 +114,7 @@ py::tuple mesh_surface_to_python(const SurfaceMesh& unchecked, const std::string
                           "; no mesh returned (partial=True returns what was built)",
                       r.report);
   }
-  return mesh_tuple(r, module);
+  return mesh_tuple(r, k.return_regions, module);
 }
 
 TetMesh tet_mesh_from_arrays(const py::handle& points, const py::handle& tets) {
@@ -130,7 +133,7 @@ py::tuple optimize_to_python(TetMesh mesh, const MeshKeywords& k, const py::modu
                           return optimize_tet_mesh(mesh, options);
                         },
                         cli::optimize_report_json),
-                    module);
+                    k.return_regions, module);
 }
 
 // `surface` as the (points, triangles) pair that check() takes.
@@ -166,6 +169,9 @@ options: the fields of tetfront::Options by name, and partial=True to get the
 mesh built so far instead of ConvergenceError.
 Returns (points float64 (P, 3), tets int64 (T, 4), report dict); the input
 points come first, bit-exact; the report has the keys of `--report` JSON.
+return_regions=True returns (points, tets, regions, report), regions int64
+(T,): each tet's solid, 1, 2, ... in the order of each solid's first
+triangle (all 1 for one solid), as the files' region labels.
 element_order=2 (`--order 2`) gives 10-node tets, int64 (T, 10): corners,
 then edge nodes in VTK's order (meshio's "tetra10"), after the other points.
 Raises ValueError for malformed arrays, InputError (a ValueError) for an
@@ -222,20 +228,25 @@ PYBIND11_MODULE(_tetfront, m) {
   m.def(
       "optimize",
       [m](const py::object& points, const py::object& tets, const py::object& triangles,
-          const py::kwargs& kwargs) {
+          const py::object& regions, const py::kwargs& kwargs) {
         const MeshKeywords k = mesh_keywords(py::none(), kwargs);
         TetMesh mesh = tet_mesh_from_arrays(points, tets);
         if (!triangles.is_none())
           mesh.boundary = triangles_from_array(triangles, "triangles", mesh.points.size());
+        if (!regions.is_none())
+          mesh.tet_regions = labels_from_array(regions, "regions", mesh.tets.size());
         return optimize_to_python(std::move(mesh), k, m);
       },
       py::arg("points"), py::arg("tets"), py::arg("triangles") = py::none(),
+      py::arg("regions") = py::none(),
       "Optimises another mesher's tet mesh as `tetfront optimize` does and returns\n"
       "(points, tets, report): its boundary triangles (`triangles`, else the faces of one\n"
       "tet) and their vertices are kept bit-exact and come first in `points`; interior\n"
       "vertices move, and some are removed or added. An invalid mesh raises InputError\n"
-      "naming its first defect. options: optimize_passes, optimize_min_gain, threads,\n"
-      "time_limit, certify, progress.");
+      "naming its first defect. regions: one integer label per tet (materials): the\n"
+      "faces between two labels are kept, and each tet keeps its label; with\n"
+      "return_regions=True the result is (points, tets, regions, report). options:\n"
+      "optimize_passes, optimize_min_gain, threads, time_limit, certify, progress.");
 
   m.def(
       "read_surface",

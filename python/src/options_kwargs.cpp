@@ -120,7 +120,7 @@ const char* mesh_keyword_names() {
          "restart_deltas, stage1_min_quality, stage2_min_quality, min_face_point_distance, "
          "min_edge_point_distance, min_edge_edge_distance, min_face_edge_angle_deg, "
          "min_face_face_angle_deg, criteria_decay, min_point_face_distance, "
-         "point_face_distance_decay, ideal_height_shrink, ideal_height_floor, partial";
+         "point_face_distance_decay, ideal_height_shrink, ideal_height_floor, partial, return_regions";
 }
 
 MeshKeywords mesh_keywords(const py::object& size, const py::kwargs& kwargs) {
@@ -138,6 +138,7 @@ MeshKeywords mesh_keywords(const py::object& size, const py::kwargs& kwargs) {
   for (const auto& [key_object, value] : kwargs) {
     const std::string key = py::str(key_object);
     if (key == "partial") k.partial = to_bool(key, value);
+    else if (key == "return_regions") k.return_regions = to_bool(key, value);
     else if (!set_option(k.options, key, value))
       throw py::type_error("unexpected keyword argument '" + key + "'; the options are size, " +
                            mesh_keyword_names());

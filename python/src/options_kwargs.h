@@ -14,6 +14,7 @@ namespace py = pybind11;
 struct MeshKeywords {
   Options options;
   bool partial = false;  // return what was built when meshing does not converge
+  bool return_regions = false;  // return (points, tets, regions, report)
 };
 
 // Raises TypeError for an unknown keyword or a value of the wrong type, and

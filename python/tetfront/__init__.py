@@ -7,6 +7,8 @@
                                             # markers: each triangle's group
     points, tets, report = tetfront.optimize(other_points, other_tets)
                                             # another mesher's mesh, its boundary kept
+    points, tets, regions, report = tetfront.mesh_file("parts.off", return_regions=True)
+                                            # regions: each tet's solid, 1, 2, ...
     tetfront.quality(points, tets)          # dict, as `tetfront quality --json`
     tetfront.check(points, tets, surface=(surface_points, surface_triangles))
                                             # dict, as `tetfront check --json`

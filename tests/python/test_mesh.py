@@ -220,6 +220,43 @@ def test_optimize_improves_another_mesh_and_keeps_its_boundary(cube):
         tetfront.optimize(generated[0], bad)
 
 
+def test_return_regions_labels_each_solid(cube):
+    """Two cubes, the first at x + 3: its tets are region 1, the other's 2."""
+    points, triangles = cube
+    two_points = np.vstack([points + [3.0, 0.0, 0.0], points])
+    two_triangles = np.vstack([triangles, triangles + len(points)])
+    assert len(tetfront.mesh(two_points, two_triangles)) == 3  # as before
+    out_points, tets, regions, report = tetfront.mesh(two_points, two_triangles,
+                                                      return_regions=True)
+    assert report["regions"] == 2 and regions.dtype == np.int64
+    assert regions.shape == (len(tets),)
+    assert np.array_equal(regions, np.where(out_points[tets[:, 0], 0] >= 2.0, 1, 2))
+    one = tetfront.mesh(*cube, return_regions=True)
+    assert np.array_equal(one[2], np.ones(len(one[1]), dtype=np.int64))
+
+
+def test_optimize_keeps_each_tets_region(cube):
+    points, tets, _ = tetfront.mesh(*cube, optimize=False)
+    centroid_x = points[tets].mean(axis=1)[:, 0]
+    labels = np.where(centroid_x < 0.5, 4, 8)
+    out_points, out_tets, out_regions, report = tetfront.optimize(
+        points, tets, regions=labels, return_regions=True)
+    assert report["certified"] and report["regions"] == 2
+    assert set(np.unique(out_regions)) == {4, 8}
+    # The faces between the labels stay: each label's volume is kept.
+    def volumes(p, t, r):
+        a, b, c, d = (p[t[:, k]] for k in range(4))
+        v = np.einsum("ij,ij->i", b - a, np.cross(c - a, d - a)) / 6
+        return {label: v[r == label].sum() for label in (4, 8)}
+    before, after = volumes(points, tets, labels), volumes(out_points, out_tets, out_regions)
+    for label in (4, 8):
+        assert after[label] == pytest.approx(before[label], rel=1e-12)
+    with pytest.raises(ValueError, match=r"regions: error: expected an integer array of shape"):
+        tetfront.optimize(points, tets, regions=labels[:-1])
+    with pytest.raises(ValueError, match=r"regions: error: expected an integer array"):
+        tetfront.optimize(points, tets, regions=labels.astype(float))
+
+
 def test_order_2_gives_ten_node_tets_in_meshio_order(cube, cube_mesh, tmp_path):
     lin_points, lin_tets, _ = cube_mesh
     points, tets, report = tetfront.mesh(*cube, element_order=2)
