@@ -86,6 +86,7 @@ struct SurfaceSoup {
   std::vector<Point3> points;
   std::vector<std::vector<long long>> faces;
   std::vector<SurfaceHole> holes;  // from .poly / .smesh; empty for other formats
+  std::vector<SurfaceHole> region_points;  // a .poly's region list (SurfaceMesh::region_seeds)
 };
 
 // Checks a surface: finite coordinates, triangles only, indices in range,
@@ -94,7 +95,8 @@ struct SurfaceSoup {
 // pairs (exact), and outward (every component's signed volume has the sign
 // its nesting asks for). Figures: components and their enclosed volumes.
 // With holes, also that each lies outside the volume (class holes_inside,
-// exact; decided only where the outward test is), as `tetfront mesh` asks.
+// exact; decided only where the outward test is), as `tetfront mesh` asks;
+// with region points, that each lies inside it (class regions_outside).
 CheckReport check_surface(const SurfaceSoup& soup);
 
 }  // namespace tetfront

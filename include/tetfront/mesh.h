@@ -16,10 +16,21 @@ using Tet = std::array<int, 4>;       // 0-based vertex indices
 //   id: a Medit reference, a Gmsh physical or entity tag, an OBJ group, an
 //   STL solid), carried to TetMesh::boundary_markers; empty when the input
 //   has none, which the writers take as marker 1 everywhere.
+// - region_seeds: TetGen's region list (a .poly's part 4, as `tetgen -A`
+//   reads it): a point strictly inside a solid and the label its tets get.
+//   Solids without a seed are numbered after the largest label (at least 0):
+//   +1, +2, ... in the order of their first triangle. Empty: the solids are
+//   numbered 1, 2, ... (TetMesh::tet_regions).
+struct RegionSeed {
+  Point3 point;
+  int label = 0;
+};
+
 struct SurfaceMesh {
   std::vector<Point3> points;
   std::vector<Triangle> triangles;
   std::vector<int> triangle_markers;
+  std::vector<RegionSeed> region_seeds;
 };
 
 // A tetrahedral mesh.

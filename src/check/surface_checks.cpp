@@ -277,9 +277,13 @@ class SurfaceChecker {
     const int holes = soup_.holes.empty()
                           ? -1
                           : log_.open("holes_inside", "hole points inside the volume or on the surface");
+    const int regions = soup_.region_points.empty()
+                            ? -1
+                            : log_.open("regions_outside", "region points outside the volume or on the surface");
     if (!decidable) {
       log_.figure("outward", "not decided (the surface is not a closed manifold free of intersections)", NAN);
       if (holes >= 0) log_.figure("holes", "not decided (as outward)", NAN);
+      if (regions >= 0) log_.figure("region_points", "not decided (as outward)", NAN);
       return;
     }
     using Mesh = CGAL::Surface_mesh<Point>;
@@ -292,6 +296,7 @@ class SurfaceChecker {
     log_.figure("outward", outward ? "yes" : "no", outward ? 1.0 : 0.0);
     if (!outward) note_wrong_shells(mesh, inward);
     if (holes >= 0) check_holes_outside(mesh, holes);
+    if (regions >= 0) check_regions_inside(mesh, regions);
   }
 
   // One defect per shell that faces the wrong way (inward, or nested with
@@ -324,6 +329,23 @@ class SurfaceChecker {
         return "hole " + std::to_string(h.number) + " at " + coordinates(h.point) +
                (h.line > 0 ? " (line " + std::to_string(h.line) + ")" : std::string()) +
                (where == CGAL::ON_BOUNDARY ? " lies on the surface" : " lies inside the volume");
+      });
+    }
+  }
+
+  // A region point must lie strictly inside the volume.
+  template <class Mesh>
+  void check_regions_inside(const Mesh& mesh, int regions) {
+    const CGAL::Side_of_triangle_mesh<Mesh, Kernel> side(mesh);
+    for (const SurfaceHole& r : soup_.region_points) {
+      const bool finite = std::isfinite(r.point[0]) && std::isfinite(r.point[1]) && std::isfinite(r.point[2]);
+      const CGAL::Bounded_side where =
+          finite ? side(Point(r.point[0], r.point[1], r.point[2])) : CGAL::ON_UNBOUNDED_SIDE;
+      if (where == CGAL::ON_BOUNDED_SIDE) continue;
+      log_.note(regions, {r.number}, [&] {
+        return "region " + std::to_string(r.number) + " at " + coordinates(r.point) +
+               (r.line > 0 ? " (line " + std::to_string(r.line) + ")" : std::string()) +
+               (where == CGAL::ON_BOUNDARY ? " lies on the surface" : " lies outside the volume");
       });
     }
   }

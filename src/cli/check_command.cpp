@@ -79,6 +79,7 @@ SurfaceSoup soup_for_check(const io::Soup& soup) {
   out.faces.reserve(soup.faces.size());
   for (const io::SoupFace& f : soup.faces) out.faces.push_back(f.vertices);
   for (const io::SoupHole& h : soup.holes) out.holes.push_back({h.point, h.number, h.line});
+  for (const io::SoupRegion& r : soup.regions) out.region_points.push_back({r.point, r.number, r.line});
   return out;
 }
 

@@ -5,6 +5,8 @@
 #include <utility>
 
 #include "io/union_find.h"
+#include "kernel.h"
+#include "predicates/triangle_pair.h"
 
 namespace tetfront::elements {
 namespace {
@@ -90,6 +92,56 @@ std::vector<Triangle> region_interfaces(const TetMesh& mesh) {
         mesh.tet_regions[faces[i].second] != mesh.tet_regions[faces[i - 1].second])
       interfaces.push_back(faces[i].first);
   return interfaces;
+}
+
+namespace {
+
+// The first tet whose closed box and then closed tet hold p, or -1.
+int tet_holding(const TetMesh& mesh, const Point3& p) {
+  const Point q(p[0], p[1], p[2]);
+  for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
+    const Tet& v = mesh.tets[t];
+    bool in_box = true;
+    for (int k = 0; k < 3 && in_box; ++k) {
+      double lo = mesh.points[v[0]][k], hi = lo;
+      for (int i = 1; i < 4; ++i) {
+        lo = std::min(lo, mesh.points[v[i]][k]);
+        hi = std::max(hi, mesh.points[v[i]][k]);
+      }
+      in_box = lo <= p[k] && p[k] <= hi;
+    }
+    if (!in_box) continue;
+    const auto corner = [&](int i) {
+      const Point3& c = mesh.points[v[i]];
+      return Point(c[0], c[1], c[2]);
+    };
+    if (predicates::in_closed_tet(q, corner(0), corner(1), corner(2), corner(3))) return int(t);
+  }
+  return -1;
+}
+
+}  // namespace
+
+std::vector<int> seeded_regions(const TetMesh& mesh, const std::vector<int>& solids,
+                                const std::vector<RegionSeed>& seeds) {
+  const auto solid_of = [&](std::size_t t) { return solids.empty() ? 1 : solids[t]; };
+  int solid_count = 0;
+  for (std::size_t t = 0; t < mesh.tets.size(); ++t) solid_count = std::max(solid_count, solid_of(t));
+  std::vector<int> label_of(solid_count + 1, 0);
+  std::vector<char> seeded(solid_count + 1, 0);
+  int largest = 0;
+  for (const RegionSeed& seed : seeds) {
+    const int t = tet_holding(mesh, seed.point);
+    if (t < 0) return {};
+    label_of[solid_of(t)] = seed.label;
+    seeded[solid_of(t)] = 1;
+    largest = std::max(largest, seed.label);
+  }
+  for (int solid = 1; solid <= solid_count; ++solid)
+    if (!seeded[solid]) label_of[solid] = ++largest;
+  std::vector<int> labels(mesh.tets.size());
+  for (std::size_t t = 0; t < mesh.tets.size(); ++t) labels[t] = label_of[solid_of(t)];
+  return labels;
 }
 
 }  // namespace tetfront::elements

@@ -26,4 +26,14 @@ std::vector<int> triangle_regions(const TetMesh& mesh);
 // has), in the order of their sorted corners; empty without labels.
 std::vector<Triangle> region_interfaces(const TetMesh& mesh);
 
+// Per tet, the label of TetGen's region list (SurfaceMesh::region_seeds):
+// the solid (by `solids`, solid_regions' labels, or empty for one solid) of
+// the tet a seed lies in takes its label; the other solids max(0, the seeds'
+// largest label) + 1, + 2, ... in the order of their solid label, as `tetgen
+// -A` numbers the regions its list leaves out. The tet is found by the exact
+// point-in-tet test. Empty when a seed lies in no tet (a mesh that does not
+// fill the surface).
+std::vector<int> seeded_regions(const TetMesh& mesh, const std::vector<int>& solids,
+                                const std::vector<RegionSeed>& seeds);
+
 }  // namespace tetfront::elements

@@ -6,6 +6,7 @@
 #include <cctype>
 #include <charconv>
 #include <climits>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
@@ -995,9 +996,28 @@ void read_plc_facets(LineReader& r, bool poly, long long base, Soup& soup) {
   }
 }
 
-// Parts 3 and 4: the volume holes ("number x y z"), kept to be checked
-// against the volume, and the regions, refused (one region is meshed).
-// Both may be missing.
+// A region line "number x y z attribute [max volume]": the attribute an
+// integer (written as one, or as a real of integral value, e.g. "7.0"); the
+// volume bound, TetGen's `-a`, is not used (tetfront's size is -s or the
+// surface's).
+void read_plc_region(LineReader& r, Soup& soup) {
+  const auto& t = r.tokens();
+  long long number = 0;
+  if ((t.size() != 5 && t.size() != 6) || !parse_integer(t[0], number) || number < INT_MIN ||
+      number > INT_MAX)
+    fail(r.where(), "a region line is 'number x y z attribute [max volume]'");
+  const double attribute = parse_coordinate(t[4], r.where());
+  if (!(attribute == std::floor(attribute) && std::fabs(attribute) <= INT_MAX))
+    fail(r.where(), "region " + str(number) + " has the attribute " + quoted(t[4]) +
+                        ": tetfront's region labels are integers");
+  if (t.size() == 6) parse_coordinate(t[5], r.where());
+  soup.regions.push_back({{parse_coordinate(t[1], r.where()), parse_coordinate(t[2], r.where()),
+                           parse_coordinate(t[3], r.where())},
+                          static_cast<int>(number), static_cast<int>(attribute), r.line()});
+}
+
+// Parts 3 and 4: the volume holes ("number x y z") and the regions, kept to
+// be checked against the volume. Both may be missing.
 void read_plc_holes_and_regions(LineReader& r, Soup& soup) {
   if (!r.next()) return;
   const long long holes = plc_count(r, "the hole count");
@@ -1012,9 +1032,11 @@ void read_plc_holes_and_regions(LineReader& r, Soup& soup) {
                           static_cast<int>(number), r.line()});
   }
   if (!r.next()) return;
-  if (plc_count(r, "the region count") > 0)
-    fail(r.where(), "region attributes are not supported: tetfront numbers each solid as a "
-                    "region itself (remove the region list)");
+  const long long regions = plc_count(r, "the region count");
+  for (long long i = 0; i < regions; ++i) {
+    plc_next(r, "region " + str(i) + " of " + str(regions));
+    read_plc_region(r, soup);
+  }
   if (r.next()) fail(r.where(), "data after the region list");
 }
 

@@ -40,6 +40,16 @@ struct SoupHole {
   int line = 0;
 };
 
+// A TetGen region ("number x y z attribute [max volume]"): its point must
+// lie inside the volume, and no other region's in the same solid may carry
+// another attribute (validate_soup checks both, exactly).
+struct SoupRegion {
+  Point3 point;
+  int number = 0;  // as the file numbers it
+  int label = 0;   // the attribute, an integer
+  int line = 0;
+};
+
 // What a surface file holds, before any validity check; file order.
 struct Soup {
   std::vector<Point3> points;
@@ -48,6 +58,7 @@ struct Soup {
   std::vector<SoupFace> faces;
   std::vector<int> face_markers;  // per face (SurfaceMesh::triangle_markers), or empty
   std::vector<SoupHole> holes;
+  std::vector<SoupRegion> regions;
 };
 
 // Reads the file at `path`; the format is chosen by its extension.

@@ -466,6 +466,58 @@ void check_holes_outside(const Context& c, const Mesh& mesh) {
   }
 }
 
+// Per region, whether each shell encloses its point (exact): two points lie
+// in one solid when the same shells enclose both, the shells being disjoint
+// closed surfaces (a vertex-manifold surface's shells share no vertex).
+std::vector<std::vector<bool>> enclosing_shells(const Context& c,
+                                                const std::vector<Triangle>& triangles) {
+  UnionFind shells(c.soup.points.size());
+  for (const Triangle& t : triangles) shells.join(t[0], t[1]), shells.join(t[1], t[2]);
+  std::vector<std::vector<bool>> inside(c.soup.regions.size());
+  std::vector<std::size_t> roots;
+  for (const Triangle& t : triangles)
+    if (std::find(roots.begin(), roots.end(), shells.find(t[0])) == roots.end())
+      roots.push_back(shells.find(t[0]));
+  for (std::size_t root : roots) {
+    std::vector<Triangle> shell;
+    for (const Triangle& t : triangles)
+      if (shells.find(t[0]) == root) shell.push_back(t);
+    const Mesh mesh = build_mesh(c, shell);
+    const CGAL::Side_of_triangle_mesh<Mesh, Kernel> side(mesh);
+    for (std::size_t i = 0; i < c.soup.regions.size(); ++i)
+      inside[i].push_back(side(cgal_point(c.soup.regions[i].point)) == CGAL::ON_BOUNDED_SIDE);
+  }
+  return inside;
+}
+
+// A region point (TetGen's region list) must lie strictly inside the
+// volume, and two regions in one solid must carry one label.
+void check_regions(const Context& c, const Mesh& mesh, const std::vector<Triangle>& triangles) {
+  if (c.soup.regions.empty()) return;
+  const CGAL::Side_of_triangle_mesh<Mesh, Kernel> side(mesh);
+  for (const SoupRegion& r : c.soup.regions) {
+    const std::string what = "region " + str(r.number) + " at " + coordinates(r.point);
+    if (!std::isfinite(r.point[0]) || !std::isfinite(r.point[1]) || !std::isfinite(r.point[2]))
+      c.at_line(r.line, what + " is not a finite point");
+    const CGAL::Bounded_side where = side(cgal_point(r.point));
+    if (where != CGAL::ON_BOUNDED_SIDE)
+      c.at_line(r.line, what + (where == CGAL::ON_BOUNDARY ? " lies on the surface"
+                                                           : " lies outside the volume") +
+                            ": a region point names the solid it lies in");
+  }
+  if (c.soup.regions.size() < 2) return;
+  const std::vector<std::vector<bool>> inside = enclosing_shells(c, triangles);
+  for (std::size_t i = 1; i < inside.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j) {
+      const SoupRegion &a = c.soup.regions[j], &b = c.soup.regions[i];
+      if (inside[i] == inside[j] && a.label != b.label)
+        c.at_line(b.line, "region " + str(b.number) + " (attribute " + str(b.label) +
+                              ") lies in the solid of region " + str(a.number) + " (line " +
+                              str(a.line) + ", attribute " + str(a.label) +
+                              "): a solid has one label");
+    }
+}
+
 // The triangles in file order and vertex order, reversed as `mesh` is.
 std::vector<Triangle> triangles_as_in(const Mesh& mesh, std::vector<Triangle> triangles) {
   for (std::size_t f = 0; f < triangles.size(); ++f) {
@@ -502,7 +554,10 @@ SurfaceMesh validate_soup(const Soup& soup, const std::string& name, bool orient
   check_no_self_intersections(c, mesh);
   if (orient_outward(c, mesh, orient)) triangles = triangles_as_in(mesh, std::move(triangles));
   check_holes_outside(c, mesh);
-  return SurfaceMesh{soup.points, std::move(triangles), soup.face_markers};
+  check_regions(c, mesh, triangles);
+  std::vector<RegionSeed> seeds;
+  for (const SoupRegion& r : soup.regions) seeds.push_back({r.point, r.label});
+  return SurfaceMesh{soup.points, std::move(triangles), soup.face_markers, std::move(seeds)};
 }
 
 }  // namespace tetfront::io

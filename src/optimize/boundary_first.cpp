@@ -139,7 +139,7 @@ int prepare_to_optimize(TetMesh& mesh, const std::string& name, bool overlap) {
   const int added = add_unlisted_boundary_faces(mesh);
   // Listed faces between regions are kept; the check is of the others.
   const std::vector<char> interface = listed_interfaces(mesh);
-  SurfaceMesh boundary{mesh.points, {}, {}};
+  SurfaceMesh boundary{mesh.points, {}, {}, {}};
   for (std::size_t i = 0; i < mesh.boundary.size(); ++i)
     if (!interface[i]) boundary.triangles.push_back(mesh.boundary[i]);
   TetCheckOptions options;

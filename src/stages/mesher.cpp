@@ -350,11 +350,23 @@ MeshResult mesh_surface_with_clock(const SurfaceMesh& surface, const Options& op
   // A partial mesh's pieces are no solids.
   if (result.converged && has_several_shells(surface))
     result.mesh.tet_regions = elements::solid_regions(result.mesh);
+  bool seeds_placed = true;
+  if (result.converged && !surface.region_seeds.empty()) {
+    std::vector<int> labels =
+        elements::seeded_regions(result.mesh, result.mesh.tet_regions, surface.region_seeds);
+    seeds_placed = !labels.empty();
+    if (seeds_placed) result.mesh.tet_regions = std::move(labels);
+  }
   // On the returned coordinates: a Steiner point scaled back to a
   // subnormal one would have rounded.
   if (options.element_order == 2) result.mesh = make_second_order(result.mesh);
   if (result.converged && options.certify && result.status != Status::cancelled)
     certify_result(surface, result);
+  if (!seeds_placed) {  // the validation put each seed strictly inside the volume
+    result.certified = false;
+    result.certificate_failures.push_back("a region point lies in no tet");
+    result.status = Status::certificate_failed;
+  }
   result.seconds.total = seconds_since(start);
   return result;
 }

@@ -79,6 +79,20 @@ TEST_CASE("check_surface: hole points inside, on and outside the volume", "[chec
   }
 }
 
+TEST_CASE("check_surface: region points must lie inside the volume, exactly", "[check][surface]") {
+  SurfaceSoup cube = unit_cube();
+  cube.region_points = {{{0.5, 0.5, 0.5}, 1, 50}, {{1.5, 0.5, 0.5}, 2, 51}, {{1, 0.5, 0.5}, 3, 0}};
+  const CheckReport r = tetfront::check_surface(cube);
+  const tetfront::DefectClass* c = r.find("regions_outside");
+  REQUIRE(c != nullptr);
+  CHECK(c->count == 2);
+  REQUIRE(c->first.size() == 2);
+  CHECK(c->first[0].text == "region 2 at (1.5, 0.5, 0.5) (line 51) lies outside the volume");
+  CHECK(c->first[1].text == "region 3 at (1, 0.5, 0.5) lies on the surface");
+  cube.region_points.resize(1);
+  CHECK(tetfront::check_surface(cube).valid());
+}
+
 TEST_CASE("check_surface names each shell that faces the wrong way", "[check][surface]") {
   // The cube [0, 4]^3 with cavities [1, 2]^3 and [2.5, 3.5]^3 (faces 12-23, 24-35).
   SurfaceSoup s;

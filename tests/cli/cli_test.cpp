@@ -324,6 +324,46 @@ TEST_CASE("cli: two solids are regions 1 and 2 in the mesh, and optimize keeps t
   check_regions(tetfront::io::read_tet_mesh(out.file("o.msh")));
 }
 
+TEST_CASE("cli: a .poly region list labels its solids, as tetgen -A does", "[cli][regions]") {
+  TempDir scratch, out;
+  const tetfront::SurfaceMesh cube = tetfront::read_surface(kCube);
+  // Two cubes, the first at x + 3; a region point in the second, attribute -2.
+  std::ostringstream poly;
+  poly.precision(17);
+  poly << 2 * cube.points.size() << " 3 0 0\n";
+  int node = 0;
+  for (double dx : {3.0, 0.0})
+    for (const tetfront::Point3& p : cube.points)
+      poly << node++ << " " << p[0] + dx << " " << p[1] << " " << p[2] << "\n";
+  poly << 2 * cube.triangles.size() << " 0\n";
+  for (int copy = 0; copy < 2; ++copy)
+    for (const tetfront::Triangle& t : cube.triangles) {
+      const std::size_t n = copy * cube.points.size();
+      poly << "1\n3 " << t[0] + n << " " << t[1] + n << " " << t[2] + n << "\n";
+    }
+  poly << "0\n1\n1 0.5 0.5 0.5 -2 0\n";
+  const std::string input = scratch.file("two.poly");
+  std::ofstream(input) << poly.str();
+  const Run r = run_cli({"mesh", input, "-o", out.file("two.node")}, scratch);
+  INFO(r.out << r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK_THAT(r.out, Contains("  regions 2\n"));
+  const std::string ele = read_text(out.file("two.ele"));
+  CHECK_THAT(ele.substr(0, ele.find('\n') + 1), Contains(" 4 1\n"));  // one attribute
+  const tetfront::TetMesh m = tetfront::io::read_checkable_mesh(out.file("two.ele"));
+  REQUIRE(m.tet_regions.size() == m.tets.size());
+  for (std::size_t t = 0; t < m.tets.size(); ++t)
+    CHECK(m.tet_regions[t] == (m.points[m.tets[t][0]][0] >= 2.0 ? 1 : -2));
+  // A point outside both: exit 3, no output.
+  std::string outside = poly.str();
+  outside.replace(outside.rfind("0.5 0.5 0.5"), 11, "1.5 0.5 0.5");
+  std::ofstream(scratch.file("out.poly")) << outside;
+  const Run bad = run_cli({"mesh", scratch.file("out.poly"), "-o", out.file("bad.node")}, scratch);
+  CHECK(bad.exit_code == 3);
+  CHECK_THAT(bad.err, Contains("lies outside the volume"));
+  CHECK_FALSE(std::filesystem::exists(out.file("bad.node")));
+}
+
 TEST_CASE("cli: optimize keeps the listed faces between two volumes, as Gmsh saves them",
           "[cli][optimize][regions]") {
   TempDir scratch, out;

@@ -139,3 +139,41 @@ TEST_CASE("mesh_surface labels each solid; cavities are not solids", "[elements]
     }
   }
 }
+
+TEST_CASE("seeded_regions labels the seeds' solids, the others after the largest label",
+          "[elements][regions]") {
+  // Three tets at x = 0, 3 and 6: solids 1, 2 and 3 by their first triangles.
+  TetMesh m;
+  for (double dx : {0.0, 3.0, 6.0}) add_tet(m, dx);
+  const std::vector<int> solids = solid_regions(m);
+  REQUIRE(solids == std::vector<int>{1, 2, 3});
+  using tetfront::elements::seeded_regions;
+  // As `tetgen -A` numbers them: the middle one seeded -2, the others 1, 2.
+  CHECK(seeded_regions(m, solids, {{{3.1, 0.1, 0.1}, -2}}) == std::vector<int>{1, -2, 2});
+  // Seeded 7 and 8 (the seed on a face counts: the closed tet holds it).
+  CHECK(seeded_regions(m, solids, {{{6.0, 0.2, 0.2}, 8}, {{0.2, 0.2, 0.2}, 7}}) ==
+        std::vector<int>{7, 9, 8});
+  // One solid (no labels): all take the seed's.
+  TetMesh one;
+  add_tet(one, 0.0);
+  CHECK(seeded_regions(one, {}, {{{0.1, 0.1, 0.1}, 5}}) == std::vector<int>{5});
+  // A seed in no tet: none.
+  CHECK(seeded_regions(m, solids, {{{1.5, 0.1, 0.1}, 4}}).empty());
+}
+
+TEST_CASE("mesh_surface gives the region list's labels to the solids", "[elements][regions]") {
+  const SurfaceMesh cube = tetfront::read_surface(tetfront_test::data_path("cube_h5.off"));
+  SurfaceMesh surface = joined(moved(cube, 1.0, 3.0, 0.0, 0.0), cube);
+  surface.region_seeds = {{{0.5, 0.5, 0.5}, 12}};  // the second cube's centre
+  const MeshResult r = tetfront::mesh_surface(surface);
+  REQUIRE(r.certified);
+  REQUIRE(r.mesh.tet_regions.size() == r.mesh.tets.size());
+  for (std::size_t t = 0; t < r.mesh.tets.size(); ++t)
+    CHECK(r.mesh.tet_regions[t] == (centroid_x(r.mesh, r.mesh.tets[t]) > 2.0 ? 13 : 12));
+  // One solid, one seed: every tet gets its label.
+  SurfaceMesh single = cube;
+  single.region_seeds = {{{0.5, 0.5, 0.5}, 4}};
+  const MeshResult s = tetfront::mesh_surface(single);
+  REQUIRE(s.certified);
+  CHECK(s.mesh.tet_regions == std::vector<int>(s.mesh.tets.size(), 4));
+}

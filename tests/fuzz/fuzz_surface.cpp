@@ -30,6 +30,7 @@ const std::string kName = "fuzz." + kFormat;
 const std::string kInward = ": error: inward orientation at face ";  // after NAME[:LINE]
 const std::string kInconsistent = ": error: inconsistent orientation at face";
 const std::string kHole = ": error: hole ";
+const std::string kRegion = ": error: region ";
 
 [[noreturn]] void finding(const std::string& what) {
   std::fprintf(stderr, "fuzz_surface finding: %s\n", what.c_str());
@@ -70,8 +71,13 @@ Outcome validate(const tetfront::io::Soup& soup, bool orient) {
 }
 
 bool same(const tetfront::SurfaceMesh& a, const tetfront::SurfaceMesh& b) {
+  const auto seed_points = [](const tetfront::SurfaceMesh& s) {
+    std::vector<std::pair<tetfront::Point3, int>> seeds;
+    for (const tetfront::RegionSeed& r : s.region_seeds) seeds.push_back({r.point, r.label});
+    return seeds;
+  };
   return a.points == b.points && a.triangles == b.triangles &&
-         a.triangle_markers == b.triangle_markers;
+         a.triangle_markers == b.triangle_markers && seed_points(a) == seed_points(b);
 }
 
 // A surface that passes has no markers or one per triangle.
@@ -145,9 +151,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   // Every other check passed, so the shells are closed, consistently
   // oriented and disjoint: orienting them cannot fail. Only the check after
-  // it may: a .poly's hole point inside or on the oriented surface.
+  // it may: a .poly's hole point inside or on the oriented surface, or a
+  // region point outside it, on it, or in the solid of another label.
   if (!oriented.surface) {
     if (oriented.error.find(kHole) != std::string::npos) return 0;
+    if (oriented.error.find(kRegion) != std::string::npos) return 0;
     finding("--orient failed on an inward surface: " + oriented.error);
   }
   check_markers(*oriented.surface);

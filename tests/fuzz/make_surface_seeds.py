@@ -227,6 +227,9 @@ def main():
     write("msh", "tet_22", msh22(TET_POINTS, TET_FACES), "surface_msh")
     write("poly", "cube_hole_outside", tetgen_plc(CUBE_POINTS, CUBE_FACES, True, b"1\n1 2 2 2\n0\n"))
     write("poly", "cube_hole_inside", tetgen_plc(CUBE_POINTS, CUBE_FACES, True, b"1\n1 0.5 0.5 0.5\n"))
+    write("poly", "cube_regions", tetgen_plc(CUBE_POINTS, CUBE_FACES, True,
+                                             b"0\n2\n1 0.5 0.5 0.5 7 0.1\n2 0.25 0.5 0.5 7.0\n"))
+    write("poly", "cube_region_outside", tetgen_plc(CUBE_POINTS, CUBE_FACES, True, b"0\n1\n1 2 2 2 -3\n"))
     write("poly", "tet", tetgen_plc(TET_POINTS, TET_FACES, True))
     write("poly", "quads_cube", tetgen_plc(CUBE_POINTS, quads, True))
     write("smesh", "cube", tetgen_plc(CUBE_POINTS, CUBE_FACES, False, b"0\n0\n"))

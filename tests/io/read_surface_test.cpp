@@ -851,6 +851,32 @@ TEST_CASE("TetGen .poly and .smesh: triangular facets, their markers, a .node be
     const std::string in_solid = dir.write("sol.poly", cavity + "1\n1 0.15 0.15 0.15\n");
     CHECK_THROWS_WITH(tetfront::read_surface(in_solid, true), Contains("hole 1 at (0.14999999999999999"));
   }
+  SECTION("a region list: each point inside the volume, one label per solid") {
+    // The cube is [0.1, 1/3]^3; its centre is about 0.2167.
+    const tetfront::io::Soup soup = tetfront::io::parse_soup(cube_poly(points, "0\n2\n3 0.2 0.2 0.2 7 0.001\n4 0.21 0.2 0.2 7.0\n"),
+                                         "poly", "r.poly");
+    REQUIRE(soup.regions.size() == 2);
+    CHECK(soup.regions[0].point == Point3{0.2, 0.2, 0.2});
+    CHECK(soup.regions[0].number == 3);
+    CHECK(soup.regions[0].label == 7);
+    CHECK(soup.regions[0].line == 37);
+    CHECK(soup.regions[1].label == 7);
+    const SurfaceMesh s = tetfront::read_surface(
+        dir.write("r.poly", cube_poly(points, "0\n1\n3 0.2 0.2 0.2 -4\n")));
+    REQUIRE(s.region_seeds.size() == 1);
+    CHECK(s.region_seeds[0].point == Point3{0.2, 0.2, 0.2});
+    CHECK(s.region_seeds[0].label == -4);
+    CHECK_THROWS_WITH(tetfront::read_surface(dir.write("out.poly", cube_poly(points, "0\n1\n3 0.5 0.2 0.2 1\n"))),
+                      Contains("out.poly:37: error: region 3 at (0.5, 0.20000000000000001, "
+                               "0.20000000000000001) lies outside the volume: a region point "
+                               "names the solid it lies in"));
+    CHECK_THROWS_WITH(tetfront::read_surface(dir.write("on.poly", cube_poly(points, "0\n1\n3 0.1 0.2 0.2 1\n"))),
+                      Contains("lies on the surface"));
+    CHECK_THROWS_WITH(
+        tetfront::read_surface(dir.write("two.poly", cube_poly(points, "0\n2\n3 0.2 0.2 0.2 7\n4 0.21 0.2 0.2 8\n"))),
+        Contains("two.poly:38: error: region 4 (attribute 8) lies in the solid of region 3 (line "
+                 "37, attribute 7): a solid has one label"));
+  }
   SECTION("what a surface cannot hold is refused, naming the line") {
     const std::string nodes = "4 3\n1 0 0 0\n2 1 0 0\n3 1 1 0\n4 0 1 0\n";
     auto error = [&](const std::string& text) {
@@ -866,9 +892,13 @@ TEST_CASE("TetGen .poly and .smesh: triangular facets, their markers, a .node be
     CHECK(error(nodes + "1 0\n2\n3 1 2 3\n2 1 4\n") ==
           "e.poly:9: error: facet 0 has a polygon of 2 corners: embedded segments and points are "
           "not supported");
-    CHECK(error(nodes + "1 0\n1\n3 1 2 3\n0\n1\n1 0.5 0.5 0.5 1 0.1\n") ==
-          "e.poly:10: error: region attributes are not supported: tetfront numbers each "
-          "solid as a region itself (remove the region list)");
+    CHECK(error(nodes + "1 0\n1\n3 1 2 3\n0\n1\n1 0.5 0.5 0.5\n") ==
+          "e.poly:11: error: a region line is 'number x y z attribute [max volume]'");
+    CHECK(error(nodes + "1 0\n1\n3 1 2 3\n0\n1\n1 0.5 0.5 0.5 2.5 0.1\n") ==
+          "e.poly:11: error: region 1 has the attribute '2.5': tetfront's region labels are "
+          "integers");
+    CHECK(error(nodes + "1 0\n1\n3 1 2 3\n0\n2\n1 0.5 0.5 0.5 2\n") ==
+          "e.poly:11: error: unexpected end of file (truncated): expected region 1 of 2");
     CHECK(error("2 3\n0 0 0 0\n5 1 0 0\n") == "e.poly:3: error: node number 5, expected 1");
     CHECK(error("2 3\n2 0 0 0\n3 1 0 0\n") ==
           "e.poly:2: error: the first node is numbered 2 (TetGen numbers from 0 or 1)");
