@@ -292,22 +292,35 @@ TEST_CASE("cli: the groups of an OBJ surface become the output's boundary marker
   }
 }
 
+namespace {
+
+// Two copies of `cube`, the first at x + 3, as an OFF file or as a .poly
+// (nodes from 0, a facet per triangle) ending with `poly_tail`.
+std::string two_cubes(const tetfront::SurfaceMesh& cube, bool poly, const std::string& poly_tail = "") {
+  std::ostringstream o;
+  o.precision(17);
+  const std::size_t n = cube.points.size();
+  if (poly) o << 2 * n << " 3 0 0\n";
+  else o << "OFF\n" << 2 * n << " " << 2 * cube.triangles.size() << " 0\n";
+  int node = 0;
+  for (double dx : {3.0, 0.0})
+    for (const tetfront::Point3& p : cube.points)
+      o << (poly ? std::to_string(node++) + " " : "") << p[0] + dx << " " << p[1] << " " << p[2] << "\n";
+  if (poly) o << 2 * cube.triangles.size() << " 0\n";
+  for (std::size_t copy = 0; copy < 2; ++copy)
+    for (const tetfront::Triangle& t : cube.triangles)
+      o << (poly ? "1\n3 " : "3 ") << t[0] + copy * n << " " << t[1] + copy * n << " "
+        << t[2] + copy * n << "\n";
+  return o.str() + poly_tail;
+}
+
+}  // namespace
+
 TEST_CASE("cli: two solids are regions 1 and 2 in the mesh, and optimize keeps them", "[cli]") {
   TempDir scratch, out;
   const tetfront::SurfaceMesh cube = tetfront::read_surface(kCube);
-  // Two OFF cubes, the first at x + 3: region 1.
-  std::ostringstream off;
-  off.precision(17);
-  off << "OFF\n" << 2 * cube.points.size() << " " << 2 * cube.triangles.size() << " 0\n";
-  for (double dx : {3.0, 0.0})
-    for (const tetfront::Point3& p : cube.points) off << p[0] + dx << " " << p[1] << " " << p[2] << "\n";
-  for (int copy = 0; copy < 2; ++copy)
-    for (const tetfront::Triangle& t : cube.triangles) {
-      const std::size_t n = copy * cube.points.size();
-      off << "3 " << t[0] + n << " " << t[1] + n << " " << t[2] + n << "\n";
-    }
-  const std::string input = scratch.file("two.off");
-  std::ofstream(input) << off.str();
+  const std::string input = scratch.file("two.off");  // the first cube is region 1
+  std::ofstream(input) << two_cubes(cube, false);
   const Run r = run_cli({"mesh", input, "-o", out.file("two.mesh")}, scratch);
   INFO(r.out << r.err);
   REQUIRE(r.exit_code == 0);
@@ -327,23 +340,10 @@ TEST_CASE("cli: two solids are regions 1 and 2 in the mesh, and optimize keeps t
 TEST_CASE("cli: a .poly region list labels its solids, as tetgen -A does", "[cli][regions]") {
   TempDir scratch, out;
   const tetfront::SurfaceMesh cube = tetfront::read_surface(kCube);
-  // Two cubes, the first at x + 3; a region point in the second, attribute -2.
-  std::ostringstream poly;
-  poly.precision(17);
-  poly << 2 * cube.points.size() << " 3 0 0\n";
-  int node = 0;
-  for (double dx : {3.0, 0.0})
-    for (const tetfront::Point3& p : cube.points)
-      poly << node++ << " " << p[0] + dx << " " << p[1] << " " << p[2] << "\n";
-  poly << 2 * cube.triangles.size() << " 0\n";
-  for (int copy = 0; copy < 2; ++copy)
-    for (const tetfront::Triangle& t : cube.triangles) {
-      const std::size_t n = copy * cube.points.size();
-      poly << "1\n3 " << t[0] + n << " " << t[1] + n << " " << t[2] + n << "\n";
-    }
-  poly << "0\n1\n1 0.5 0.5 0.5 -2 0\n";
+  // A region point in the second cube (at the origin), attribute -2.
+  const std::string poly = two_cubes(cube, true, "0\n1\n1 0.5 0.5 0.5 -2 0\n");
   const std::string input = scratch.file("two.poly");
-  std::ofstream(input) << poly.str();
+  std::ofstream(input) << poly;
   const Run r = run_cli({"mesh", input, "-o", out.file("two.node")}, scratch);
   INFO(r.out << r.err);
   REQUIRE(r.exit_code == 0);
@@ -355,7 +355,7 @@ TEST_CASE("cli: a .poly region list labels its solids, as tetgen -A does", "[cli
   for (std::size_t t = 0; t < m.tets.size(); ++t)
     CHECK(m.tet_regions[t] == (m.points[m.tets[t][0]][0] >= 2.0 ? 1 : -2));
   // A point outside both: exit 3, no output.
-  std::string outside = poly.str();
+  std::string outside = poly;
   outside.replace(outside.rfind("0.5 0.5 0.5"), 11, "1.5 0.5 0.5");
   std::ofstream(scratch.file("out.poly")) << outside;
   const Run bad = run_cli({"mesh", scratch.file("out.poly"), "-o", out.file("bad.node")}, scratch);
