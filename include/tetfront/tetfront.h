@@ -16,7 +16,8 @@ namespace tetfront {
 // does), no degenerate triangle, closed, edge- and vertex-manifold,
 // consistently oriented, no duplicate faces, no unused or coincident
 // vertices, outward (or reoriented when `orient`), free of self-intersections
-// (exact), a .poly's hole points outside. Throws InputError naming the first
+// (exact), a .poly's hole points outside and its region points inside (one
+// label per solid; SurfaceMesh::region_seeds). Throws InputError naming the first
 // defect and where it is. The triangles keep the file's order, and their
 // markers (SurfaceMesh::triangle_markers) the file's groups.
 SurfaceMesh read_surface(const std::string& path, bool orient = false, bool triangulate = false);
@@ -24,7 +25,8 @@ SurfaceMesh read_surface(const std::string& path, bool orient = false, bool tria
 // Validates an in-memory surface as read_surface does; `name` prefixes the
 // messages. Returns the surface, reoriented if `orient` and it was
 // inconsistently oriented or inward. Its triangle_markers must be empty or
-// one per triangle.
+// one per triangle; its region_seeds are checked as a .poly's region points
+// (numbered by their index in the messages).
 SurfaceMesh validate_surface(const SurfaceMesh& surface, const std::string& name,
                              bool orient = false);
 

@@ -122,6 +122,25 @@ std::vector<int> labels_from_array(const py::handle& object, const char* name, s
   return out;
 }
 
+std::vector<RegionSeed> region_seeds_from_array(const py::handle& object, const char* name) {
+  const py::array table = as_table(object, name, 4, "fiu", "a number");
+  const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(table);
+  const auto view = a.unchecked<2>();
+  std::vector<RegionSeed> seeds(static_cast<std::size_t>(view.shape(0)));
+  for (py::ssize_t r = 0; r < view.shape(0); ++r) {
+    for (int k = 0; k < 3; ++k) {
+      seeds[r].point[k] = view(r, k);
+      if (!std::isfinite(view(r, k))) fail(name, "non-finite coordinate at region " + std::to_string(r));
+    }
+    const double label = view(r, 3);
+    if (!(label == std::floor(label) && std::fabs(label) <= INT32_MAX))
+      fail(name, "label " + std::to_string(label) + " of region " + std::to_string(r) +
+                     " is not an integer");
+    seeds[r].label = static_cast<int>(label);
+  }
+  return seeds;
+}
+
 py::array_t<double> points_to_array(const std::vector<Point3>& points) {
   py::array_t<double> a({py::ssize_t(points.size()), py::ssize_t(3)});
   auto view = a.mutable_unchecked<2>();

@@ -36,6 +36,10 @@ void tets_or_p2_tets_from_array(const py::handle& object, const char* name, TetM
 // as the file readers do.
 std::vector<int> labels_from_array(const py::handle& object, const char* name, std::size_t count);
 
+// `object` as TetGen's region list: float (R, 4) rows x, y, z, label, each
+// label an integer value (e.g. 7.0).
+std::vector<RegionSeed> region_seeds_from_array(const py::handle& object, const char* name);
+
 // float64 (N, 3), int64 (N, 4) and (N, 3) copies.
 py::array_t<double> points_to_array(const std::vector<Point3>& points);
 py::array_t<std::int64_t> tets_to_array(const std::vector<Tet>& tets);

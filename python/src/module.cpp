@@ -172,6 +172,9 @@ points come first, bit-exact; the report has the keys of `--report` JSON.
 return_regions=True returns (points, tets, regions, report), regions int64
 (T,): each tet's solid, 1, 2, ... in the order of each solid's first
 triangle (all 1 for one solid), as the files' region labels.
+region_points: None, or TetGen's region list as a float array (R, 4) of
+x, y, z, label: the solid holding each point takes its label (an integer),
+the others are numbered after the largest, as a .poly's region list.
 element_order=2 (`--order 2`) gives 10-node tets, int64 (T, 10): corners,
 then edge nodes in VTK's order (meshio's "tetra10"), after the other points.
 Raises ValueError for malformed arrays, InputError (a ValueError) for an
@@ -195,14 +198,17 @@ PYBIND11_MODULE(_tetfront, m) {
   m.def(
       "mesh",
       [m](const py::object& points, const py::object& triangles, const py::object& size,
-          const py::kwargs& kwargs) {
+          const py::object& region_points, const py::kwargs& kwargs) {
         const MeshKeywords k = mesh_keywords(size, kwargs);
         SurfaceMesh surface;
         surface.points = points_from_array(points, "points");
         surface.triangles = triangles_from_array(triangles, "triangles", surface.points.size());
+        if (!region_points.is_none())
+          surface.region_seeds = region_seeds_from_array(region_points, "region_points");
         return mesh_surface_to_python(surface, "surface", k, m);
       },
-      py::arg("points"), py::arg("triangles"), py::arg("size") = py::none(), kMeshDoc);
+      py::arg("points"), py::arg("triangles"), py::arg("size") = py::none(),
+      py::arg("region_points") = py::none(), kMeshDoc);
 
   m.def(
       "mesh_file",

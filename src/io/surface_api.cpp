@@ -15,6 +15,8 @@ io::Soup soup_of(const SurfaceMesh& surface) {
   for (const Triangle& t : surface.triangles)
     soup.faces.push_back(io::SoupFace{{t[0], t[1], t[2]}, 0});
   soup.face_markers = surface.triangle_markers;
+  for (std::size_t i = 0; i < surface.region_seeds.size(); ++i)
+    soup.regions.push_back({surface.region_seeds[i].point, int(i), surface.region_seeds[i].label, 0});
   return soup;
 }
 

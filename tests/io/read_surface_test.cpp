@@ -876,6 +876,14 @@ TEST_CASE("TetGen .poly and .smesh: triangular facets, their markers, a .node be
         tetfront::read_surface(dir.write("two.poly", cube_poly(points, "0\n2\n3 0.2 0.2 0.2 7\n4 0.21 0.2 0.2 8\n"))),
         Contains("two.poly:38: error: region 4 (attribute 8) lies in the solid of region 3 (line "
                  "37, attribute 7): a solid has one label"));
+    // In memory: the seeds checked alike, numbered by index.
+    SurfaceMesh seeded = s;
+    seeded.region_seeds.push_back({{0.5, 0.2, 0.2}, 1});
+    CHECK_THROWS_WITH(tetfront::validate_surface(seeded, "mem"),
+                      "mem: error: region 1 at (0.5, 0.20000000000000001, 0.20000000000000001) "
+                      "lies outside the volume: a region point names the solid it lies in");
+    seeded.region_seeds.pop_back();
+    CHECK(tetfront::validate_surface(seeded, "mem").region_seeds.size() == 1);
   }
   SECTION("what a surface cannot hold is refused, naming the line") {
     const std::string nodes = "4 3\n1 0 0 0\n2 1 0 0\n3 1 1 0\n4 0 1 0\n";

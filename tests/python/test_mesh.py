@@ -235,6 +235,19 @@ def test_return_regions_labels_each_solid(cube):
     assert np.array_equal(one[2], np.ones(len(one[1]), dtype=np.int64))
 
 
+def test_region_points_label_their_solids_as_a_poly_region_list(cube):
+    points, triangles = cube
+    two_points = np.vstack([points + [3.0, 0.0, 0.0], points])
+    two_triangles = np.vstack([triangles, triangles + len(points)])
+    out_points, tets, regions, _ = tetfront.mesh(
+        two_points, two_triangles, region_points=[[0.5, 0.5, 0.5, 7]], return_regions=True)
+    assert np.array_equal(regions, np.where(out_points[tets[:, 0], 0] >= 2.0, 8, 7))
+    with pytest.raises(tetfront.InputError, match=r"region 0 at \(9.5, 0.5, 0.5\) lies outside"):
+        tetfront.mesh(two_points, two_triangles, region_points=[[9.5, 0.5, 0.5, 7]])
+    with pytest.raises(ValueError, match=r"region_points: error: label 7.5.* is not an integer"):
+        tetfront.mesh(two_points, two_triangles, region_points=[[0.5, 0.5, 0.5, 7.5]])
+
+
 def test_optimize_keeps_each_tets_region(cube):
     points, tets, _ = tetfront.mesh(*cube, optimize=False)
     centroid_x = points[tets].mean(axis=1)[:, 0]
