@@ -2,9 +2,7 @@
 
 #include "elements/second_order.h"
 
-#include <algorithm>
 #include <cmath>
-#include <functional>
 #include <string>
 
 namespace tetfront::python {
@@ -118,7 +116,6 @@ std::vector<int> labels_from_array(const py::handle& object, const char* name, s
                      std::to_string(t));
     out[t] = static_cast<int>(view(t));
   }
-  if (std::adjacent_find(out.begin(), out.end(), std::not_equal_to<int>()) == out.end()) out.clear();
   return out;
 }
 

@@ -32,8 +32,8 @@ std::vector<Tet> tets_from_array(const py::handle& object, const char* name,
 void tets_or_p2_tets_from_array(const py::handle& object, const char* name, TetMesh& mesh);
 
 // `object` as one integer label per tet (TetMesh::tet_regions): integer
-// dtype, shape (count,), each label an int. Labels all equal give none,
-// as the file readers do.
+// dtype, shape (count,), each label an int. Kept as given, one label too
+// (a file's reader takes one label on every tet as none).
 std::vector<int> labels_from_array(const py::handle& object, const char* name, std::size_t count);
 
 // `object` as TetGen's region list: float (R, 4) rows x, y, z, label, each

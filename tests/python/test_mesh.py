@@ -264,6 +264,9 @@ def test_optimize_keeps_each_tets_region(cube):
     before, after = volumes(points, tets, labels), volumes(out_points, out_tets, out_regions)
     for label in (4, 8):
         assert after[label] == pytest.approx(before[label], rel=1e-12)
+    # One label on every tet comes back as given.
+    one = tetfront.optimize(points, tets, regions=np.full(len(tets), 5), return_regions=True)
+    assert np.array_equal(one[2], np.full(len(one[1]), 5))
     with pytest.raises(ValueError, match=r"regions: error: expected an integer array of shape"):
         tetfront.optimize(points, tets, regions=labels[:-1])
     with pytest.raises(ValueError, match=r"regions: error: expected an integer array"):
