@@ -21,4 +21,25 @@ class UnionFind {
   std::vector<std::size_t> parent_;
 };
 
+// Per triangle, its shell: the triangles joined through shared vertices (a
+// valid surface's shells share none), numbered 0, 1, ... in the order of
+// each shell's first triangle.
+template <class Triangles>
+std::vector<int> shell_of_triangles(std::size_t vertex_count, const Triangles& triangles) {
+  UnionFind sets(vertex_count);
+  for (const auto& t : triangles) {
+    sets.join(std::size_t(t[1]), std::size_t(t[0]));
+    sets.join(std::size_t(t[2]), std::size_t(t[0]));
+  }
+  std::vector<int> shell_of_root(vertex_count, -1), shells;
+  shells.reserve(triangles.size());
+  int count = 0;
+  for (const auto& t : triangles) {
+    int& shell = shell_of_root[sets.find(std::size_t(t[0]))];
+    if (shell < 0) shell = count++;
+    shells.push_back(shell);
+  }
+  return shells;
+}
+
 }  // namespace tetfront::io

@@ -471,17 +471,12 @@ void check_holes_outside(const Context& c, const Mesh& mesh) {
 // closed surfaces (a vertex-manifold surface's shells share no vertex).
 std::vector<std::vector<bool>> enclosing_shells(const Context& c,
                                                 const std::vector<Triangle>& triangles) {
-  UnionFind shells(c.soup.points.size());
-  for (const Triangle& t : triangles) shells.join(t[0], t[1]), shells.join(t[1], t[2]);
+  const std::vector<int> shell_of = shell_of_triangles(c.soup.points.size(), triangles);
+  std::vector<std::vector<Triangle>> shells(
+      shell_of.empty() ? 0 : std::size_t(*std::max_element(shell_of.begin(), shell_of.end())) + 1);
+  for (std::size_t f = 0; f < triangles.size(); ++f) shells[shell_of[f]].push_back(triangles[f]);
   std::vector<std::vector<bool>> inside(c.soup.regions.size());
-  std::vector<std::size_t> roots;
-  for (const Triangle& t : triangles)
-    if (std::find(roots.begin(), roots.end(), shells.find(t[0])) == roots.end())
-      roots.push_back(shells.find(t[0]));
-  for (std::size_t root : roots) {
-    std::vector<Triangle> shell;
-    for (const Triangle& t : triangles)
-      if (shells.find(t[0]) == root) shell.push_back(t);
+  for (const std::vector<Triangle>& shell : shells) {
     const Mesh mesh = build_mesh(c, shell);
     const CGAL::Side_of_triangle_mesh<Mesh, Kernel> side(mesh);
     for (std::size_t i = 0; i < c.soup.regions.size(); ++i)

@@ -57,15 +57,8 @@ double scale_of_try(const Options& o, int k) {
 // shared vertices (a valid surface's shells share none): else the mesh is one
 // solid, and solid_regions need not run.
 bool has_several_shells(const SurfaceMesh& surface) {
-  io::UnionFind shells(surface.points.size());
-  for (const Triangle& t : surface.triangles) {
-    shells.join(std::size_t(t[1]), std::size_t(t[0]));
-    shells.join(std::size_t(t[2]), std::size_t(t[0]));
-  }
-  for (const Triangle& t : surface.triangles)
-    if (shells.find(std::size_t(t[0])) != shells.find(std::size_t(surface.triangles.front()[0])))
-      return true;
-  return false;
+  const std::vector<int> shells = io::shell_of_triangles(surface.points.size(), surface.triangles);
+  return std::any_of(shells.begin(), shells.end(), [](int shell) { return shell > 0; });
 }
 
 // The paper's constant h_E, or the graded field (see Options::size_mode).

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "elements/solid_regions.h"
 #include "io/read_tet_formats.h"
 #include "io/tet_mesh_io.h"
 #include "test_paths.h"
@@ -376,16 +377,7 @@ TEST_CASE("cli: optimize keeps the listed faces between two volumes, as Gmsh sav
     m.tet_regions.push_back(x < 0.5 ? 1 : 2);
   }
   const std::size_t outer = m.boundary.size();
-  std::map<tetfront::Triangle, int> label_of;  // sorted face -> its first tet's label
-  for (std::size_t t = 0; t < m.tets.size(); ++t)
-    for (int skip = 0; skip < 4; ++skip) {
-      tetfront::Triangle f{};
-      for (int i = 0, j = 0; i < 4; ++i)
-        if (i != skip) f[j++] = m.tets[t][i];
-      std::sort(f.begin(), f.end());
-      const auto [it, added] = label_of.emplace(f, m.tet_regions[t]);
-      if (!added && it->second != m.tet_regions[t]) m.boundary.push_back(f);
-    }
+  for (const tetfront::Triangle& f : tetfront::elements::region_interfaces(m)) m.boundary.push_back(f);
   REQUIRE(m.boundary.size() > outer + 10);
   tetfront::io::write_tet_mesh(m, scratch.file("two.msh"));
   const Run o = run_cli({"optimize", scratch.file("two.msh"), "-o", out.file("o.msh")}, scratch);
