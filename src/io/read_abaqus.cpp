@@ -533,7 +533,7 @@ struct Reader {
 
   // Tet regions from the element sets named REGION_L (or REGION_MINUS_L), as
   // tetfront writes them; a tet in none is in region 1. None when every tet
-  // ends in one region.
+  // ends in region 1 (complete_boundary's rule).
   void assign_regions() {
     std::vector<int> regions(mesh.tets.size(), 1);
     for (const auto& [name, surface] : defined) {
@@ -544,7 +544,7 @@ struct Reader {
       for (int member : elements_of_set(name, InpPlace{}))
         if (member >= 0) regions[member] = *label;
     }
-    if (std::any_of(regions.begin(), regions.end(), [&](int r) { return r != regions.front(); }))
+    if (std::any_of(regions.begin(), regions.end(), [](int r) { return r != 1; }))
       mesh.tet_regions = std::move(regions);
   }
 

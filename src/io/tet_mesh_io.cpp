@@ -641,10 +641,12 @@ std::vector<Triangle> boundary_of(const std::vector<Tet>& tets) {
 
 void complete_boundary(TetMesh& mesh, const std::string& name) {
   if (mesh.boundary.empty()) mesh.boundary = boundary_of(mesh.tets);
-  // One label on every tet is one region: TetMesh::tet_regions' empty.
+  // Label 1 on every tet is TetMesh::tet_regions' empty (so a plain mesh
+  // is written back plain); any other label is kept as given, one on every
+  // tet too: a Medit file's reference 5 is written back as 5.
   const std::vector<int>& r = mesh.tet_regions;
   if (r.size() != mesh.tets.size() ||
-      std::all_of(r.begin(), r.end(), [&](int label) { return label == r.front(); }))
+      std::all_of(r.begin(), r.end(), [](int label) { return label == 1; }))
     mesh.tet_regions.clear();
   const std::string wrong = elements::finish_second_order(mesh);
   if (!wrong.empty()) throw InputError(name + ": error: " + wrong);

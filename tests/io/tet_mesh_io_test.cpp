@@ -666,13 +666,20 @@ TEST_CASE("tet regions are written and read back in every format", "[io][regions
     CHECK(text.find("*ELSET, ELSET=region_7\n1, 2, 3, 4, 5, 6\n") != std::string::npos);
     CHECK(io::read_checkable_mesh(dir.file("a.inp")).tet_regions == m.tet_regions);
   }
-  SECTION("one label on every tet reads back as no regions; no regions, no region array") {
+  SECTION("one label on every tet reads back as that label, but label 1 as none; no regions, "
+          "no region array") {
     TetMesh one = m;
-    one.tet_regions.assign(12, 5);
-    for (const char* name : {"o.mesh", "o.vtu", "o.msh"}) {
-      io::write_tet_mesh(one, dir.file(name));
-      CHECK(io::read_tet_mesh(dir.file(name)).tet_regions.empty());
-    }
+    for (const int label : {5, 0, -2, 1})
+      for (const std::string name : {"o.mesh", "o.vtu", "o.vtk", "o.msh", "o.ele", "o.inp"}) {
+        // Gmsh's physical tags are positive: a label at or below 0 reads
+        // back as the volume's entity tag (see above).
+        if (name == "o.msh" && label <= 0) continue;
+        one.tet_regions.assign(12, label);
+        io::write_tet_mesh(one, dir.file(name));
+        INFO(name << " with label " << label);
+        if (label == 1) one.tet_regions.clear();
+        CHECK(io::read_checkable_mesh(dir.file(name)).tet_regions == one.tet_regions);
+      }
     one.tet_regions.clear();
     io::write_tet_mesh(one, dir.file("p.vtu"));
     CHECK(slurp(dir.file("p.vtu")).find("\"region\"") == std::string::npos);
