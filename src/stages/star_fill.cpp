@@ -165,13 +165,20 @@ std::optional<Point> kernel_centre(const std::vector<Point>& points,
 }
 
 bool tet_to_point_is_valid(const BuildState& s, int face, int apex, const Point& p) {
+  Neighbourhood near;
+  return tet_to_point_is_valid(s, face, apex, p, near);
+}
+
+bool tet_to_point_is_valid(const BuildState& s, int face, int apex, const Point& p,
+                           Neighbourhood& probe) {
   Candidate c;
   int face_blocker = -1;  // no retry here: a fallback reads only the verdict
   if (!make_candidate(s.front, s.front.face(face).v, apex, p, c, face_blocker)) return false;
   front::Blocker blocker;
-  Neighbourhood near;
-  near.base = face;
-  return is_valid(s.points, s.front, near, c, blocker);
+  probe.base = face;
+  probe.fetched = false;  // nothing fetched: every query asks the tree
+  probe.due = false;
+  return is_valid(s.points, s.front, probe, c, blocker);
 }
 
 std::vector<std::vector<int>> front_components(const front::Front& front) {

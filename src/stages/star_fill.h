@@ -7,12 +7,21 @@
 #include <vector>
 
 #include "stages/build_state.h"
+#include "stages/neighbourhood.h"
 
 namespace tetfront::stages {
 
 // V1-V2, exactly, of the tet joining front face `face` to p (node `apex`,
 // or -1 for a new node), as the front is now.
 bool tet_to_point_is_valid(const BuildState& state, int face, int apex, const Point& p);
+// The same verdict, for the many faces scored against one point while the
+// front does not change: `probe` carries V2's hints (what failed the last
+// tets to p, tested first) and scratch from one call to the next. A hint
+// fails a tet only by one of V2's own tests, so no verdict changes; a
+// node hint may have left the front once tets are built, so a probe is
+// kept only while none is.
+bool tet_to_point_is_valid(const BuildState& state, int face, int apex, const Point& p,
+                           Neighbourhood& probe);
 
 // The Chebyshev centre of the kernel of `triangles` (each facing its
 // interior, counter-clockwise seen from it): the point of their bounding box

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
-#include <set>
 #include <unordered_set>
 #include <utility>
 
@@ -99,14 +98,20 @@ std::pair<Point, double> closest_midpoint(const Point& p, const Point& q, const 
 
 using Edge = std::pair<int, int>;
 
+// The faces' edges, each once, in increasing order (as a std::set would
+// give them; sorting a vector is several times faster, and this runs for
+// every edge of a component at every Steiner fill).
 std::vector<Edge> edges_of(const BuildState& s, const std::vector<int>& faces) {
-  std::set<Edge> unique;
+  std::vector<Edge> edges;
+  edges.reserve(3 * faces.size());
   for (int f : faces) {
     const auto& v = s.front.face(f).v;
     for (int k = 0; k < 3; ++k)
-      unique.emplace(std::min(v[k], v[(k + 1) % 3]), std::max(v[k], v[(k + 1) % 3]));
+      edges.emplace_back(std::min(v[k], v[(k + 1) % 3]), std::max(v[k], v[(k + 1) % 3]));
   }
-  return {unique.begin(), unique.end()};
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  return edges;
 }
 
 // The midpoint of the edge's closest approach to a nearby front edge with no
@@ -143,8 +148,9 @@ void add_scored(const BuildState& s, const Component& c, const Point& p, double 
                 std::vector<SteinerCandidate>& out) {
   if (!is_finite(p)) return;
   SteinerCandidate k{p, reach, {}};
+  Neighbourhood probe;  // the front stays as it is while p is scored
   for (int f : nearest_faces(s, c, p, reach, kFacesScored))
-    if (tet_to_point_is_valid(s, f, -1, p)) k.sees.push_back(f);
+    if (tet_to_point_is_valid(s, f, -1, p, probe)) k.sees.push_back(f);
   if (!k.sees.empty()) out.push_back(std::move(k));
 }
 

@@ -1,5 +1,6 @@
 // The kernel centre of the star fill: found inside a star-shaped set of
-// faces, and refused, without a crash, where no plane can be written.
+// faces, and refused, without a crash, where no plane can be written; and
+// the validity test of its tets, with a probe kept across faces or not.
 #include <array>
 #include <cmath>
 #include <optional>
@@ -10,7 +11,10 @@
 #include <CGAL/QP_models.h>
 #include <catch2/catch.hpp>
 
+#include "chazelle_polyhedron.h"
+#include "stages/build_state.h"
 #include "stages/star_fill.h"
+#include "tetfront/tetfront.h"
 
 using tetfront::Point;
 using tetfront::Vector;
@@ -183,4 +187,42 @@ TEST_CASE("kernel centre: two cubes side by side have none", "[stages][star_fill
   for (const Point& x : q) p.push_back(x + Vector(3, 0, 0));
   for (std::array<int, 3> f : second) faces.push_back({f[0] + shift, f[1] + shift, f[2] + shift});
   CHECK_FALSE(tetfront::stages::kernel_centre(p, faces));
+}
+
+TEST_CASE("tet_to_point_is_valid: a probe kept across faces gives every verdict of none",
+          "[stages][star_fill]") {
+  // The Chazelle polyhedron's grooves hide many points from faces whose
+  // planes they are in front of: V2 fails there, and its hints carry over.
+  const tetfront::SurfaceMesh surface = tetfront_test::chazelle_polyhedron(3, 0.04, 0.4);
+  const double h = 0.5;
+  const tetfront::stages::BuildState s(
+      surface, tetfront::stages::derive_parameters(tetfront::Options(), h),
+      tetfront::size::SizeField::uniform(h));
+  CGAL::Bbox_3 box;
+  for (const Point& p : s.points) box += p.bbox();
+  int valid = 0, hidden = 0, differ = 0;  // hidden: in front of the face, V2 fails
+  constexpr int kSteps = 7;
+  for (int i = 0; i < kSteps; ++i)
+    for (int j = 0; j < kSteps; ++j)
+      for (int k = 0; k < kSteps; ++k) {
+        const auto at = [&](int axis, int step) {
+          return box.min(axis) + (box.max(axis) - box.min(axis)) * (step + 0.5) / kSteps;
+        };
+        const Point p(at(0, i), at(1, j), at(2, k));
+        tetfront::stages::Neighbourhood probe;
+        for (int f : s.front.alive_faces()) {
+          const bool kept = tetfront::stages::tet_to_point_is_valid(s, f, -1, p, probe);
+          const bool fresh = tetfront::stages::tet_to_point_is_valid(s, f, -1, p);
+          differ += kept != fresh;
+          const auto& v = s.front.face(f).v;
+          const bool in_front = CGAL::orientation(s.points[v[0]], s.points[v[1]], s.points[v[2]],
+                                                  p) == CGAL::POSITIVE;
+          valid += fresh;
+          hidden += in_front && !fresh;
+        }
+      }
+  INFO("valid " << valid << ", hidden " << hidden);
+  CHECK(differ == 0);
+  CHECK(valid > 0);
+  CHECK(hidden > 0);
 }
