@@ -17,9 +17,8 @@ bool tet_to_point_is_valid(const BuildState& state, int face, int apex, const Po
 // The same verdict, for the many faces scored against one point while the
 // front does not change: `probe` carries V2's hints (what failed the last
 // tets to p, tested first) and scratch from one call to the next. A hint
-// fails a tet only by one of V2's own tests, so no verdict changes; a
-// node hint may have left the front once tets are built, so a probe is
-// kept only while none is.
+// fails a tet only by one of V2's own tests, so no verdict changes. Keep
+// a probe only while no tet is built: a node hint may have left the front.
 bool tet_to_point_is_valid(const BuildState& state, int face, int apex, const Point& p,
                            Neighbourhood& probe);
 
