@@ -449,12 +449,12 @@ bool orient_outward(const Context& c, Mesh& mesh, bool orient) {
   return true;
 }
 
+using SideOfMesh = CGAL::Side_of_triangle_mesh<Mesh, Kernel>;
+
 // A hole point (TetGen's volume holes) must lie outside the volume: inside,
 // it would ask for a region to be left out that no closed surface bounds
 // off. Decided by CGAL's exact side-of-mesh test.
-void check_holes_outside(const Context& c, const Mesh& mesh) {
-  if (c.soup.holes.empty()) return;
-  const CGAL::Side_of_triangle_mesh<Mesh, Kernel> side(mesh);
+void check_holes_outside(const Context& c, const SideOfMesh& side) {
   for (const SoupHole& h : c.soup.holes) {
     const CGAL::Bounded_side where = side(cgal_point(h.point));
     if (where == CGAL::ON_UNBOUNDED_SIDE) continue;
@@ -478,7 +478,7 @@ std::vector<std::vector<bool>> enclosing_shells(const Context& c,
   std::vector<std::vector<bool>> inside(c.soup.regions.size());
   for (const std::vector<Triangle>& shell : shells) {
     const Mesh mesh = build_mesh(c, shell);
-    const CGAL::Side_of_triangle_mesh<Mesh, Kernel> side(mesh);
+    const SideOfMesh side(mesh);
     for (std::size_t i = 0; i < c.soup.regions.size(); ++i)
       inside[i].push_back(side(cgal_point(c.soup.regions[i].point)) == CGAL::ON_BOUNDED_SIDE);
   }
@@ -487,9 +487,8 @@ std::vector<std::vector<bool>> enclosing_shells(const Context& c,
 
 // A region point (TetGen's region list) must lie strictly inside the
 // volume, and two regions in one solid must carry one label.
-void check_regions(const Context& c, const Mesh& mesh, const std::vector<Triangle>& triangles) {
-  if (c.soup.regions.empty()) return;
-  const CGAL::Side_of_triangle_mesh<Mesh, Kernel> side(mesh);
+void check_regions(const Context& c, const SideOfMesh& side,
+                   const std::vector<Triangle>& triangles) {
   for (const SoupRegion& r : c.soup.regions) {
     const std::string what = "region " + str(r.number) + " at " + coordinates(r.point);
     if (!std::isfinite(r.point[0]) || !std::isfinite(r.point[1]) || !std::isfinite(r.point[2]))
@@ -548,8 +547,11 @@ SurfaceMesh validate_soup(const Soup& soup, const std::string& name, bool orient
   Mesh mesh = build_mesh(c, triangles);
   check_no_self_intersections(c, mesh);
   if (orient_outward(c, mesh, orient)) triangles = triangles_as_in(mesh, std::move(triangles));
-  check_holes_outside(c, mesh);
-  check_regions(c, mesh, triangles);
+  // One exact side-of-mesh test for the holes and the regions (its tree is
+  // built at its first use).
+  const SideOfMesh side(mesh);
+  check_holes_outside(c, side);
+  check_regions(c, side, triangles);
   std::vector<RegionSeed> seeds;
   for (const SoupRegion& r : soup.regions) seeds.push_back({r.point, r.label});
   return SurfaceMesh{soup.points, std::move(triangles), soup.face_markers, std::move(seeds)};
