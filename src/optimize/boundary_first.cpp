@@ -1,7 +1,7 @@
 #include "optimize/boundary_first.h"
 
 #include <algorithm>
-#include <map>
+#include <utility>
 #include <vector>
 
 #include "elements/solid_regions.h"
@@ -60,22 +60,41 @@ namespace {
 // A positively oriented tet's faces, each seen from outside.
 constexpr int kOutward[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
 
-// How many tets have each face, by its sorted corners.
-std::map<Triangle, int> face_uses(const std::vector<Tet>& tets) {
-  std::map<Triangle, int> uses;
-  for (const Tet& tet : tets)
-    for (const auto& f : kOutward) ++uses[sorted({tet[f[0]], tet[f[1]], tet[f[2]]})];
-  return uses;
-}
+// How many tets have each face, by its sorted corners: one sort of the 4n
+// faces (a std::map of them was 40% of preparing an 860k-tet mesh).
+class FaceUses {
+ public:
+  explicit FaceUses(const std::vector<Tet>& tets) {
+    std::vector<Triangle> faces;
+    faces.reserve(4 * tets.size());
+    for (const Tet& tet : tets)
+      for (const auto& f : kOutward) faces.push_back(sorted({tet[f[0]], tet[f[1]], tet[f[2]]}));
+    std::sort(faces.begin(), faces.end());
+    for (std::size_t i = 0; i < faces.size();) {
+      std::size_t j = i;
+      while (j < faces.size() && faces[j] == faces[i]) ++j;
+      uses_.push_back({faces[i], int(j - i)});
+      i = j;
+    }
+  }
+  // How many tets have the face with these sorted corners.
+  int of(const Triangle& sorted_face) const {
+    const auto it = std::lower_bound(uses_.begin(), uses_.end(), sorted_face,
+                                     [](const auto& use, const Triangle& t) { return use.first < t; });
+    return it != uses_.end() && it->first == sorted_face ? it->second : 0;
+  }
+
+ private:
+  std::vector<std::pair<Triangle, int>> uses_;  // sorted by face
+};
 
 // Throws when a listed triangle other than a face between regions is a face
 // of two tets: a clearer message than its check's "not a boundary face".
 void refuse_faces_of_one_region(const TetMesh& mesh, const std::vector<char>& interface,
                                 const std::string& name) {
-  const std::map<Triangle, int> uses = face_uses(mesh.tets);
+  const FaceUses uses(mesh.tets);
   for (std::size_t i = 0; i < mesh.boundary.size(); ++i) {
-    const auto it = uses.find(sorted(mesh.boundary[i]));
-    if (!interface[i] && it != uses.end() && it->second == 2)
+    if (!interface[i] && uses.of(sorted(mesh.boundary[i])) == 2)
       throw InputError(name + ": error: not a valid tet mesh to optimise: surface triangle " +
                        std::to_string(i) + " is a face of two tets of one region; " +
                        "tetfront optimize keeps listed faces of two tets only between regions");
@@ -84,12 +103,12 @@ void refuse_faces_of_one_region(const TetMesh& mesh, const std::vector<char>& in
 
 // The tets' faces used once, outward, in tet order.
 std::vector<Triangle> faces_used_once(const std::vector<Tet>& tets) {
-  std::map<Triangle, int> uses = face_uses(tets);
+  const FaceUses uses(tets);
   std::vector<Triangle> once;
   for (const Tet& tet : tets)
     for (const auto& f : kOutward) {
       const Triangle face{tet[f[0]], tet[f[1]], tet[f[2]]};
-      if (uses[sorted(face)] == 1) once.push_back(face);
+      if (uses.of(sorted(face)) == 1) once.push_back(face);
     }
   return once;
 }
@@ -97,12 +116,23 @@ std::vector<Triangle> faces_used_once(const std::vector<Tet>& tets) {
 }  // namespace
 
 std::vector<Triangle> outward_boundary(const TetMesh& mesh) {
-  std::map<Triangle, Triangle> outward;  // by vertex set: the boundary's, then its tet's face
-  for (const Triangle& t : mesh.boundary) outward.emplace(sorted(t), t);
+  // By vertex set, sorted: the first listed triangle, then the last tet face on it.
+  std::vector<std::pair<Triangle, Triangle>> outward;
+  for (const Triangle& t : mesh.boundary) outward.push_back({sorted(t), t});
+  std::stable_sort(outward.begin(), outward.end(),
+                   [](const auto& x, const auto& y) { return x.first < y.first; });
+  outward.erase(std::unique(outward.begin(), outward.end(),
+                            [](const auto& x, const auto& y) { return x.first == y.first; }),
+                outward.end());
+  const auto entry = [&](const Triangle& sorted_face) {
+    const auto it = std::lower_bound(outward.begin(), outward.end(), sorted_face,
+                                     [](const auto& e, const Triangle& t) { return e.first < t; });
+    return it != outward.end() && it->first == sorted_face ? it : outward.end();
+  };
   for (const Tet& tet : mesh.tets)
     for (const auto& f : kOutward) {
       const Triangle face{tet[f[0]], tet[f[1]], tet[f[2]]};
-      const auto it = outward.find(sorted(face));
+      const auto it = entry(sorted(face));
       if (it != outward.end()) it->second = face;
     }
   // t as given when it is a rotation of its face, else reversed.
@@ -113,7 +143,7 @@ std::vector<Triangle> outward_boundary(const TetMesh& mesh) {
   };
   std::vector<Triangle> out = mesh.boundary;
   for (Triangle& t : out)
-    if (!same_turn(t, outward.at(sorted(t)))) std::swap(t[1], t[2]);
+    if (!same_turn(t, entry(sorted(t))->second)) std::swap(t[1], t[2]);
   return out;
 }
 
