@@ -27,6 +27,12 @@ namespace tetfront::check {
 namespace {
 
 using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, int>;
+
+// Below this many boxes CGAL's box intersection scans pairs instead of
+// splitting further. Its default, 10, spent most of the contact check in
+// sorting: on an 860k-tet mesh (60k tets on the boundary) 4.4 s, against
+// 2.3-2.5 s at 1,000-3,000 and 3.7 s at 10,000, with the same pairs.
+constexpr std::ptrdiff_t kBoxCutoff = 1500;
 using predicates::IndexedTet;
 using predicates::TetContact;
 
@@ -122,7 +128,8 @@ void check_contacts(const MeshState& state, const std::vector<BoundaryFace>& bou
                                const int t = a.info(), u = b.info();
                                if (t == u || (is_boundary[u] && u < t)) return;
                                test(std::min(t, u), std::max(t, u));
-                             });
+                             },
+                             kBoxCutoff);
     tested_what = " (the box pairs with a boundary tet)";
   }
   // Nothing found among the boundary pairs proves there is nothing; anything
@@ -131,9 +138,12 @@ void check_contacts(const MeshState& state, const std::vector<BoundaryFace>& bou
     if (chain_is_sound && !all_pairs) tested_what = " (the box pairs with a boundary tet, then all box pairs)";
     contacts.clear();
     overlaps.clear();
-    CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), [&](const Box& a, const Box& b) {
-      test(std::min(a.info(), b.info()), std::max(a.info(), b.info()));
-    });
+    CGAL::box_self_intersection_d(
+        boxes.begin(), boxes.end(),
+        [&](const Box& a, const Box& b) {
+          test(std::min(a.info(), b.info()), std::max(a.info(), b.info()));
+        },
+        kBoxCutoff);
   }
   log.figure("contact_pairs_tested", std::to_string(tested) + tested_what, static_cast<double>(tested));
   for (auto [handle, pairs] : {std::make_pair(nonconforming, &contacts), std::make_pair(overlapping, &overlaps)}) {
