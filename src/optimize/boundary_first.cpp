@@ -60,41 +60,44 @@ namespace {
 // A positively oriented tet's faces, each seen from outside.
 constexpr int kOutward[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
 
-// How many tets have each face, by its sorted corners: one sort of the 4n
-// faces (a std::map of them was 40% of preparing an 860k-tet mesh).
-class FaceUses {
- public:
-  explicit FaceUses(const std::vector<Tet>& tets) {
-    std::vector<Triangle> faces;
-    faces.reserve(4 * tets.size());
-    for (const Tet& tet : tets)
-      for (const auto& f : kOutward) faces.push_back(sorted({tet[f[0]], tet[f[1]], tet[f[2]]}));
-    std::sort(faces.begin(), faces.end());
-    for (std::size_t i = 0; i < faces.size();) {
-      std::size_t j = i;
-      while (j < faces.size() && faces[j] == faces[i]) ++j;
-      uses_.push_back({faces[i], int(j - i)});
-      i = j;
-    }
-  }
-  // How many tets have the face with these sorted corners.
-  int of(const Triangle& sorted_face) const {
-    const auto it = std::lower_bound(uses_.begin(), uses_.end(), sorted_face,
-                                     [](const auto& use, const Triangle& t) { return use.first < t; });
-    return it != uses_.end() && it->first == sorted_face ? it->second : 0;
-  }
+Triangle face_of(const Tet& tet, int k) {
+  return {tet[kOutward[k][0]], tet[kOutward[k][1]], tet[kOutward[k][2]]};
+}
 
- private:
-  std::vector<std::pair<Triangle, int>> uses_;  // sorted by face
-};
+// Every tet face as (sorted corners, 4 x tet + k for face k), sorted: one
+// sort of the 4n faces (a std::map of them was 40% of preparing an 860k-tet
+// mesh). Equal faces are neighbours.
+std::vector<std::pair<Triangle, int>> sorted_tet_faces(const std::vector<Tet>& tets) {
+  std::vector<std::pair<Triangle, int>> faces;
+  faces.reserve(4 * tets.size());
+  for (std::size_t t = 0; t < tets.size(); ++t)
+    for (int k = 0; k < 4; ++k) faces.push_back({sorted(face_of(tets[t], k)), int(4 * t) + k});
+  std::sort(faces.begin(), faces.end());
+  return faces;
+}
+
+// Calls run(first, count) for each run of equal faces in sorted_tet_faces.
+template <class Run>
+void for_each_face(const std::vector<std::pair<Triangle, int>>& faces, Run run) {
+  for (std::size_t i = 0; i < faces.size();) {
+    std::size_t j = i + 1;
+    while (j < faces.size() && faces[j].first == faces[i].first) ++j;
+    run(faces[i], int(j - i));
+    i = j;
+  }
+}
 
 // Throws when a listed triangle other than a face between regions is a face
 // of two tets: a clearer message than its check's "not a boundary face".
 void refuse_faces_of_one_region(const TetMesh& mesh, const std::vector<char>& interface,
                                 const std::string& name) {
-  const FaceUses uses(mesh.tets);
+  std::vector<Triangle> used_twice;  // sorted
+  for_each_face(sorted_tet_faces(mesh.tets), [&](const std::pair<Triangle, int>& face, int uses) {
+    if (uses == 2) used_twice.push_back(face.first);
+  });
   for (std::size_t i = 0; i < mesh.boundary.size(); ++i) {
-    if (!interface[i] && uses.of(sorted(mesh.boundary[i])) == 2)
+    if (!interface[i] &&
+        std::binary_search(used_twice.begin(), used_twice.end(), sorted(mesh.boundary[i])))
       throw InputError(name + ": error: not a valid tet mesh to optimise: surface triangle " +
                        std::to_string(i) + " is a face of two tets of one region; " +
                        "tetfront optimize keeps listed faces of two tets only between regions");
@@ -103,14 +106,15 @@ void refuse_faces_of_one_region(const TetMesh& mesh, const std::vector<char>& in
 
 // The tets' faces used once, outward, in tet order.
 std::vector<Triangle> faces_used_once(const std::vector<Tet>& tets) {
-  const FaceUses uses(tets);
-  std::vector<Triangle> once;
-  for (const Tet& tet : tets)
-    for (const auto& f : kOutward) {
-      const Triangle face{tet[f[0]], tet[f[1]], tet[f[2]]};
-      if (uses.of(sorted(face)) == 1) once.push_back(face);
-    }
-  return once;
+  std::vector<int> once;  // 4 x tet + k
+  for_each_face(sorted_tet_faces(tets), [&](const std::pair<Triangle, int>& face, int uses) {
+    if (uses == 1) once.push_back(face.second);
+  });
+  std::sort(once.begin(), once.end());
+  std::vector<Triangle> out;
+  out.reserve(once.size());
+  for (int at : once) out.push_back(face_of(tets[at / 4], at % 4));
+  return out;
 }
 
 }  // namespace
