@@ -31,8 +31,9 @@ def run_check(cli, mesh, surface, extra):
     phases = re.search(r"timing phases:(.*)", done.stderr)
     if not phases:
         sys.exit("no timing phases line: " + done.stderr)
-    words = phases[1].split()
-    phase_seconds = dict(zip(words[::2], map(float, words[1::2])))
+    # Names may be two words ("edge nodes"); each is followed by its seconds.
+    phase_seconds = {name: float(seconds)
+                     for name, seconds in re.findall(r"([a-z][a-z ]*?) ([0-9][0-9.e+-]*)", phases[1])}
     verdict = "valid" if done.returncode == 0 else "exit %d" % done.returncode
     return int(timing[1]), float(timing[2]), float(timing[3]), verdict, phase_seconds
 
