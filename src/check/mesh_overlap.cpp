@@ -31,8 +31,9 @@ using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, int>;
 // Below this many boxes CGAL's box intersection scans pairs instead of
 // splitting further. Its default, 10, spent most of the contact check in
 // sorting: on an 860k-tet mesh (60k tets on the boundary) 4.4 s, against
-// 2.3-2.5 s at 1,000-3,000 and 3.7 s at 10,000, with the same pairs.
+// 1.8-2.5 s at 1,000-3,000 and 3.7 s at 10,000, with the same pairs.
 constexpr std::ptrdiff_t kBoxCutoff = 1500;
+
 using predicates::IndexedTet;
 using predicates::TetContact;
 

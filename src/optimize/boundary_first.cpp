@@ -134,8 +134,8 @@ std::vector<Triangle> outward_boundary(const TetMesh& mesh) {
     return it != outward.end() && it->first == sorted_face ? it : outward.end();
   };
   for (const Tet& tet : mesh.tets)
-    for (const auto& f : kOutward) {
-      const Triangle face{tet[f[0]], tet[f[1]], tet[f[2]]};
+    for (int k = 0; k < 4; ++k) {
+      const Triangle face = face_of(tet, k);
       const auto it = entry(sorted(face));
       if (it != outward.end()) it->second = face;
     }
