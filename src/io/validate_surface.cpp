@@ -548,10 +548,12 @@ SurfaceMesh validate_soup(const Soup& soup, const std::string& name, bool orient
   check_no_self_intersections(c, mesh);
   if (orient_outward(c, mesh, orient)) triangles = triangles_as_in(mesh, std::move(triangles));
   // One exact side-of-mesh test for the holes and the regions (its tree is
-  // built at its first use).
-  const SideOfMesh side(mesh);
-  check_holes_outside(c, side);
-  check_regions(c, side, triangles);
+  // built at its first use), and none without them: it measures the mesh's box.
+  if (!soup.holes.empty() || !soup.regions.empty()) {
+    const SideOfMesh side(mesh);
+    check_holes_outside(c, side);
+    check_regions(c, side, triangles);
+  }
   std::vector<RegionSeed> seeds;
   for (const SoupRegion& r : soup.regions) seeds.push_back({r.point, r.label});
   return SurfaceMesh{soup.points, std::move(triangles), soup.face_markers, std::move(seeds)};
