@@ -10,6 +10,7 @@ standard library; the output is byte-identical on every run.
   make_surfaces.py sphere -o FILE            icosphere, radius 1, 1280 triangles
   make_surfaces.py torus -o FILE             torus R=1, r=0.4, 40 x 16 quads
   make_surfaces.py cavity -o FILE            unit cube with a cubic cavity
+  make_surfaces.py plate -o FILE             plate 4 x 4 x 0.2 of 0.1 x 0.5 grid squares
   make_surfaces.py all DIR                   the data/ set of the tests
   make_surfaces.py check FILE...             check existing OFF files
 
@@ -35,6 +36,8 @@ TORUS_R, TORUS_r = 1.0, 0.4
 TORUS_NU, TORUS_NV = 40, 16  # quads around the major and the minor circle
 CAVITY_N_OUTER, CAVITY_N_INNER = 8, 4
 CAVITY_LO, CAVITY_HI = 0.3, 0.7
+PLATE_SIDES = (4.0, 4.0, 0.2)
+PLATE_QUADS = (40, 8, 1)  # quads along x, y, z: thinner than its mean edge
 
 DATA_SET_CUBE_K = (12, 5)  # data/cube_h<k>.off for h = 1/k
 
@@ -49,6 +52,8 @@ EXPECTED = {
                   volume=2 * math.pi ** 2 * TORUS_R * TORUS_r ** 2, rel_tol=0.05),
     "cavity": dict(euler=4, components=2,
                    volume=1.0 - (CAVITY_HI - CAVITY_LO) ** 3, rel_tol=1e-12),
+    "plate": dict(euler=2, components=1,
+                  volume=PLATE_SIDES[0] * PLATE_SIDES[1] * PLATE_SIDES[2], rel_tol=1e-12),
 }
 
 
@@ -174,6 +179,38 @@ def torus_surface(R=TORUS_R, r=TORUS_r, nu=TORUS_NU, nv=TORUS_NV):
         for j in range(nv):
             quad = (vertex(i, j), vertex(i + 1, j), vertex(i + 1, j + 1), vertex(i, j + 1))
             triangles += split_quad(*quad, (i + j) % 2 == 0)
+    return points, triangles
+
+
+def plate_surface(sides=PLATE_SIDES, quads=PLATE_QUADS):
+    """The box [0, sides] with quads[a] squares along axis a on each face; a
+    square's diagonal alternates with the parity of its grid position."""
+    points, triangles, index = [], [], {}
+
+    def vertex(p):
+        if p not in index:
+            index[p] = len(points)
+            points.append(p)
+        return index[p]
+
+    for axis in range(3):
+        u, w = [a for a in range(3) if a != axis]
+        for side in (0, 1):
+            for i in range(quads[u]):
+                for j in range(quads[w]):
+                    corners = []
+                    for di, dj in ((0, 0), (1, 0), (1, 1), (0, 1)):
+                        p = [0.0, 0.0, 0.0]
+                        p[axis] = 0 if side == 0 else sides[axis]
+                        p[u] = sides[u] * (i + di) / quads[u]
+                        p[w] = sides[w] * (j + dj) / quads[w]
+                        corners.append(vertex(tuple(p)))
+                    a, b, c, d = corners
+                    pair = [(a, b, c), (a, c, d)] if (i + j) % 2 == 0 else [(a, b, d), (b, c, d)]
+                    for t in pair:
+                        n = cross(sub(points[t[1]], points[t[0]]), sub(points[t[2]], points[t[0]]))
+                        outward = n[axis] * (1 if side == 1 else -1) > 0
+                        triangles.append(t if outward else (t[0], t[2], t[1]))
     return points, triangles
 
 
@@ -364,7 +401,8 @@ def check_surface(path, kind):
 def kind_from_name(path):
     name = Path(path).name
     for prefix, kind in (("cube_cavity", "cavity"), ("cavity", "cavity"),
-                         ("cube", "cube"), ("sphere", "sphere"), ("torus", "torus")):
+                         ("cube", "cube"), ("sphere", "sphere"), ("torus", "torus"),
+                         ("plate", "plate")):
         if name.startswith(prefix):
             return kind
     return None
@@ -413,6 +451,10 @@ def write_data_set(directory, check):
     ok &= emit(directory / "sphere.off", "sphere", sphere_surface(), check)
     ok &= emit(directory / "torus.off", "torus", torus_surface(), check)
     ok &= emit(directory / "cube_cavity.off", "cavity", cavity_surface(), check)
+    # Out of the top folder, which the example pictures test meshes file by file:
+    # its fallbacks take 10-15 s.
+    (directory / "hard").mkdir(exist_ok=True)
+    ok &= emit(directory / "hard" / "plate.off", "plate", plate_surface(), check)
     return ok
 
 
@@ -424,7 +466,7 @@ def parse_args(argv):
     size.add_argument("--h", type=parse_length,
                       help="target mean edge length (e.g. 0.05 or 1/12)")
     size.add_argument("--n", type=int, help="squares per face side")
-    for name in ("sphere", "torus", "cavity"):
+    for name in ("sphere", "torus", "cavity", "plate"):
         sub_parsers.add_parser(name, help="the data set's %s" % name)
     for p in sub_parsers.choices.values():
         p.add_argument("-o", "--output", required=True, help="output OFF file")
@@ -451,7 +493,8 @@ def main(argv):
     if args.command == "cube":
         surface, note = cube_from_args(args)
     else:
-        builders = dict(sphere=sphere_surface, torus=torus_surface, cavity=cavity_surface)
+        builders = dict(sphere=sphere_surface, torus=torus_surface, cavity=cavity_surface,
+                        plate=plate_surface)
         surface, note = builders[args.command](), ""
     return 0 if emit(args.output, args.command, surface, args.check, note) else 1
 

@@ -85,8 +85,10 @@ struct Options {
 
   // Convergence fallback after Stage 2 (beyond the paper): rounds of
   // star-filling closed cavities from a kernel point, then retreating one
-  // layer of tets behind the stuck faces and running Stage 2 again.
-  int fallback_rounds = 8;
+  // layer of tets behind the stuck faces and running Stage 2 again. A plate
+  // thinner than h_E (data/hard/plate.off) needs more than 8: with 8, every
+  // restart ended with a cavity of 40 faces through it (12, 16, 24 converge).
+  int fallback_rounds = 12;
   // Within a round, before retreating: at most this many Steiner fills
   // (a point where a non-star-shaped component is narrow, joined to the
   // faces that see it), each followed by star fills, in components of at

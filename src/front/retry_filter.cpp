@@ -83,7 +83,9 @@ void RetryFilter::rejected(int face, const std::array<int, 3>& base, const Searc
   if (ticket_[face] != 0) return;
   const int ticket = next_ticket_++;
   ticket_[face] = ticket;
-  spheres_.insert(face, sphere.box());
+  // A NaN box would break the R-tree's covering boxes, and with them the
+  // erase of other spheres; no new node can be a NaN sphere's candidate.
+  if (sphere.is_finite()) spheres_.insert(face, sphere.box());
   const int used_before = waiters_.used();
   for (const Blocker& b : blockers) {
     switch (b.kind) {
@@ -122,7 +124,7 @@ void RetryFilter::wake(int face) {
   woken_.push_back(face);
   const auto it = waiting_.find(face);
   live_links_ -= it->second.links;
-  spheres_.erase(face, it->second.sphere.box());
+  if (it->second.sphere.is_finite()) spheres_.erase(face, it->second.sphere.box());
   waiting_.erase(it);
 }
 

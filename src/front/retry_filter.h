@@ -20,6 +20,7 @@
 // the front face itself.
 #pragma once
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <unordered_map>
@@ -68,6 +69,8 @@ struct SearchSphere {
     return CGAL::Bbox_3(centre.x() - radius, centre.y() - radius, centre.z() - radius,
                         centre.x() + radius, centre.y() + radius, centre.z() + radius);
   }
+  // False for the NaN sphere of a face whose ideal node could not be built.
+  bool is_finite() const { return tetfront::is_finite(centre) && std::isfinite(radius); }
 };
 
 class RetryFilter {

@@ -3,12 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "numerics/face_normal.h"
+
 namespace tetfront::stages {
 
 IdealNode ideal_node(const Point& a, const Point& b, const Point& c, double size) {
   IdealNode node;
-  const Vector normal = CGAL::cross_product(b - a, c - a);
-  node.unit_normal = normal / std::sqrt(normal.squared_length());
+  node.unit_normal = numerics::unit_face_normal(a, b, c);
   node.foot = CGAL::centroid(a, b, c);
   const double mean_edge = (std::sqrt((b - a).squared_length()) +
                             std::sqrt((c - b).squared_length()) +

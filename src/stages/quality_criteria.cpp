@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "numerics/face_normal.h"
 #include "quality/distances.h"
 #include "stages/candidate.h"
 
@@ -42,8 +43,7 @@ class CriteriaCheck {
       for (int j = 0; j < 3; ++j) s.p[j] = point(s.v[j]);
       s.corner = kSideCorners[i];
       s.mask = (1 << s.corner[0]) | (1 << s.corner[1]) | (1 << s.corner[2]);
-      const Vector n = CGAL::cross_product(s.p[1] - s.p[0], s.p[2] - s.p[0]);
-      s.unit_normal = n / std::sqrt(n.squared_length());
+      s.unit_normal = numerics::unit_face_normal(s.p[0], s.p[1], s.p[2]);
       open_sides_[open_count_++] = s;
     }
     // Only front items within the largest bound of E's box can fail a test.

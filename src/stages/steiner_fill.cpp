@@ -6,6 +6,7 @@
 #include <unordered_set>
 #include <utility>
 
+#include "numerics/face_normal.h"
 #include "quality/distances.h"
 #include "stages/neighbourhood.h"
 #include "stages/star_fill.h"
@@ -45,9 +46,7 @@ struct SteinerCandidate {
 };
 
 Vector unit_normal(const BuildState& s, const std::array<int, 3>& v) {
-  const Point& a = s.points[v[0]];
-  const Vector n = CGAL::cross_product(s.points[v[1]] - a, s.points[v[2]] - a);
-  return n / std::sqrt(n.squared_length());
+  return numerics::unit_face_normal(s.points[v[0]], s.points[v[1]], s.points[v[2]]);
 }
 
 Point centroid(const BuildState& s, const std::array<int, 3>& v) {

@@ -298,3 +298,35 @@ TEST_CASE("retry filter: with its spheres in a grid, the same nodes wake the sam
   CHECK(awake(trees).size() > 150u);  // the nodes woke faces
   CHECK(awake(trees).size() < 400u);  // and not all
 }
+
+TEST_CASE("retry filter: a NaN search sphere is not indexed and breaks no other wake",
+          "[front][retry_filter]") {
+  // A needle face whose ideal node rounded to NaN once put a NaN box into
+  // the R-tree of spheres; the tree then failed to erase other spheres, and
+  // a later new node met a face no longer waiting (a crash on plate_mixed).
+  const double nan = std::nan("");
+  const SearchSphere broken{tetfront::Point(nan, nan, nan), nan, 0.4};
+  CHECK_FALSE(broken.is_finite());
+  CHECK(kSearch.is_finite());
+  RetryFilter filter;
+  for (int face = 0; face < 40; ++face)  // enough spheres for a tree of several nodes
+    filter.rejected(face, {0, 1, 2}, face % 3 == 0 ? broken : kSearch, {}, {Blocker::face(100)},
+                    kNoVerdicts);
+  int asked = 0;
+  const RetryFilter::CouldUse count_and_wake = [&](const std::array<int, 3>&,
+                                                   const SearchSphere& sphere) {
+    ++asked;
+    CHECK(sphere.is_finite());
+    return true;
+  };
+  filter.node_added(CGAL::Bbox_3(0.5, 0.5, 0.5, 0.5, 0.5, 0.5), count_and_wake);
+  CHECK(asked == 26);  // the faces with finite spheres, each once
+  for (int face = 0; face < 40; ++face) CHECK(filter.unchanged(face) == (face % 3 == 0));
+  filter.clear_woken();
+  // Their spheres left the index: a second node meets none of them.
+  filter.node_added(CGAL::Bbox_3(0.5, 0.5, 0.5, 0.5, 0.5, 0.5), count_and_wake);
+  CHECK(asked == 26);
+  CHECK(filter.woken().empty());
+  filter.face_removed(100);  // the NaN-sphere faces still wake on their blocker
+  for (int face = 0; face < 40; ++face) CHECK_FALSE(filter.unchanged(face));
+}

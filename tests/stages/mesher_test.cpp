@@ -279,6 +279,15 @@ TEST_CASE("mesher: torus", "[stages][mesher]") {
              0.05 * 2 * CGAL_PI * CGAL_PI * 0.16);
 }
 
+TEST_CASE("mesher: a plate thinner than h_E converges in its first try's fallback rounds",
+          "[stages][mesher]") {
+  // 0.2 thick at h_E 0.35 (its mean edge): with 8 fallback rounds every
+  // restart ended with a cavity of 40 faces through the plate (exit 4).
+  const SurfaceMesh surface = tetfront::read_surface(tetfront_test::data_path("hard/plate.off"));
+  const MeshResult r = check_mesh_of("plate.off", surface, tetfront::Options(), 3.2, 1e-12, false);
+  CHECK(r.restarts == 0);
+}
+
 TEST_CASE("mesher: a graded surface gets a graded size field by default", "[stages][mesher]") {
   const SurfaceMesh surface = tetfront_test::graded_shell_surface(2);
   const double volume = 4.0 / 3 * M_PI * (1 - 0.008);  // of the round shell; the
