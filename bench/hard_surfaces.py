@@ -15,17 +15,9 @@ import math
 import sys
 from pathlib import Path
 
-
-def sub(p, q):
-    return (p[0] - q[0], p[1] - q[1], p[2] - q[2])
-
-
-def cross(p, q):
-    return (p[1] * q[2] - p[2] * q[1], p[2] * q[0] - p[0] * q[2], p[0] * q[1] - p[1] * q[0])
-
-
-def dot(p, q):
-    return p[0] * q[0] + p[1] * q[1] + p[2] * q[2]
+sys.dont_write_bytecode = True  # no __pycache__ beside data/'s surfaces
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "data"))
+from make_surfaces import cross, dot, grid_box as box, off_text  # noqa: E402
 
 
 def scaled(p, s):
@@ -59,37 +51,6 @@ def merged(*parts):
 def reversed_faces(surface):
     points, triangles = surface
     return points, [(a, c, b) for a, b, c in triangles]
-
-
-def box(lo, hi, quads):
-    """[lo, hi] with quads[a] squares along axis a; diagonals alternate."""
-    points, triangles, index = [], [], {}
-
-    def vertex(p):
-        if p not in index:
-            index[p] = len(points)
-            points.append(p)
-        return index[p]
-
-    for axis in range(3):
-        u, w = [a for a in range(3) if a != axis]
-        for side in (0, 1):
-            for i in range(quads[u]):
-                for j in range(quads[w]):
-                    corners = []
-                    for di, dj in ((0, 0), (1, 0), (1, 1), (0, 1)):
-                        p = [0.0, 0.0, 0.0]
-                        p[axis] = hi[axis] if side else lo[axis]
-                        p[u] = lo[u] + (hi[u] - lo[u]) * (i + di) / quads[u]
-                        p[w] = lo[w] + (hi[w] - lo[w]) * (j + dj) / quads[w]
-                        corners.append(vertex(tuple(p)))
-                    a, b, c, d = corners
-                    pair = [(a, b, c), (a, c, d)] if (i + j) % 2 == 0 else [(a, b, d), (b, c, d)]
-                    for t in pair:
-                        n = cross(sub(points[t[1]], points[t[0]]), sub(points[t[2]], points[t[0]]))
-                        out = n[axis] > 0 if side else n[axis] < 0
-                        triangles.append(t if out else (t[0], t[2], t[1]))
-    return points, triangles
 
 
 def twisted_prism(n, twist_deg, height, layers=1):
@@ -278,13 +239,6 @@ def surfaces():
     yield "bumpy_sphere", bumpy(icosphere(4))
     yield "ellipsoid_25_to_1", stretched(icosphere(2), (5, 0.5, 0.2))
     yield "ellipsoid_20_to_1_fine", stretched(icosphere(4), (10, 1, 0.5))
-
-
-def off_text(points, triangles):
-    lines = ["OFF", "%d %d 0" % (len(points), len(triangles))]
-    lines += [" ".join(repr(float(x)) for x in p) for p in points]
-    lines += ["3 %d %d %d" % t for t in triangles]
-    return "\n".join(lines) + "\n"
 
 
 def main(argv):

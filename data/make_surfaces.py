@@ -182,8 +182,8 @@ def torus_surface(R=TORUS_R, r=TORUS_r, nu=TORUS_NU, nv=TORUS_NV):
     return points, triangles
 
 
-def plate_surface(sides=PLATE_SIDES, quads=PLATE_QUADS):
-    """The box [0, sides] with quads[a] squares along axis a on each face; a
+def grid_box(lo, hi, quads):
+    """The box [lo, hi] with quads[a] squares along axis a on each face; a
     square's diagonal alternates with the parity of its grid position."""
     points, triangles, index = [], [], {}
 
@@ -201,17 +201,21 @@ def plate_surface(sides=PLATE_SIDES, quads=PLATE_QUADS):
                     corners = []
                     for di, dj in ((0, 0), (1, 0), (1, 1), (0, 1)):
                         p = [0.0, 0.0, 0.0]
-                        p[axis] = 0 if side == 0 else sides[axis]
-                        p[u] = sides[u] * (i + di) / quads[u]
-                        p[w] = sides[w] * (j + dj) / quads[w]
+                        p[axis] = hi[axis] if side else lo[axis]
+                        p[u] = lo[u] + (hi[u] - lo[u]) * (i + di) / quads[u]
+                        p[w] = lo[w] + (hi[w] - lo[w]) * (j + dj) / quads[w]
                         corners.append(vertex(tuple(p)))
                     a, b, c, d = corners
                     pair = [(a, b, c), (a, c, d)] if (i + j) % 2 == 0 else [(a, b, d), (b, c, d)]
                     for t in pair:
                         n = cross(sub(points[t[1]], points[t[0]]), sub(points[t[2]], points[t[0]]))
-                        outward = n[axis] * (1 if side == 1 else -1) > 0
-                        triangles.append(t if outward else (t[0], t[2], t[1]))
+                        out = n[axis] > 0 if side else n[axis] < 0
+                        triangles.append(t if out else (t[0], t[2], t[1]))
     return points, triangles
+
+
+def plate_surface(sides=PLATE_SIDES, quads=PLATE_QUADS):
+    return grid_box((0, 0, 0), sides, quads)
 
 
 def cube_n_for_h(h):
