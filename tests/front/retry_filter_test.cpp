@@ -303,7 +303,8 @@ TEST_CASE("retry filter: a NaN search sphere is not indexed and breaks no other 
           "[front][retry_filter]") {
   // A needle face whose ideal node rounded to NaN once put a NaN box into
   // the R-tree of spheres; the tree then failed to erase other spheres, and
-  // a later new node met a face no longer waiting (a crash on plate_mixed).
+  // a later new node met a face no longer waiting (a segmentation fault on
+  // plate_4x4x0.2_two_layers of bench/hard_surfaces.py).
   const double nan = std::nan("");
   const SearchSphere broken{tetfront::Point(nan, nan, nan), nan, 0.4};
   CHECK_FALSE(broken.is_finite());

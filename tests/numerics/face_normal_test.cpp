@@ -18,8 +18,9 @@ bool points_to_positive_side(const Point& a, const Point& b, const Point& c, con
   return CGAL::orientation(a, b, c, above) == CGAL::POSITIVE;
 }
 
-// A point of plate_mixed's front a few ulps off segment (0,3,0)-(0.4,2.5,0.2):
-// the double cross product cancels to exactly zero.
+// From the front of plate_4x4x0.2_two_layers (bench/hard_surfaces.py): a point
+// a few ulps off segment (0,3,0)-(0.4,2.5,0.2): the double cross product
+// cancels to exactly zero.
 const Point kNeedleA(0, 3, 0), kNeedleB(0.40000000000000002, 2.5, 0.20000000000000001),
     kNeedleC(0.20000000162252862, 2.7499999979718392, 0.10000000081126431);
 
@@ -40,7 +41,8 @@ TEST_CASE("face normal: a needle whose double cross product cancels gets the exa
   const Vector n = face_normal(kNeedleA, kNeedleB, kNeedleC);
   CHECK(std::max({std::abs(n.x()), std::abs(n.y()), std::abs(n.z())}) == 1.0);
   CHECK(points_to_positive_side(kNeedleA, kNeedleB, kNeedleC, n));
-  CHECK(points_to_positive_side(kNeedleA, kNeedleC, kNeedleB, face_normal(kNeedleA, kNeedleC, kNeedleB)));
+  const Vector reversed = face_normal(kNeedleA, kNeedleC, kNeedleB);
+  CHECK(points_to_positive_side(kNeedleA, kNeedleC, kNeedleB, reversed));
   const Vector u = unit_face_normal(kNeedleA, kNeedleB, kNeedleC);
   CHECK(std::abs(u.squared_length() - 1.0) < 1e-12);
   // The normal is perpendicular to the needle's long edge.

@@ -23,8 +23,9 @@ TEST_CASE("ideal node: an equilateral face of edge h_E gets the regular tet's ap
 
 TEST_CASE("ideal node: a needle face whose double normal cancels stays finite",
           "[stages][ideal_node]") {
-  // From plate_mixed's front: c a few ulps off segment ab. Its NaN node
-  // once made a NaN search sphere (see the retry filter's test).
+  // From plate_4x4x0.2_two_layers's front (bench/hard_surfaces.py): c a few
+  // ulps off segment ab. Its NaN node once made a NaN search sphere (see the
+  // retry filter's test).
   const Point a(0, 3, 0), b(0.40000000000000002, 2.5, 0.20000000000000001),
       c(0.20000000162252862, 2.7499999979718392, 0.10000000081126431);
   const IdealNode node = ideal_node(a, b, c, 0.336926);
