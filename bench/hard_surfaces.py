@@ -54,8 +54,9 @@ def reversed_faces(surface):
 
 
 def twisted_prism(n, twist_deg, height, layers=1):
-    """An n-gon prism, each layer's top turned by twist_deg, its sides split
-    against the twist (Schönhardt's for n = 3), its caps fans."""
+    """An n-gon prism, each layer's top turned by twist_deg, each side quad
+    split along its diagonal from bottom vertex i + 1 to top vertex i, its
+    caps fans from their centres."""
     points, triangles = [], []
     for level in range(layers + 1):
         turn = math.radians(twist_deg) * level
