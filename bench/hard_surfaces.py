@@ -17,7 +17,7 @@ from pathlib import Path
 
 sys.dont_write_bytecode = True  # no __pycache__ beside data/'s surfaces
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "data"))
-from make_surfaces import cross, dot, grid_box as box, off_text  # noqa: E402
+from make_surfaces import dot, grid_box as box, off_text, signed_volume  # noqa: E402
 
 
 def scaled(p, s):
@@ -28,13 +28,9 @@ def unit(p):
     return scaled(p, 1.0 / math.sqrt(dot(p, p)))
 
 
-def volume(points, triangles):
-    return sum(dot(points[a], cross(points[b], points[c])) for a, b, c in triangles) / 6
-
-
 def outward(points, triangles):
     """The triangles, all reversed if they enclose a negative volume."""
-    if volume(points, triangles) > 0:
+    if signed_volume(points, triangles) > 0:
         return triangles
     return [(a, c, b) for a, b, c in triangles]
 
@@ -249,7 +245,7 @@ def main(argv):
     folder.mkdir(parents=True, exist_ok=True)
     count = 0
     for name, (points, triangles) in surfaces():
-        if volume(points, triangles) <= 0:
+        if signed_volume(points, triangles) <= 0:
             sys.exit(f"hard_surfaces: {name} is not outward")
         (folder / f"{name}.off").write_text(off_text(points, triangles), encoding="ascii")
         count += 1
